@@ -1,0 +1,283 @@
+//! Anthropometry: the person the model is built for — sex, body weight, stature and the link
+//! lengths — from a percentile preset, from weight and stature, or from measured lengths.
+//!
+//! The paper (§2.3) takes the subject's weight, sex and link lengths, "based on actual body
+//! dimension or … a table of percentile values", but gives neither table. MODEL.md fixes them:
+//! stature and mass presets as 3DSSPP tabulates NHANES, and link lengths from stature by
+//! Drillis & Contini's fractions.
+
+use crate::error::{require_within, ModelError};
+
+/// The subject's sex: it selects the compression limit and the de Leva radii of gyration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Sex {
+    Male,
+    Female,
+}
+
+impl Sex {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Sex::Male => "male",
+            Sex::Female => "female",
+        }
+    }
+}
+
+/// A percentile of the population's stature and mass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Percentile {
+    P5,
+    P50,
+    P95,
+}
+
+impl Percentile {
+    pub const fn value(self) -> u8 {
+        match self {
+            Percentile::P5 => 5,
+            Percentile::P50 => 50,
+            Percentile::P95 => 95,
+        }
+    }
+}
+
+/// **Choice** (`anthropometry set`): which table of presets a percentile refers to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum PresetSet {
+    /// NHANES II as 3DSSPP tabulates it (the older set), the default.
+    #[default]
+    NhanesII,
+    /// The 2016 set. MODEL.md records it at the 50th percentile only, so the 5th and 95th are
+    /// refused rather than invented.
+    Nhanes2016,
+}
+
+impl PresetSet {
+    pub const fn name(self) -> &'static str {
+        match self {
+            PresetSet::NhanesII => "nhanes-ii",
+            PresetSet::Nhanes2016 => "nhanes-2016",
+        }
+    }
+}
+
+/// Stature (m) and body mass (kg) of a preset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StatureMass {
+    pub stature: f64,
+    pub mass: f64,
+}
+
+/// The stature and mass of a percentile preset (MODEL.md, "Anthropometry").
+pub fn preset(sex: Sex, percentile: Percentile, set: PresetSet) -> Result<StatureMass, ModelError> {
+    use Percentile::*;
+    let (cm, kg) = match (set, sex, percentile) {
+        (PresetSet::NhanesII, Sex::Male, P5) => (164.5, 58.5),
+        (PresetSet::NhanesII, Sex::Male, P50) => (175.9, 78.9),
+        (PresetSet::NhanesII, Sex::Male, P95) => (187.1, 103.2),
+        (PresetSet::NhanesII, Sex::Female, P5) => (151.4, 47.7),
+        (PresetSet::NhanesII, Sex::Female, P50) => (162.2, 62.5),
+        (PresetSet::NhanesII, Sex::Female, P95) => (172.8, 95.3),
+        (PresetSet::Nhanes2016, Sex::Male, P50) => (176.36, 86.36),
+        (PresetSet::Nhanes2016, Sex::Female, P50) => (162.72, 72.08),
+        (PresetSet::Nhanes2016, _, p) => {
+            return Err(ModelError::new(
+                "percentile",
+                p.value(),
+                "50 with the nhanes-2016 set (only its 50th percentile is recorded)",
+            ))
+        }
+    };
+    Ok(StatureMass {
+        stature: cm / 100.0,
+        mass: kg,
+    })
+}
+
+/// Drillis & Contini's link lengths as fractions of stature H (MODEL.md).
+pub mod fractions {
+    pub const LOWER_LEG: f64 = 0.246;
+    pub const UPPER_LEG: f64 = 0.245;
+    /// Hip joint to shoulder joint; split into pelvis and torso by the pelvis-length choice.
+    pub const HIP_TO_SHOULDER: f64 = 0.288;
+    /// **Choice** (`pelvis length`) default: hip to L5/S1.
+    pub const PELVIS: f64 = 0.050;
+    pub const UPPER_ARM: f64 = 0.186;
+    pub const FOREARM: f64 = 0.146;
+    /// Wrist to fingertip.
+    pub const HAND: f64 = 0.108;
+    pub const FOOT: f64 = 0.152;
+    pub const ANKLE_HEIGHT: f64 = 0.039;
+}
+
+/// The seven moving links' lengths, m: the straight-line distances between articulations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkLengths {
+    pub lower_leg: f64,
+    pub upper_leg: f64,
+    pub pelvis: f64,
+    pub torso: f64,
+    pub upper_arm: f64,
+    pub forearm: f64,
+    pub hand: f64,
+}
+
+impl LinkLengths {
+    /// The names, in the order of [`LinkLengths::to_array`] and of the CLI's `--lengths`.
+    pub const NAMES: [&'static str; 7] = [
+        "lower_leg",
+        "upper_leg",
+        "pelvis",
+        "torso",
+        "upper_arm",
+        "forearm",
+        "hand",
+    ];
+
+    /// Lengths from stature by Drillis & Contini, with the pelvis a `pelvis_fraction` of
+    /// stature and the torso the rest of the hip–shoulder distance.
+    pub fn from_stature(stature: f64, pelvis_fraction: f64) -> Result<Self, ModelError> {
+        let stature = require_within("stature", stature, 0.5, 2.5)?;
+        let pelvis_fraction = require_within(
+            "pelvis_length",
+            pelvis_fraction,
+            0.0,
+            fractions::HIP_TO_SHOULDER / 2.0,
+        )?;
+        if pelvis_fraction <= 0.0 {
+            return Err(ModelError::new(
+                "pelvis_length",
+                pelvis_fraction,
+                "a fraction of stature greater than 0",
+            ));
+        }
+        Ok(LinkLengths {
+            lower_leg: fractions::LOWER_LEG * stature,
+            upper_leg: fractions::UPPER_LEG * stature,
+            pelvis: pelvis_fraction * stature,
+            torso: (fractions::HIP_TO_SHOULDER - pelvis_fraction) * stature,
+            upper_arm: fractions::UPPER_ARM * stature,
+            forearm: fractions::FOREARM * stature,
+            hand: fractions::HAND * stature,
+        })
+    }
+
+    /// Measured lengths in the order of [`LinkLengths::NAMES`]; each must be a positive,
+    /// finite length of at most 1.5 m.
+    pub fn from_array(values: [f64; 7]) -> Result<Self, ModelError> {
+        for (name, &v) in Self::NAMES.iter().zip(values.iter()) {
+            if !(v.is_finite() && v > 0.0 && v <= 1.5) {
+                return Err(ModelError::new(
+                    format!("lengths.{name}"),
+                    v,
+                    "a length in metres greater than 0 and at most 1.5",
+                ));
+            }
+        }
+        let [lower_leg, upper_leg, pelvis, torso, upper_arm, forearm, hand] = values;
+        if pelvis >= torso {
+            return Err(ModelError::new(
+                "lengths.pelvis",
+                pelvis,
+                format!("a pelvis shorter than the torso ({torso} m)"),
+            ));
+        }
+        Ok(LinkLengths {
+            lower_leg,
+            upper_leg,
+            pelvis,
+            torso,
+            upper_arm,
+            forearm,
+            hand,
+        })
+    }
+
+    pub fn to_array(&self) -> [f64; 7] {
+        [
+            self.lower_leg,
+            self.upper_leg,
+            self.pelvis,
+            self.torso,
+            self.upper_arm,
+            self.forearm,
+            self.hand,
+        ]
+    }
+}
+
+/// Where the body's numbers came from, for the report.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Source {
+    Preset {
+        percentile: Percentile,
+        set: PresetSet,
+    },
+    WeightAndStature,
+}
+
+/// The person: sex, body mass, stature, link lengths and the foot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Anthropometry {
+    pub sex: Sex,
+    /// Body mass, kg.
+    pub mass: f64,
+    /// Stature, m; it sets the foot and the ankle height even where lengths are measured.
+    pub stature: f64,
+    pub lengths: LinkLengths,
+    /// True where the seven lengths were given rather than derived from stature.
+    pub measured_lengths: bool,
+    /// Heel to toe, m.
+    pub foot_length: f64,
+    /// Ankle joint above the floor, m.
+    pub ankle_height: f64,
+    pub source: Source,
+}
+
+/// Body mass, kg, accepted by the model: Table 1's regression gives every segment a positive
+/// weight above about 16.4 kg (upper arms: −2.9 + 0.08·TW lb), and 300 kg bounds the adult range.
+pub const MASS_RANGE: (f64, f64) = (20.0, 300.0);
+
+impl Anthropometry {
+    /// A body from weight and stature, lengths by Drillis & Contini unless `lengths` is given.
+    pub fn new(
+        sex: Sex,
+        mass: f64,
+        stature: f64,
+        pelvis_fraction: f64,
+        lengths: Option<LinkLengths>,
+    ) -> Result<Self, ModelError> {
+        let mass = require_within("weight", mass, MASS_RANGE.0, MASS_RANGE.1)?;
+        let derived = LinkLengths::from_stature(stature, pelvis_fraction)?;
+        Ok(Anthropometry {
+            sex,
+            mass,
+            stature,
+            lengths: lengths.unwrap_or(derived),
+            measured_lengths: lengths.is_some(),
+            foot_length: fractions::FOOT * stature,
+            ankle_height: fractions::ANKLE_HEIGHT * stature,
+            source: Source::WeightAndStature,
+        })
+    }
+
+    /// A percentile preset of MODEL.md, lengths by Drillis & Contini unless `lengths` is given.
+    pub fn preset(
+        sex: Sex,
+        percentile: Percentile,
+        set: PresetSet,
+        pelvis_fraction: f64,
+        lengths: Option<LinkLengths>,
+    ) -> Result<Self, ModelError> {
+        let StatureMass { stature, mass } = preset(sex, percentile, set)?;
+        let mut body = Self::new(sex, mass, stature, pelvis_fraction, lengths)?;
+        body.source = Source::Preset { percentile, set };
+        Ok(body)
+    }
+
+    /// The heel's distance behind the ankle: a quarter of the foot (MODEL.md).
+    pub fn heel_behind_ankle(&self) -> f64 {
+        0.25 * self.foot_length
+    }
+}

@@ -1,0 +1,35 @@
+//! The body the mechanics works on: the person's anthropometry with every link's segment
+//! parameters derived from it under the chosen readings of Tables 1 and 2.
+
+use crate::anthropometry::Anthropometry;
+use crate::error::ModelError;
+use crate::links::{Link, LINK_COUNT};
+use crate::segments::{segments, Segment, SegmentChoices};
+
+/// A person with the segment parameters of every link.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Body {
+    pub anthropometry: Anthropometry,
+    pub choices: SegmentChoices,
+    /// In chain order, the foot first.
+    pub segments: [Segment; LINK_COUNT],
+}
+
+impl Body {
+    pub fn new(anthropometry: Anthropometry, choices: SegmentChoices) -> Result<Self, ModelError> {
+        Ok(Body {
+            anthropometry,
+            choices,
+            segments: segments(&anthropometry, choices)?,
+        })
+    }
+
+    pub fn segment(&self, link: Link) -> &Segment {
+        &self.segments[link.index()]
+    }
+
+    /// The mass of all eight links, kg (about 98% of the body mass under the `table` residual).
+    pub fn segment_mass(&self) -> f64 {
+        self.segments.iter().map(|s| s.mass).sum()
+    }
+}

@@ -1,0 +1,88 @@
+//! L5/S1 compression (§2.2): the erector spinae act parallel to the torso link, 5 cm behind
+//! the disc centre (after Chaffin 1970), and balance the extensor moment at L5/S1; the disc
+//! carries their force plus the joint force along the torso. The limits are Chaffin's (§2)
+//! with NIOSH 1981's as options.
+
+use crate::anthropometry::Sex;
+use crate::error::{require_positive, ModelError};
+use crate::kinematics::Vec2;
+
+/// Lever arm of the erector spinae behind the disc centre, m.
+pub const ERECTOR_SPINAE_LEVER_ARM: f64 = 0.05;
+
+/// The compression limit the result is checked against.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum CompressionLimit {
+    /// Chaffin: 5670 N (578 kg) for males, 3394 N (346 kg) for females (default).
+    #[default]
+    Chaffin,
+    /// NIOSH 1981 action limit, 3400 N.
+    NioshAction,
+    /// NIOSH 1981 maximum permissible limit, 6400 N.
+    NioshMaximum,
+    /// A given limit, N.
+    Newtons(f64),
+}
+
+impl CompressionLimit {
+    pub fn new_newtons(value: f64) -> Result<Self, ModelError> {
+        Ok(CompressionLimit::Newtons(require_positive("limit", value)?))
+    }
+
+    pub fn newtons(self, sex: Sex) -> f64 {
+        match (self, sex) {
+            (CompressionLimit::Chaffin, Sex::Male) => 5670.0,
+            (CompressionLimit::Chaffin, Sex::Female) => 3394.0,
+            (CompressionLimit::NioshAction, _) => 3400.0,
+            (CompressionLimit::NioshMaximum, _) => 6400.0,
+            (CompressionLimit::Newtons(n), _) => n,
+        }
+    }
+
+    pub fn name(self) -> String {
+        match self {
+            CompressionLimit::Chaffin => "chaffin".into(),
+            CompressionLimit::NioshAction => "niosh-action".into(),
+            CompressionLimit::NioshMaximum => "niosh-maximum".into(),
+            CompressionLimit::Newtons(n) => format!("{n}"),
+        }
+    }
+}
+
+/// The stress at L5/S1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct L5S1 {
+    /// The L5/S1 joint moment, N·m, positive extensor.
+    pub moment: f64,
+    /// Erector spinae force, N: max(M, 0) / 0.05 m.
+    pub muscle_force: f64,
+    /// Disc compression, N: muscle force plus the joint force along the torso.
+    pub compression: f64,
+    /// Disc shear, N: the joint force along the torso's normal, positive when the pelvis pushes
+    /// the torso forward (anterior for an upright trunk).
+    pub shear: f64,
+    /// The limit checked against, N.
+    pub limit: f64,
+    /// Compression at most the limit.
+    pub within_limit: bool,
+    /// The moment is flexor (M < 0): the erector spinae are taken as slack, and the flexor
+    /// moment is left to other tissues the model does not represent.
+    pub flexor_moment: bool,
+}
+
+/// The stress at L5/S1 from the joint force `force` on the torso, the moment `moment` and the
+/// torso's unit direction `torso` (L5/S1 → shoulder).
+pub fn l5s1(force: Vec2, moment: f64, torso: Vec2, limit: f64) -> L5S1 {
+    let muscle_force = moment.max(0.0) / ERECTOR_SPINAE_LEVER_ARM;
+    let compression = muscle_force + force.dot(&torso);
+    let normal = Vec2::new(torso.y, -torso.x);
+    L5S1 {
+        moment,
+        muscle_force,
+        compression,
+        shear: force.dot(&normal),
+        limit,
+        within_limit: compression <= limit,
+        flexor_moment: moment < 0.0,
+    }
+}

@@ -1,0 +1,260 @@
+//! The posture: the paper's six input angles (θ1, θ2, θ8, θ5, θ6, θ7, §2.2), the two trunk
+//! link angles θ3 and θ4 derived from them, and the ranges of motion that make a posture
+//! anatomically possible.
+//!
+//! Every angle is the link's inclination from the +x axis (forward), counter-clockwise
+//! positive, in degrees. θ8 is the trunk angle: the line from the hip to the shoulder.
+//! The paper computes θ3 (pelvis) and θ4 (torso) from θ8 and θ2 after Fisher (1967) and
+//! Freivalds et al. (1984), a rule that could not be recovered; [`TrunkSplit`] holds the two
+//! readings MODEL.md allows.
+
+use crate::error::{require_finite, ModelError};
+use crate::links::LINK_COUNT;
+
+/// The six input angles, degrees from the +x axis, counter-clockwise positive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Posture {
+    /// Lower leg (ankle → knee).
+    pub theta1: f64,
+    /// Upper leg (knee → hip).
+    pub theta2: f64,
+    /// Trunk: the hip → shoulder line.
+    pub theta8: f64,
+    /// Upper arm (shoulder → elbow).
+    pub theta5: f64,
+    /// Forearm (elbow → wrist).
+    pub theta6: f64,
+    /// Hand (wrist → grip).
+    pub theta7: f64,
+}
+
+impl Posture {
+    /// Field names in input order, as the CLI's `--posture θ1,θ2,θ8,θ5,θ6,θ7` takes them.
+    pub const NAMES: [&'static str; 6] =
+        ["theta1", "theta2", "theta8", "theta5", "theta6", "theta7"];
+
+    /// Standing upright, arms hanging.
+    pub const UPRIGHT: Posture = Posture {
+        theta1: 90.0,
+        theta2: 90.0,
+        theta8: 90.0,
+        theta5: -90.0,
+        theta6: -90.0,
+        theta7: -90.0,
+    };
+
+    /// A posture from the six angles in input order; each must be finite.
+    pub fn from_array(values: [f64; 6]) -> Result<Self, ModelError> {
+        // Checked without formatting on the happy path: this runs once per evaluation.
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            require_finite(&format!("posture.{}", Self::NAMES[i]), values[i])?;
+        }
+        let [theta1, theta2, theta8, theta5, theta6, theta7] = values;
+        Ok(Posture {
+            theta1,
+            theta2,
+            theta8,
+            theta5,
+            theta6,
+            theta7,
+        })
+    }
+
+    pub fn to_array(&self) -> [f64; 6] {
+        [
+            self.theta1,
+            self.theta2,
+            self.theta8,
+            self.theta5,
+            self.theta6,
+            self.theta7,
+        ]
+    }
+
+    /// All eight link angles, degrees, in chain order (the foot at 0), θ3 and θ4 by `split`.
+    /// `pelvis` and `torso` are the two trunk link lengths (the pelvic-rhythm split needs them).
+    pub fn link_angles(&self, split: TrunkSplit, pelvis: f64, torso: f64) -> [f64; LINK_COUNT] {
+        let (theta3, theta4) = split.trunk_link_angles(self, pelvis, torso);
+        [
+            0.0,
+            self.theta1,
+            self.theta2,
+            theta3,
+            theta4,
+            self.theta5,
+            self.theta6,
+            self.theta7,
+        ]
+    }
+}
+
+/// **Choice** (`trunk split`): how θ3 (pelvis) and θ4 (torso) follow from θ8 and the legs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum TrunkSplit {
+    /// θ3 = θ4 = θ8: both trunk links on the hip–shoulder line (default).
+    #[default]
+    Rigid,
+    /// The pelvis takes a share of the trunk's flexion that grows with knee flexion; θ4 is then
+    /// solved so that the hip–shoulder line still has angle θ8 exactly. See [`pelvic_rhythm`].
+    PelvicRhythm,
+}
+
+impl TrunkSplit {
+    pub const fn name(self) -> &'static str {
+        match self {
+            TrunkSplit::Rigid => "rigid",
+            TrunkSplit::PelvicRhythm => "pelvic-rhythm",
+        }
+    }
+
+    /// (θ3, θ4), degrees.
+    pub fn trunk_link_angles(self, posture: &Posture, pelvis: f64, torso: f64) -> (f64, f64) {
+        match self {
+            TrunkSplit::Rigid => (posture.theta8, posture.theta8),
+            TrunkSplit::PelvicRhythm => pelvic_rhythm::trunk_link_angles(
+                posture.theta1,
+                posture.theta2,
+                posture.theta8,
+                pelvis / torso,
+            ),
+        }
+    }
+}
+
+/// The `pelvic-rhythm` trunk split.
+///
+/// **Assumption** (no source recovered): the pelvis's share `p` of the trunk's flexion from
+/// upright (90° − θ8) grows linearly with knee flexion (θ2 − θ1) from [`P_STRAIGHT`] with
+/// straight knees to [`P_BENT`] at 160° of flexion, clamped outside that range. The lumbar
+/// spine takes the rest. The coefficients are chosen so that the L5/S1 angle θ4 − θ3 stays
+/// inside MODEL.md's −30° limit at a horizontal trunk: (1 − 0.75)·90°·(1 + Lp/Lt) ≈ 27°
+/// for the default lengths. Slackened hamstrings with bent knees let the pelvis rotate more,
+/// which is the direction of the rule, not its size.
+pub mod pelvic_rhythm {
+    /// Pelvic share of trunk flexion with straight knees.
+    pub const P_STRAIGHT: f64 = 0.75;
+    /// Pelvic share of trunk flexion at 160° of knee flexion.
+    pub const P_BENT: f64 = 0.90;
+    /// Knee flexion, degrees, at which the share reaches [`P_BENT`].
+    pub const FULL_KNEE_FLEXION: f64 = 160.0;
+
+    /// The pelvic share for a knee flexion in degrees.
+    pub fn pelvic_share(knee_flexion: f64) -> f64 {
+        let t = (knee_flexion / FULL_KNEE_FLEXION).clamp(0.0, 1.0);
+        P_STRAIGHT + (P_BENT - P_STRAIGHT) * t
+    }
+
+    /// (θ3, θ4) in degrees. `ratio` is pelvis length over torso length (< 1). θ4 makes the
+    /// component of hip→shoulder normal to the θ8 line vanish:
+    /// Lp·sin(θ3 − θ8) + Lt·sin(θ4 − θ8) = 0.
+    pub fn trunk_link_angles(theta1: f64, theta2: f64, theta8: f64, ratio: f64) -> (f64, f64) {
+        let p = pelvic_share(theta2 - theta1);
+        let theta3 = 90.0 - p * (90.0 - theta8);
+        let s = (ratio * (theta3 - theta8).to_radians().sin()).clamp(-1.0, 1.0);
+        let theta4 = theta8 - s.asin().to_degrees();
+        (theta3, theta4)
+    }
+}
+
+/// One joint's range of motion: a relative angle between adjacent links and its limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointRange {
+    pub joint: &'static str,
+    /// How the relative angle is formed from the link angles, for messages.
+    pub definition: &'static str,
+    pub min: f64,
+    pub max: f64,
+}
+
+/// MODEL.md's ranges of motion, in joint order. **Assumption**: MODEL.md gives them as
+/// program defaults without a source; they are broad adult ranges (ankle, knee, hip, L5/S1,
+/// shoulder, elbow, wrist), to be replaced by measured ones where a study has them.
+pub const RANGES_OF_MOTION: [JointRange; 7] = [
+    JointRange {
+        joint: "ankle",
+        definition: "theta1",
+        min: 45.0,
+        max: 130.0,
+    },
+    JointRange {
+        joint: "knee",
+        definition: "theta2 - theta1",
+        min: 0.0,
+        max: 160.0,
+    },
+    JointRange {
+        joint: "hip",
+        definition: "theta2 - theta8",
+        min: -30.0,
+        max: 160.0,
+    },
+    JointRange {
+        joint: "l5s1",
+        definition: "theta4 - theta3",
+        min: -30.0,
+        max: 45.0,
+    },
+    JointRange {
+        joint: "shoulder",
+        definition: "theta5 - theta4 + 180",
+        min: -60.0,
+        max: 180.0,
+    },
+    JointRange {
+        joint: "elbow",
+        definition: "theta6 - theta5",
+        min: 0.0,
+        max: 150.0,
+    },
+    JointRange {
+        joint: "wrist",
+        definition: "theta7 - theta6",
+        min: -80.0,
+        max: 80.0,
+    },
+];
+
+/// The seven relative joint angles of [`RANGES_OF_MOTION`], degrees, from the link angles
+/// (chain order, degrees) and θ8. Plain differences: no wrapping, so inputs are expected on
+/// the conventional branch (legs and trunk near 90°, arms hanging at −90°).
+pub fn joint_angles(link_angles: &[f64; LINK_COUNT], theta8: f64) -> [f64; 7] {
+    let [_, t1, t2, t3, t4, t5, t6, t7] = *link_angles;
+    [
+        t1,
+        t2 - t1,
+        t2 - theta8,
+        t4 - t3,
+        t5 - t4 + 180.0,
+        t6 - t5,
+        t7 - t6,
+    ]
+}
+
+/// The first joint outside its range of motion, with its relative angle; `None` if all are in.
+pub fn range_of_motion_violation(
+    link_angles: &[f64; LINK_COUNT],
+    theta8: f64,
+) -> Option<(JointRange, f64)> {
+    let angles = joint_angles(link_angles, theta8);
+    RANGES_OF_MOTION
+        .iter()
+        .zip(angles)
+        .find(|(r, a)| !(*a >= r.min && *a <= r.max))
+        .map(|(r, a)| (*r, a))
+}
+
+/// Rejects a posture outside the ranges of motion with an error naming the joint, its angle
+/// and the range.
+pub fn check_range_of_motion(
+    link_angles: &[f64; LINK_COUNT],
+    theta8: f64,
+) -> Result<(), ModelError> {
+    match range_of_motion_violation(link_angles, theta8) {
+        None => Ok(()),
+        Some((r, a)) => Err(ModelError::new(
+            format!("posture ({} angle {})", r.joint, r.definition),
+            format!("{a:.2}°"),
+            format!("{}° to {}° (its range of motion)", r.min, r.max),
+        )),
+    }
+}

@@ -1,0 +1,247 @@
+//! From command-line strings to the model's inputs, with the errors a user can act on: each
+//! names the option, the value and what was expected. Unit conversion happens here, once.
+
+use sagittal_model::anthropometry::{Anthropometry, LinkLengths, Percentile, PresetSet, Sex};
+use sagittal_model::{
+    Body, CompressionLimit, Gyration, MassResidual, ModelError, Options, Posture, SegmentChoices,
+    TrunkMassSplit, TrunkSplit,
+};
+
+use crate::cli::{
+    AnthropometryArg, BodyArgs, ChoiceArgs, GyrationArg, MassResidualArg, SexArg, TrunkSplitArg,
+    UnitsArg,
+};
+use crate::units::Units;
+
+/// An input error: always exit code 2.
+pub type InputError = ModelError;
+
+impl From<UnitsArg> for Units {
+    fn from(u: UnitsArg) -> Self {
+        match u {
+            UnitsArg::Si => Units::Si,
+            UnitsArg::Us => Units::Us,
+        }
+    }
+}
+
+/// Parses one finite number; `field` names it in the error.
+pub fn parse_number(field: &str, text: &str) -> Result<f64, InputError> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(ModelError::new(
+            field,
+            format!("'{text}'"),
+            "a finite number",
+        )),
+    }
+}
+
+/// Parses exactly `names.len()` comma-separated finite numbers, naming each in errors.
+pub fn parse_list<const N: usize>(
+    field: &str,
+    text: &str,
+    names: &[&str; N],
+) -> Result<[f64; N], InputError> {
+    let parts: Vec<&str> = text.split(',').collect();
+    if parts.len() != N {
+        return Err(ModelError::new(
+            field,
+            format!("'{text}' ({} values)", parts.len()),
+            format!("{N} comma-separated values: {}", names.join(",")),
+        ));
+    }
+    let mut values = [0.0; N];
+    for (i, part) in parts.iter().enumerate() {
+        values[i] = parse_number(&format!("{field} {}", names[i]), part)?;
+    }
+    Ok(values)
+}
+
+pub fn sex(arg: SexArg) -> Sex {
+    match arg {
+        SexArg::Male => Sex::Male,
+        SexArg::Female => Sex::Female,
+    }
+}
+
+pub fn percentile(text: &str) -> Result<Percentile, InputError> {
+    match text.trim() {
+        "5" => Ok(Percentile::P5),
+        "50" => Ok(Percentile::P50),
+        "95" => Ok(Percentile::P95),
+        _ => Err(ModelError::new(
+            "--percentile",
+            format!("'{text}'"),
+            "5, 50 or 95",
+        )),
+    }
+}
+
+pub fn preset_set(arg: AnthropometryArg) -> PresetSet {
+    match arg {
+        AnthropometryArg::NhanesIi => PresetSet::NhanesII,
+        AnthropometryArg::Nhanes2016 => PresetSet::Nhanes2016,
+    }
+}
+
+/// The segment-parameter choices.
+pub fn segment_choices(args: &ChoiceArgs) -> Result<SegmentChoices, InputError> {
+    let trunk_mass_split = match args.trunk_mass_split.trim() {
+        "dempster" => TrunkMassSplit::Dempster,
+        other => {
+            let f = parse_number("--trunk-mass-split", other).map_err(|_| {
+                ModelError::new(
+                    "--trunk-mass-split",
+                    format!("'{other}'"),
+                    "dempster or a pelvis fraction between 0 and 1",
+                )
+            })?;
+            if !(f > 0.0 && f < 1.0) {
+                return Err(ModelError::new(
+                    "--trunk-mass-split",
+                    f,
+                    "dempster or a pelvis fraction between 0 and 1",
+                ));
+            }
+            TrunkMassSplit::PelvisFraction(f)
+        }
+    };
+    Ok(SegmentChoices {
+        mass_residual: match args.mass_residual {
+            MassResidualArg::Table => MassResidual::Table,
+            MassResidualArg::Scaled => MassResidual::Scaled,
+        },
+        trunk_mass_split,
+        gyration: match args.gyration {
+            GyrationArg::Winter => Gyration::Winter,
+            GyrationArg::DeLeva => Gyration::DeLeva,
+        },
+    })
+}
+
+/// The pelvis-length fraction of stature.
+pub fn pelvis_fraction(args: &ChoiceArgs) -> Result<f64, InputError> {
+    parse_number("--pelvis-length", &args.pelvis_length)
+}
+
+/// The model options: trunk split and limit (the formulation stays at its default in the
+/// static mode, where it cannot matter).
+pub fn options(
+    args: &ChoiceArgs,
+    units: Units,
+    allow_any_posture: bool,
+) -> Result<Options, InputError> {
+    let limit = match args.limit.trim() {
+        "chaffin" => CompressionLimit::Chaffin,
+        "niosh-action" => CompressionLimit::NioshAction,
+        "niosh-maximum" => CompressionLimit::NioshMaximum,
+        other => {
+            let v = parse_number("--limit", other).map_err(|_| {
+                ModelError::new(
+                    "--limit",
+                    format!("'{other}'"),
+                    "chaffin, niosh-action, niosh-maximum or a force greater than 0",
+                )
+            })?;
+            CompressionLimit::new_newtons(units.force().from_user(v))
+                .map_err(|_| ModelError::new("--limit", v, "a force greater than 0"))?
+        }
+    };
+    Ok(Options {
+        trunk_split: match args.trunk_split {
+            TrunkSplitArg::Rigid => TrunkSplit::Rigid,
+            TrunkSplitArg::PelvicRhythm => TrunkSplit::PelvicRhythm,
+        },
+        limit,
+        allow_any_posture,
+        ..Options::default()
+    })
+}
+
+/// The body: a percentile preset (50th by default) or weight and stature, with optional
+/// measured lengths.
+pub fn body(args: &BodyArgs, choices: &ChoiceArgs, units: Units) -> Result<Body, InputError> {
+    let sex = sex(args.sex);
+    let pelvis = pelvis_fraction(choices)?;
+    let lengths = match &args.lengths {
+        None => None,
+        Some(text) => {
+            let values = parse_list("--lengths", text, &LinkLengths::NAMES)?;
+            let metres = values.map(|v| units.length().from_user(v));
+            Some(LinkLengths::from_array(metres).map_err(|e| ModelError {
+                field: format!("--lengths {}", e.field.trim_start_matches("lengths.")),
+                value: format!("{}", values[field_index(&e.field)]),
+                expected: e.expected.replace("metres", units.length().symbol),
+            })?)
+        }
+    };
+    let anthropometry = match (&args.weight, &args.stature) {
+        (Some(w), Some(h)) => {
+            let mass = units.mass().from_user(parse_number("--weight", w)?);
+            let stature = units.length().from_user(parse_number("--stature", h)?);
+            Anthropometry::new(sex, mass, stature, pelvis, lengths).map_err(|e| rename(e, units))?
+        }
+        // clap enforces that --weight and --stature come together.
+        _ => {
+            let p = match &args.percentile {
+                Some(text) => percentile(text)?,
+                None => Percentile::P50,
+            };
+            Anthropometry::preset(sex, p, preset_set(args.anthropometry), pelvis, lengths)
+                .map_err(|e| rename(e, units))?
+        }
+    };
+    Body::new(anthropometry, segment_choices(choices)?).map_err(|e| rename(e, units))
+}
+
+fn field_index(field: &str) -> usize {
+    let name = field.trim_start_matches("lengths.");
+    LinkLengths::NAMES
+        .iter()
+        .position(|n| *n == name)
+        .unwrap_or(0)
+}
+
+/// Gives a model error the option's name, and its value in the user's units.
+fn rename(e: ModelError, units: Units) -> ModelError {
+    let (option, quantity) = match e.field.as_str() {
+        "weight" => ("--weight", Some(units.mass())),
+        "stature" => ("--stature", Some(units.length())),
+        "pelvis_length" => ("--pelvis-length", None),
+        "percentile" => ("--percentile", None),
+        "trunk_mass_split" => ("--trunk-mass-split", None),
+        _ => return e,
+    };
+    match (quantity, e.value.parse::<f64>()) {
+        (Some(q), Ok(si)) if units == Units::Us => ModelError {
+            field: option.into(),
+            value: format!("{} {}", q.to_user(si), q.symbol),
+            expected: format!("{} (in SI)", e.expected),
+        },
+        _ => ModelError {
+            field: option.into(),
+            ..e
+        },
+    }
+}
+
+/// The posture from `--posture`.
+pub fn posture(text: &str) -> Result<Posture, InputError> {
+    let values = parse_list("--posture", text, &Posture::NAMES)?;
+    Posture::from_array(values)
+}
+
+/// The load from `--load`, N.
+pub fn load(text: Option<&str>, units: Units) -> Result<f64, InputError> {
+    let Some(text) = text else { return Ok(0.0) };
+    let v = parse_number("--load", text)?;
+    if v < 0.0 {
+        return Err(ModelError::new(
+            "--load",
+            v,
+            format!("a weight of 0 {} or more", units.force().symbol),
+        ));
+    }
+    Ok(units.force().from_user(v))
+}

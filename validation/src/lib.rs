@@ -1,0 +1,11 @@
+//! sagittal's outer crate: the `sagittal` command line, its inputs and reports, the
+//! reproduction of the paper's results, and (to come) the cross-validation harness that checks
+//! the analytic model against the rapier2d simulation. The only crate that does IO.
+
+pub mod cli;
+pub mod commands;
+pub mod figure;
+pub mod inputs;
+pub mod reproduce;
+pub mod static_report;
+pub mod units;

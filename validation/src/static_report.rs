@@ -1,0 +1,469 @@
+//! The report of a static evaluation (menu options 3 and 4): the JSON document (`--json`,
+//! always SI, degrees, snake_case; schema in README.md) and the human printout the paper
+//! lists in §2.3 — the configuration, joint positions, forces in X and Y, torques and the
+//! L5/S1 compression, with the special messages.
+
+use std::fmt::Write as _;
+
+use sagittal_model::anthropometry::Source;
+use sagittal_model::{Body, Evaluation, Joint, Link, MaxLoad, Options, Posture, Vec2};
+use serde::Serialize;
+
+use crate::units::Units;
+
+/// The JSON schema identifier; bumped when a field changes meaning.
+pub const SCHEMA: &str = "sagittal/static/1";
+
+/// Everything one static run produced, ready to be printed either way.
+pub struct StaticCase<'a> {
+    pub command: &'static str,
+    pub body: &'a Body,
+    pub options: &'a Options,
+    pub pelvis_fraction: f64,
+    pub posture: Posture,
+    /// Link angles, degrees, chain order.
+    pub link_angles: [f64; 8],
+    pub evaluation: Evaluation,
+    /// Present for `max-load`.
+    pub max_load: Option<MaxLoad>,
+    pub min_safe_load: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct StaticReport {
+    pub schema: &'static str,
+    pub command: &'static str,
+    pub body: BodyJson,
+    pub choices: ChoicesJson,
+    pub posture: PostureJson,
+    pub links: Vec<LinkJson>,
+    pub joints: Vec<JointJson>,
+    pub load: LoadJson,
+    pub l5s1: L5S1Json,
+    #[serde(flatten)]
+    pub max_load: Option<MaxLoadJson>,
+    pub messages: Vec<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct BodyJson {
+    pub sex: &'static str,
+    /// kg
+    pub mass: f64,
+    /// m
+    pub stature: f64,
+    /// `preset` or `weight-and-stature`.
+    pub source: &'static str,
+    pub percentile: Option<u8>,
+    pub lengths_measured: bool,
+    /// m
+    pub foot_length: f64,
+    /// m
+    pub ankle_height: f64,
+    /// kg: the eight links together.
+    pub segment_mass: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ChoicesJson {
+    pub anthropometry: &'static str,
+    pub trunk_split: &'static str,
+    pub mass_residual: &'static str,
+    pub trunk_mass_split: String,
+    pub gyration: &'static str,
+    /// Fraction of stature, hip to L5/S1 (used where lengths come from stature).
+    pub pelvis_length: f64,
+    pub formulation: &'static str,
+    pub limit: String,
+}
+
+#[derive(Debug, Serialize)]
+pub struct PostureJson {
+    pub theta1: f64,
+    pub theta2: f64,
+    pub theta8: f64,
+    pub theta5: f64,
+    pub theta6: f64,
+    pub theta7: f64,
+    /// Derived: pelvis and torso angles.
+    pub theta3: f64,
+    pub theta4: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct LinkJson {
+    pub name: &'static str,
+    /// degrees
+    pub angle: f64,
+    /// m
+    pub length: f64,
+    /// kg
+    pub mass: f64,
+    /// kg·m² about the link's own centre of mass.
+    pub inertia: f64,
+    pub proximal: [f64; 2],
+    pub distal: [f64; 2],
+    pub com: [f64; 2],
+}
+
+#[derive(Debug, Serialize)]
+pub struct JointJson {
+    pub name: &'static str,
+    pub position: [f64; 2],
+    /// N: force of the proximal segment on everything distal, world x.
+    pub fx: f64,
+    /// N, world y.
+    pub fy: f64,
+    /// N·m, counter-clockwise positive, about the joint centre.
+    pub moment: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct LoadJson {
+    /// N: the weight held.
+    pub force: f64,
+    /// The grip point, m.
+    pub point: [f64; 2],
+}
+
+#[derive(Debug, Serialize)]
+pub struct L5S1Json {
+    /// N
+    pub compression: f64,
+    /// N
+    pub muscle_force: f64,
+    /// N
+    pub shear: f64,
+    /// N
+    pub limit: f64,
+    pub within_limit: bool,
+    /// N·m, positive extensor.
+    pub moment: f64,
+    pub flexor_moment: bool,
+}
+
+#[derive(Debug, Serialize)]
+pub struct MaxLoadJson {
+    /// N; null where no load is safe or every load is (see `max_load_status`).
+    pub max_load: Option<f64>,
+    /// `limited`, `unlimited` or `none`.
+    pub max_load_status: &'static str,
+    /// N; the lightest safe load where it is above zero (the body alone is over the limit).
+    pub min_safe_load: Option<f64>,
+}
+
+fn xy(v: Vec2) -> [f64; 2] {
+    [v.x, v.y]
+}
+
+impl StaticCase<'_> {
+    /// The special messages of §2.3.
+    pub fn messages(&self, units: Units) -> Vec<String> {
+        let l = &self.evaluation.l5s1;
+        let f = units.force();
+        let m = units.moment();
+        let mut out = Vec::new();
+        if !l.within_limit {
+            out.push(format!(
+                "OVER THE LIMIT: L5/S1 compression {:.0} {} exceeds the limit {:.0} {}",
+                f.to_user(l.compression),
+                f.symbol,
+                f.to_user(l.limit),
+                f.symbol
+            ));
+        }
+        if l.flexor_moment {
+            out.push(format!(
+                "the L5/S1 moment is flexor ({:.1} {}): the erector spinae are taken as slack",
+                m.to_user(l.moment),
+                m.symbol
+            ));
+        }
+        match self.max_load {
+            Some(MaxLoad::NoneSafe) => {
+                out.push("no load is safe: the body alone is over the limit in this posture".into())
+            }
+            Some(MaxLoad::Unlimited) => out.push(
+                "every load is safe: the load does not raise the compression in this posture"
+                    .into(),
+            ),
+            _ => {}
+        }
+        if let Some(lo) = self.min_safe_load {
+            out.push(format!(
+                "loads below {:.1} {} are over the limit: the body alone exceeds it",
+                f.to_user(lo),
+                f.symbol
+            ));
+        }
+        out
+    }
+
+    pub fn to_json(&self) -> StaticReport {
+        let body = self.body;
+        let a = &body.anthropometry;
+        let e = &self.evaluation;
+        let k = &e.kinematics;
+        let (source, percentile, set) = match a.source {
+            Source::Preset { percentile, set } => ("preset", Some(percentile.value()), set),
+            Source::WeightAndStature => ("weight-and-stature", None, Default::default()),
+        };
+        StaticReport {
+            schema: SCHEMA,
+            command: self.command,
+            body: BodyJson {
+                sex: a.sex.name(),
+                mass: a.mass,
+                stature: a.stature,
+                source,
+                percentile,
+                lengths_measured: a.measured_lengths,
+                foot_length: a.foot_length,
+                ankle_height: a.ankle_height,
+                segment_mass: body.segment_mass(),
+            },
+            choices: ChoicesJson {
+                anthropometry: set.name(),
+                trunk_split: self.options.trunk_split.name(),
+                mass_residual: body.choices.mass_residual.name(),
+                trunk_mass_split: body.choices.trunk_mass_split.name(),
+                gyration: body.choices.gyration.name(),
+                pelvis_length: self.pelvis_fraction,
+                formulation: self.options.formulation.name(),
+                limit: self.options.limit.name(),
+            },
+            posture: PostureJson {
+                theta1: self.posture.theta1,
+                theta2: self.posture.theta2,
+                theta8: self.posture.theta8,
+                theta5: self.posture.theta5,
+                theta6: self.posture.theta6,
+                theta7: self.posture.theta7,
+                theta3: self.link_angles[Link::Pelvis.index()],
+                theta4: self.link_angles[Link::Torso.index()],
+            },
+            links: Link::ALL
+                .iter()
+                .map(|&link| {
+                    let i = link.index();
+                    let s = &body.segments[i];
+                    LinkJson {
+                        name: link.name(),
+                        angle: self.link_angles[i],
+                        length: s.length,
+                        mass: s.mass,
+                        inertia: s.inertia,
+                        proximal: xy(k.proximal[i]),
+                        distal: xy(k.distal[i]),
+                        com: xy(k.com[i]),
+                    }
+                })
+                .collect(),
+            joints: Joint::ALL
+                .iter()
+                .map(|&joint| {
+                    let j = joint.index();
+                    JointJson {
+                        name: joint.name(),
+                        position: xy(k.joint(j)),
+                        fx: e.loads.force[j].x,
+                        fy: e.loads.force[j].y,
+                        moment: e.loads.moment[j],
+                    }
+                })
+                .collect(),
+            load: LoadJson {
+                force: e.load,
+                point: xy(k.grip),
+            },
+            l5s1: L5S1Json {
+                compression: e.l5s1.compression,
+                muscle_force: e.l5s1.muscle_force,
+                shear: e.l5s1.shear,
+                limit: e.l5s1.limit,
+                within_limit: e.l5s1.within_limit,
+                moment: e.l5s1.moment,
+                flexor_moment: e.l5s1.flexor_moment,
+            },
+            max_load: self.max_load.map(|m| MaxLoadJson {
+                max_load: match m {
+                    MaxLoad::Largest(w) => Some(w),
+                    _ => None,
+                },
+                max_load_status: match m {
+                    MaxLoad::Largest(_) => "limited",
+                    MaxLoad::Unlimited => "unlimited",
+                    MaxLoad::NoneSafe => "none",
+                },
+                min_safe_load: self.min_safe_load,
+            }),
+            messages: self.messages(Units::Si),
+        }
+    }
+
+    /// The human printout, in `units`.
+    pub fn to_text(&self, units: Units) -> String {
+        let body = self.body;
+        let a = &body.anthropometry;
+        let e = &self.evaluation;
+        let k = &e.kinematics;
+        let (len, mass, force, moment, inertia) = (
+            units.length(),
+            units.mass(),
+            units.force(),
+            units.moment(),
+            units.inertia(),
+        );
+        let mut s = String::new();
+        let title = match self.command {
+            "max-load" => "largest safe load for a static posture (menu option 4)",
+            _ => "stress on L5/S1 in a static posture (menu option 3)",
+        };
+        let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
+        let source = match a.source {
+            Source::Preset { percentile, set } => {
+                format!("{} {}th-percentile preset", set.name(), percentile.value())
+            }
+            Source::WeightAndStature => "given weight and stature".into(),
+        };
+        let _ = writeln!(
+            s,
+            "Body: {}, {:.1} {}, stature {:.3} {} ({source}); lengths {}",
+            a.sex.name(),
+            mass.to_user(a.mass),
+            mass.symbol,
+            len.to_user(a.stature),
+            len.symbol,
+            if a.measured_lengths {
+                "as given"
+            } else {
+                "from stature (Drillis & Contini)"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "Choices: trunk split {}, mass residual {}, trunk mass split {}, gyration {}, \
+             pelvis length {} H, formulation {}, limit {} ({:.0} {})",
+            self.options.trunk_split.name(),
+            body.choices.mass_residual.name(),
+            body.choices.trunk_mass_split.name(),
+            body.choices.gyration.name(),
+            self.pelvis_fraction,
+            self.options.formulation.name(),
+            self.options.limit.name(),
+            force.to_user(e.l5s1.limit),
+            force.symbol
+        );
+        let p = &self.posture;
+        let _ = writeln!(
+            s,
+            "Posture (deg): θ1 {} θ2 {} θ8 {} θ5 {} θ6 {} θ7 {}  →  θ3 {:.2} θ4 {:.2}",
+            p.theta1,
+            p.theta2,
+            p.theta8,
+            p.theta5,
+            p.theta6,
+            p.theta7,
+            self.link_angles[Link::Pelvis.index()],
+            self.link_angles[Link::Torso.index()]
+        );
+        let _ = writeln!(
+            s,
+            "Load: {:.1} {} at the grip ({:.3}, {:.3}) {}",
+            force.to_user(e.load),
+            force.symbol,
+            len.to_user(k.grip.x),
+            len.to_user(k.grip.y),
+            len.symbol
+        );
+        let _ = writeln!(s);
+        let _ = writeln!(
+            s,
+            "{:<10} {:>8} {:>9} {:>9} {:>11} {:>9} {:>9}",
+            "link",
+            "angle",
+            format!("L ({})", len.symbol),
+            format!("m ({})", mass.symbol),
+            format!("I ({})", inertia.symbol),
+            format!("CoM x"),
+            format!("CoM y")
+        );
+        for link in Link::ALL {
+            let i = link.index();
+            let seg = &body.segments[i];
+            let _ = writeln!(
+                s,
+                "{:<10} {:>8.2} {:>9.4} {:>9.3} {:>11.5} {:>9.4} {:>9.4}",
+                link.label(),
+                self.link_angles[i],
+                len.to_user(seg.length),
+                mass.to_user(seg.mass),
+                inertia.to_user(seg.inertia),
+                len.to_user(k.com[i].x),
+                len.to_user(k.com[i].y)
+            );
+        }
+        let _ = writeln!(s);
+        let _ = writeln!(
+            s,
+            "{:<10} {:>9} {:>9} {:>10} {:>10} {:>11}",
+            "joint",
+            format!("x ({})", len.symbol),
+            format!("y ({})", len.symbol),
+            format!("Fx ({})", force.symbol),
+            format!("Fy ({})", force.symbol),
+            format!("M ({})", moment.symbol)
+        );
+        for joint in Joint::ALL {
+            let j = joint.index();
+            let pos = k.joint(j);
+            let _ = writeln!(
+                s,
+                "{:<10} {:>9.4} {:>9.4} {:>10.1} {:>10.1} {:>11.2}",
+                joint.label(),
+                len.to_user(pos.x),
+                len.to_user(pos.y),
+                force.to_user(e.loads.force[j].x),
+                force.to_user(e.loads.force[j].y),
+                moment.to_user(e.loads.moment[j])
+            );
+        }
+        let l = &e.l5s1;
+        let _ = writeln!(s);
+        let _ = writeln!(
+            s,
+            "L5/S1: moment {:.2} {}, erector spinae {:.1} {}, compression {:.1} {}, shear {:.1} {}",
+            moment.to_user(l.moment),
+            moment.symbol,
+            force.to_user(l.muscle_force),
+            force.symbol,
+            force.to_user(l.compression),
+            force.symbol,
+            force.to_user(l.shear),
+            force.symbol
+        );
+        let _ = writeln!(
+            s,
+            "Limit {:.0} {}: {}",
+            force.to_user(l.limit),
+            force.symbol,
+            if l.within_limit {
+                "within the limit"
+            } else {
+                "OVER THE LIMIT"
+            }
+        );
+        if let Some(m) = self.max_load {
+            let text = match m {
+                MaxLoad::Largest(w) => format!("{:.1} {}", force.to_user(w), force.symbol),
+                MaxLoad::Unlimited => "unlimited".into(),
+                MaxLoad::NoneSafe => "none (no load is safe)".into(),
+            };
+            let _ = writeln!(s, "Largest safe load: {text}");
+        }
+        for msg in self.messages(units) {
+            let _ = writeln!(s, "note: {msg}");
+        }
+        s
+    }
+}
