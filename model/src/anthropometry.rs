@@ -6,7 +6,7 @@
 //! stature and mass presets as 3DSSPP tabulates NHANES, and link lengths from stature by
 //! Drillis & Contini's fractions.
 
-use crate::error::{require_within, ModelError};
+use crate::error::{require_within, Bounds, ModelError};
 
 /// The subject's sex: it selects the compression limit and the de Leva radii of gyration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -138,18 +138,15 @@ impl LinkLengths {
     /// Lengths from stature by Drillis & Contini, with the pelvis a `pelvis_fraction` of
     /// stature and the torso the rest of the hip–shoulder distance.
     pub fn from_stature(stature: f64, pelvis_fraction: f64) -> Result<Self, ModelError> {
-        let stature = require_within("stature", stature, 0.5, 2.5)?;
-        let pelvis_fraction = require_within(
-            "pelvis_length",
-            pelvis_fraction,
-            0.0,
-            fractions::HIP_TO_SHOULDER / 2.0,
-        )?;
-        if pelvis_fraction <= 0.0 {
+        let stature = require_within("stature", stature, "a stature", STATURE_RANGE)?;
+        if !(pelvis_fraction > 0.0 && pelvis_fraction <= fractions::HIP_TO_SHOULDER / 2.0) {
             return Err(ModelError::new(
                 "pelvis_length",
                 pelvis_fraction,
-                "a fraction of stature greater than 0",
+                format!(
+                    "a fraction of stature greater than 0 and at most {}",
+                    fractions::HIP_TO_SHOULDER / 2.0
+                ),
             ));
         }
         Ok(LinkLengths {
@@ -163,17 +160,11 @@ impl LinkLengths {
         })
     }
 
-    /// Measured lengths in the order of [`LinkLengths::NAMES`]; each must be a positive,
-    /// finite length of at most 1.5 m.
+    /// Measured lengths in the order of [`LinkLengths::NAMES`]; each must be a finite length
+    /// in [`LENGTH_RANGE`] (no link is shorter than 1 cm or longer than 1.5 m).
     pub fn from_array(values: [f64; 7]) -> Result<Self, ModelError> {
         for (name, &v) in Self::NAMES.iter().zip(values.iter()) {
-            if !(v.is_finite() && v > 0.0 && v <= 1.5) {
-                return Err(ModelError::new(
-                    format!("lengths.{name}"),
-                    v,
-                    "a length in metres greater than 0 and at most 1.5",
-                ));
-            }
+            require_within(&format!("lengths.{name}"), v, "a length", LENGTH_RANGE)?;
         }
         let [lower_leg, upper_leg, pelvis, torso, upper_arm, forearm, hand] = values;
         if pelvis >= torso {
@@ -235,9 +226,25 @@ pub struct Anthropometry {
     pub source: Source,
 }
 
-/// Body mass, kg, accepted by the model: Table 1's regression gives every segment a positive
+/// Body mass accepted by the model: Table 1's regression gives every segment a positive
 /// weight above about 16.4 kg (upper arms: −2.9 + 0.08·TW lb), and 300 kg bounds the adult range.
-pub const MASS_RANGE: (f64, f64) = (20.0, 300.0);
+pub const MASS_RANGE: Bounds = Bounds {
+    min: 20.0,
+    max: 300.0,
+    unit: "kg",
+};
+/// Stature accepted by the model, m: a generous envelope of adult statures.
+pub const STATURE_RANGE: Bounds = Bounds {
+    min: 0.5,
+    max: 2.5,
+    unit: "m",
+};
+/// A measured link length, m.
+pub const LENGTH_RANGE: Bounds = Bounds {
+    min: 0.01,
+    max: 1.5,
+    unit: "m",
+};
 
 impl Anthropometry {
     /// A body from weight and stature, lengths by Drillis & Contini unless `lengths` is given.
@@ -248,7 +255,7 @@ impl Anthropometry {
         pelvis_fraction: f64,
         lengths: Option<LinkLengths>,
     ) -> Result<Self, ModelError> {
-        let mass = require_within("weight", mass, MASS_RANGE.0, MASS_RANGE.1)?;
+        let mass = require_within("weight", mass, "a body mass", MASS_RANGE)?;
         let derived = LinkLengths::from_stature(stature, pelvis_fraction)?;
         Ok(Anthropometry {
             sex,

@@ -13,6 +13,16 @@ pub struct ModelError {
     pub value: String,
     /// What would have been accepted.
     pub expected: String,
+    /// The accepted range where there is one, in SI, for restating it in other units.
+    pub bounds: Option<Bounds>,
+}
+
+/// An accepted range of a quantity, SI, with its unit symbol.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    pub min: f64,
+    pub max: f64,
+    pub unit: &'static str,
 }
 
 impl ModelError {
@@ -25,6 +35,27 @@ impl ModelError {
             field: field.into(),
             value: value.to_string(),
             expected: expected.into(),
+            bounds: None,
+        }
+    }
+
+    /// An error for a value outside `bounds`, the expectation stated from them.
+    pub fn out_of_bounds(
+        field: impl Into<String>,
+        value: impl fmt::Display,
+        what: &str,
+        bounds: Bounds,
+    ) -> Self {
+        ModelError {
+            field: field.into(),
+            value: value.to_string(),
+            expected: format!(
+                "{what} from {} {u} to {} {u}",
+                bounds.min,
+                bounds.max,
+                u = bounds.unit
+            ),
+            bounds: Some(bounds),
         }
     }
 }
@@ -51,15 +82,16 @@ pub fn require_finite(field: &str, value: f64) -> Result<f64, ModelError> {
     }
 }
 
-/// Checks that `value` is finite and within `[min, max]`.
-pub fn require_within(field: &str, value: f64, min: f64, max: f64) -> Result<f64, ModelError> {
-    if value.is_finite() && value >= min && value <= max {
+/// Checks that `value` is finite and within `bounds`; `what` names the quantity in the message.
+pub fn require_within(
+    field: &str,
+    value: f64,
+    what: &str,
+    bounds: Bounds,
+) -> Result<f64, ModelError> {
+    if value.is_finite() && value >= bounds.min && value <= bounds.max {
         Ok(value)
     } else {
-        Err(ModelError::new(
-            field,
-            value,
-            format!("a number from {min} to {max}"),
-        ))
+        Err(ModelError::out_of_bounds(field, value, what, bounds))
     }
 }

@@ -5,7 +5,7 @@
 //! table (default) or de Leva's.
 
 use crate::anthropometry::{Anthropometry, Sex};
-use crate::error::{require_within, ModelError};
+use crate::error::ModelError;
 use crate::links::{Link, LINK_COUNT};
 use crate::units::KG_PER_LB;
 
@@ -146,8 +146,8 @@ pub fn segment_masses(
     residual: MassResidual,
     split: TrunkMassSplit,
 ) -> Result<[f64; LINK_COUNT], ModelError> {
-    let pelvis_share = require_within("trunk_mass_split", split.pelvis_fraction(), 0.0, 1.0)?;
-    if pelvis_share <= 0.0 || pelvis_share >= 1.0 {
+    let pelvis_share = split.pelvis_fraction();
+    if !(pelvis_share > 0.0 && pelvis_share < 1.0) {
         return Err(ModelError::new(
             "trunk_mass_split",
             pelvis_share,

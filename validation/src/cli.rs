@@ -115,7 +115,12 @@ pub struct ChoiceArgs {
     pub mass_residual: MassResidualArg,
 
     /// Share of the head-neck-trunk weight on the pelvis: `dempster` (24.6%) or a fraction.
-    #[arg(long, value_name = "SPLIT", default_value = "dempster")]
+    #[arg(
+        long,
+        value_name = "SPLIT",
+        default_value = "dempster",
+        allow_hyphen_values = true
+    )]
     pub trunk_mass_split: String,
 
     /// Radii of gyration: Winter's table or de Leva's (by sex).
@@ -123,12 +128,22 @@ pub struct ChoiceArgs {
     pub gyration: GyrationArg,
 
     /// Hip to L5/S1 as a fraction of stature (the torso takes the rest of 0.288).
-    #[arg(long, value_name = "FRACTION", default_value = "0.05")]
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        default_value = "0.05",
+        allow_hyphen_values = true
+    )]
     pub pelvis_length: String,
 
     /// Compression limit: chaffin (5670 N male, 3394 N female), niosh-action (3400 N),
     /// niosh-maximum (6400 N), or a force (N; lbf with --units us).
-    #[arg(long, value_name = "LIMIT", default_value = "chaffin")]
+    #[arg(
+        long,
+        value_name = "LIMIT",
+        default_value = "chaffin",
+        allow_hyphen_values = true
+    )]
     pub limit: String,
 }
 

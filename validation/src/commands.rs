@@ -35,6 +35,23 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
     }
 }
 
+/// Rejects an output path whose directory does not exist, before any work is done.
+pub fn check_writable(option: &str, path: &std::path::Path) -> Result<(), ModelError> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => std::path::Path::new("."),
+    };
+    if dir.is_dir() {
+        Ok(())
+    } else {
+        Err(ModelError::new(
+            option,
+            path.display(),
+            "a file path in an existing directory",
+        ))
+    }
+}
+
 /// Adds the way out to a range-of-motion error.
 fn with_posture_hint(e: ModelError) -> ModelError {
     if e.field.starts_with("posture (") {
@@ -56,6 +73,9 @@ fn run_static(args: &StaticArgs, command: &'static str, out: &mut dyn Write) -> 
             "no --load with max-load, which solves for the load",
         )
         .into());
+    }
+    if let Some(path) = &args.figure {
+        check_writable("--figure", path)?;
     }
     let body = inputs::body(&args.body, &args.choices, units)?;
     let options = inputs::options(&args.choices, units, args.allow_any_posture)?;

@@ -169,11 +169,7 @@ pub fn body(args: &BodyArgs, choices: &ChoiceArgs, units: Units) -> Result<Body,
         Some(text) => {
             let values = parse_list("--lengths", text, &LinkLengths::NAMES)?;
             let metres = values.map(|v| units.length().from_user(v));
-            Some(LinkLengths::from_array(metres).map_err(|e| ModelError {
-                field: format!("--lengths {}", e.field.trim_start_matches("lengths.")),
-                value: format!("{}", values[field_index(&e.field)]),
-                expected: e.expected.replace("metres", units.length().symbol),
-            })?)
+            Some(LinkLengths::from_array(metres).map_err(|e| rename(e, units))?)
         }
     };
     let anthropometry = match (&args.weight, &args.stature) {
@@ -195,34 +191,34 @@ pub fn body(args: &BodyArgs, choices: &ChoiceArgs, units: Units) -> Result<Body,
     Body::new(anthropometry, segment_choices(choices)?).map_err(|e| rename(e, units))
 }
 
-fn field_index(field: &str) -> usize {
-    let name = field.trim_start_matches("lengths.");
-    LinkLengths::NAMES
-        .iter()
-        .position(|n| *n == name)
-        .unwrap_or(0)
-}
-
-/// Gives a model error the option's name, and its value in the user's units.
+/// Gives a model error the option's name, and its value and range in the user's units.
 fn rename(e: ModelError, units: Units) -> ModelError {
-    let (option, quantity) = match e.field.as_str() {
-        "weight" => ("--weight", Some(units.mass())),
-        "stature" => ("--stature", Some(units.length())),
-        "pelvis_length" => ("--pelvis-length", None),
-        "percentile" => ("--percentile", None),
-        "trunk_mass_split" => ("--trunk-mass-split", None),
+    let option = match e.field.as_str() {
+        "weight" => "--weight".to_string(),
+        "stature" => "--stature".to_string(),
+        "pelvis_length" => "--pelvis-length".to_string(),
+        "percentile" => "--percentile".to_string(),
+        "trunk_mass_split" => "--trunk-mass-split".to_string(),
+        f if f.starts_with("lengths.") => format!("--lengths {}", &f["lengths.".len()..]),
         _ => return e,
     };
-    match (quantity, e.value.parse::<f64>()) {
-        (Some(q), Ok(si)) if units == Units::Us => ModelError {
-            field: option.into(),
+    let quantity = e.bounds.map(|b| match b.unit {
+        "kg" => units.mass(),
+        _ => units.length(),
+    });
+    match (quantity, e.bounds, e.value.parse::<f64>()) {
+        (Some(q), Some(b), Ok(si)) if units == Units::Us => ModelError {
+            field: option,
             value: format!("{} {}", q.to_user(si), q.symbol),
-            expected: format!("{} (in SI)", e.expected),
+            expected: format!(
+                "a value from {:.1} {s} to {:.1} {s}",
+                q.to_user(b.min),
+                q.to_user(b.max),
+                s = q.symbol
+            ),
+            bounds: e.bounds,
         },
-        _ => ModelError {
-            field: option.into(),
-            ..e
-        },
+        _ => ModelError { field: option, ..e },
     }
 }
 
