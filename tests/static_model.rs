@@ -283,7 +283,7 @@ proptest! {
         let body = male50();
         let options = Options { allow_any_posture: true, ..Options::default() };
         let e = evaluate_static(&body, &p, 0.0, &options).unwrap();
-        match e.safe_loads.max_load() {
+        match e.safe_loads().max_load() {
             MaxLoad::Largest(w) => {
                 let at = evaluate_static(&body, &p, w, &options).unwrap();
                 prop_assert!(at.l5s1.within_limit);
@@ -380,7 +380,7 @@ fn no_load_is_safe_when_the_body_alone_is_over_the_limit() {
     };
     let e = evaluate_static(&body, &Posture::UPRIGHT, 0.0, &options).unwrap();
     assert!(!e.l5s1.within_limit);
-    assert_eq!(e.safe_loads.max_load(), MaxLoad::NoneSafe);
+    assert_eq!(e.safe_loads().max_load(), MaxLoad::NoneSafe);
 }
 
 #[test]

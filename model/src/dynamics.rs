@@ -50,11 +50,36 @@ pub fn segment_joint_loads(
     motion: &LinkMotion,
     fault: Option<Fault>,
 ) -> JointLoads {
+    segment_joint_loads_in::<true>(body, kinematics, Some(motion), fault)
+}
+
+/// [`segment_joint_loads`] for a body at rest: the same equations with a = 0 and α = 0.
+pub fn segment_joint_loads_at_rest(
+    body: &Body,
+    kinematics: &Kinematics,
+    fault: Option<Fault>,
+) -> JointLoads {
+    segment_joint_loads_in::<false>(body, kinematics, None, fault)
+}
+
+#[inline(always)]
+fn segment_joint_loads_in<const MOVING: bool>(
+    body: &Body,
+    kinematics: &Kinematics,
+    motion: Option<&LinkMotion>,
+    fault: Option<Fault>,
+) -> JointLoads {
     let g = gravity();
+    // Faults decoded once, outside the loop.
     let inertial_sign = if fault == Some(Fault::InertialSignFlipped) {
         -1.0
     } else {
         1.0
+    };
+    let with_inertia = MOVING && fault != Some(Fault::InertiaOmitted);
+    let weightless = match fault {
+        Some(Fault::SegmentWeightDropped(link)) => link.index(),
+        _ => usize::MAX,
     };
     let mut loads = JointLoads::zero();
     // Force and moment carried across the distal end of the current link (nothing beyond the
@@ -65,15 +90,17 @@ pub fn segment_joint_loads(
     for i in (1..LINK_COUNT).rev() {
         let seg = &body.segments[i];
         let joint = kinematics.proximal[i];
-        let weightless = fault == Some(Fault::SegmentWeightDropped(Link::ALL[i]));
-        let effective_gravity = if weightless { Vec2::zeros() } else { g };
-        // What the proximal side must supply for this segment alone: m·(a − g).
-        let segment_force =
-            seg.mass * (inertial_sign * kinematics.com_acceleration[i] - effective_gravity);
-        let spin = if fault == Some(Fault::InertiaOmitted) {
-            0.0
+        let effective_gravity = if i == weightless { Vec2::zeros() } else { g };
+        let acceleration = if MOVING {
+            kinematics.com_acceleration[i]
         } else {
-            inertial_sign * seg.inertia * motion.alpha[i]
+            Vec2::zeros()
+        };
+        // What the proximal side must supply for this segment alone: m·(a − g).
+        let segment_force = seg.mass * (inertial_sign * acceleration - effective_gravity);
+        let spin = match motion {
+            Some(m) if with_inertia => inertial_sign * seg.inertia * m.alpha[i],
+            _ => 0.0,
         };
         moment += cross(distal_joint - joint, force)
             + cross(kinematics.com[i] - joint, segment_force)

@@ -4,7 +4,9 @@
 
 use crate::body::Body;
 use crate::compression::{l5s1, CompressionLimit, L5S1};
-use crate::dynamics::{hand_load_per_newton, segment_joint_loads, JointLoads};
+use crate::dynamics::{
+    hand_load_per_newton, segment_joint_loads, segment_joint_loads_at_rest, JointLoads,
+};
 use crate::error::ModelError;
 use crate::fault::Fault;
 use crate::kinematics::{Formulation, Kinematics, LinkMotion, Vec2};
@@ -27,7 +29,6 @@ pub struct Options {
 /// Everything the model computes at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
-    pub motion: LinkMotion,
     pub kinematics: Kinematics,
     /// Joint loads from the body's own segments.
     pub segment_loads: JointLoads,
@@ -38,8 +39,21 @@ pub struct Evaluation {
     /// Total joint loads: segments plus load.
     pub loads: JointLoads,
     pub l5s1: L5S1,
-    /// Loads that keep the compression within the limit at this instant.
-    pub safe_loads: SafeLoadInterval,
+}
+
+impl Evaluation {
+    /// The loads that keep the compression within the limit at this instant (exact).
+    pub fn safe_loads(&self) -> SafeLoadInterval {
+        let j = Joint::L5S1.index();
+        SafeLoadInterval::at_l5s1(
+            self.segment_loads.force[j],
+            self.segment_loads.moment[j],
+            self.load_per_newton.force[j],
+            self.load_per_newton.moment[j],
+            self.kinematics.direction[Link::Torso.index()],
+            self.l5s1.limit,
+        )
+    }
 }
 
 /// Evaluates `body` in `motion` with `load` newtons in the hands, the ankle at `ankle`.
@@ -51,29 +65,49 @@ pub fn evaluate(
     options: &Options,
     ankle: Vec2,
 ) -> Evaluation {
-    let kinematics = Kinematics::new(body, motion, ankle, options.formulation, options.fault);
-    let segment_loads = segment_joint_loads(body, &kinematics, motion, options.fault);
+    evaluate_in::<true>(body, motion, load, options, ankle)
+}
+
+/// [`evaluate`] at rest: the same equations, velocities and accelerations zero.
+pub fn evaluate_at_rest(
+    body: &Body,
+    motion: &LinkMotion,
+    load: f64,
+    options: &Options,
+    ankle: Vec2,
+) -> Evaluation {
+    evaluate_in::<false>(body, motion, load, options, ankle)
+}
+
+#[inline(always)]
+fn evaluate_in<const MOVING: bool>(
+    body: &Body,
+    motion: &LinkMotion,
+    load: f64,
+    options: &Options,
+    ankle: Vec2,
+) -> Evaluation {
+    let (kinematics, segment_loads) = if MOVING {
+        let k = Kinematics::new(body, motion, ankle, options.formulation, options.fault);
+        let loads = segment_joint_loads(body, &k, motion, options.fault);
+        (k, loads)
+    } else {
+        let k = Kinematics::at_rest(body, motion, ankle, options.formulation, options.fault);
+        let loads = segment_joint_loads_at_rest(body, &k, options.fault);
+        (k, loads)
+    };
     let load_per_newton = hand_load_per_newton(&kinematics, options.fault);
     let loads = segment_loads.plus_scaled(&load_per_newton, load);
     let j = Joint::L5S1.index();
     let torso = kinematics.direction[Link::Torso.index()];
     let limit = options.limit.newtons(body.anthropometry.sex);
     Evaluation {
-        motion: *motion,
         kinematics,
         segment_loads,
         load_per_newton,
         load,
         loads,
         l5s1: l5s1(loads.force[j], loads.moment[j], torso, limit),
-        safe_loads: SafeLoadInterval::at_l5s1(
-            segment_loads.force[j],
-            segment_loads.moment[j],
-            load_per_newton.force[j],
-            load_per_newton.moment[j],
-            torso,
-            limit,
-        ),
     }
 }
 
@@ -92,12 +126,16 @@ pub fn check_load(load: f64) -> Result<f64, ModelError> {
 
 /// The link angles (degrees, chain order) of a posture, checked against the ranges of motion
 /// unless the options allow any posture.
+#[inline]
 pub fn resolve_posture(
     body: &Body,
     posture: &Posture,
     options: &Options,
 ) -> Result<[f64; 8], ModelError> {
-    let posture = Posture::from_array(posture.to_array())?;
+    // The fields are public, so a caller may have built a posture with a NaN in it.
+    if posture.to_array().iter().any(|v| !v.is_finite()) {
+        Posture::from_array(posture.to_array())?;
+    }
     let lengths = &body.anthropometry.lengths;
     let angles = posture.link_angles(options.trunk_split, lengths.pelvis, lengths.torso);
     if !options.allow_any_posture {
@@ -116,7 +154,7 @@ pub fn evaluate_static(
 ) -> Result<Evaluation, ModelError> {
     let load = check_load(load)?;
     let angles = resolve_posture(body, posture, options)?;
-    Ok(evaluate(
+    Ok(evaluate_at_rest(
         body,
         &LinkMotion::at_rest(angles),
         load,

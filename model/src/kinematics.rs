@@ -12,6 +12,28 @@ use crate::body::Body;
 use crate::fault::Fault;
 use crate::links::{Link, JOINT_COUNT, LINK_COUNT};
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The vectorised sine and cosine agree with libm to a few ulps over ±2 turns, far finer
+    /// than any tolerance the model is checked at (1e-9).
+    #[test]
+    fn directions_match_libm() {
+        let mut worst: f64 = 0.0;
+        for k in 0..20_000 {
+            let base = -4.0 * std::f64::consts::PI + k as f64 * 6.28e-4;
+            let angles: [f64; LINK_COUNT] = std::array::from_fn(|i| base + i as f64 * 0.37);
+            let d = directions(&angles);
+            for i in 0..LINK_COUNT {
+                let (s, c) = angles[i].sin_cos();
+                worst = worst.max((d[i].x - c).abs()).max((d[i].y - s).abs());
+            }
+        }
+        assert!(worst < 4.0 * f64::EPSILON, "worst {worst:e}");
+    }
+}
+
 /// A plane vector or point, m, m/s², N, in world axes (x forward, y up).
 pub type Vec2 = nalgebra::Vector2<f64>;
 
@@ -20,6 +42,26 @@ pub type Vec2 = nalgebra::Vector2<f64>;
 pub fn direction(angle: f64) -> Vec2 {
     let (s, c) = angle.sin_cos();
     Vec2::new(c, s)
+}
+
+/// The unit vectors of all eight link angles (radians), computed four at a time: the sine and
+/// cosine are most of the cost of a static evaluation, and a vectorised Cephes/VCL polynomial
+/// (the `wide` crate) gives them within a few ulps of libm (tested against it) at a fraction
+/// of the time.
+#[inline]
+pub fn directions(angles: &[f64; LINK_COUNT]) -> [Vec2; LINK_COUNT] {
+    let lo = wide::f64x4::new([angles[0], angles[1], angles[2], angles[3]]);
+    let hi = wide::f64x4::new([angles[4], angles[5], angles[6], angles[7]]);
+    let (s_lo, c_lo) = lo.sin_cos();
+    let (s_hi, c_hi) = hi.sin_cos();
+    let (s_lo, c_lo, s_hi, c_hi) = (s_lo.to_array(), c_lo.to_array(), s_hi.to_array(), c_hi.to_array());
+    std::array::from_fn(|i| {
+        if i < 4 {
+            Vec2::new(c_lo[i], s_lo[i])
+        } else {
+            Vec2::new(c_hi[i - 4], s_hi[i - 4])
+        }
+    })
 }
 
 /// `v` turned a quarter counter-clockwise: ω × v for a unit ω out of the plane.
@@ -110,15 +152,36 @@ impl Kinematics {
         formulation: Formulation,
         fault: Option<Fault>,
     ) -> Self {
+        Self::compute::<true>(body, motion, ankle, formulation, fault)
+    }
+
+    /// Positions of `body` held still in `motion`'s angles (its rates are not read): the same
+    /// equations as [`Kinematics::new`] with ω = α = 0, the zero terms compiled out.
+    pub fn at_rest(
+        body: &Body,
+        motion: &LinkMotion,
+        ankle: Vec2,
+        formulation: Formulation,
+        fault: Option<Fault>,
+    ) -> Self {
+        Self::compute::<false>(body, motion, ankle, formulation, fault)
+    }
+
+    /// One source for both modes: `MOVING = false` is the static mode, where every velocity
+    /// and acceleration is zero and the compiler drops their terms.
+    #[inline(always)]
+    fn compute<const MOVING: bool>(
+        body: &Body,
+        motion: &LinkMotion,
+        ankle: Vec2,
+        formulation: Formulation,
+        fault: Option<Fault>,
+    ) -> Self {
         let zero = Vec2::zeros();
         let a = &body.anthropometry;
-        let direction: [Vec2; LINK_COUNT] = std::array::from_fn(|i| {
-            if i == Link::Foot.index() {
-                Vec2::new(1.0, 0.0)
-            } else {
-                direction(motion.angle[i])
-            }
-        });
+        let mut direction = directions(&motion.angle);
+        // The foot lies on the floor whatever its entry says.
+        direction[Link::Foot.index()] = Vec2::new(1.0, 0.0);
         let mut proximal = [zero; LINK_COUNT];
         let mut distal = [zero; LINK_COUNT];
         let mut com = [zero; LINK_COUNT];
@@ -143,6 +206,9 @@ impl Kinematics {
         // The acceleration of a point at `r` from the proximal joint of link `i`, relative to
         // that joint: tangential α·r plus normal −ω²·r.
         let relative_acceleration = |i: usize, r: Vec2| {
+            if !MOVING {
+                return Vec2::zeros();
+            }
             let (w, al) = (motion.omega[i], motion.alpha[i]);
             if fault == Some(Fault::TangentialNormalSwapped) {
                 w * w * perp(r) - al * r

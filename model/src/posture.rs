@@ -231,6 +231,7 @@ pub fn joint_angles(link_angles: &[f64; LINK_COUNT], theta8: f64) -> [f64; 7] {
 }
 
 /// The first joint outside its range of motion, with its relative angle; `None` if all are in.
+#[inline]
 pub fn range_of_motion_violation(
     link_angles: &[f64; LINK_COUNT],
     theta8: f64,
@@ -245,6 +246,7 @@ pub fn range_of_motion_violation(
 
 /// Rejects a posture outside the ranges of motion with an error naming the joint, its angle
 /// and the range.
+#[inline]
 pub fn check_range_of_motion(
     link_angles: &[f64; LINK_COUNT],
     theta8: f64,

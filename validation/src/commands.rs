@@ -86,7 +86,7 @@ fn run_static(args: &StaticArgs, command: &'static str, out: &mut dyn Write) -> 
     // max-load reports the joint loads with the largest safe load in the hands.
     let unloaded = evaluate_static(&body, &posture, given_load, &options)?;
     let (evaluation, max_load, min_safe_load) = if command == "max-load" {
-        let safe = unloaded.safe_loads;
+        let safe = unloaded.safe_loads();
         let max = safe.max_load();
         let at = match max {
             MaxLoad::Largest(w) => w,

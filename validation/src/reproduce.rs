@@ -122,7 +122,7 @@ pub fn table3() -> Result<Table3Report, ModelError> {
                     let outside = range_of_motion_violation(&angles, posture.theta8)
                         .map(|(range, a)| format!("{} {a:.1}°", range.joint));
                     let e = evaluate_static(&body, &posture, 0.0, &options)?;
-                    let max_load = match e.safe_loads.max_load() {
+                    let max_load = match e.safe_loads().max_load() {
                         MaxLoad::Largest(w) => Some(w),
                         _ => None,
                     };
