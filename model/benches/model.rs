@@ -9,8 +9,14 @@ use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, Preset
 use sagittal_model::{evaluate_static, Body, Options, Posture, SegmentChoices};
 
 fn male50() -> Body {
-    let a = Anthropometry::preset(Sex::Male, Percentile::P50, PresetSet::NhanesII, fractions::PELVIS, None)
-        .expect("preset");
+    let a = Anthropometry::preset(
+        Sex::Male,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        fractions::PELVIS,
+        None,
+    )
+    .expect("preset");
     Body::new(a, SegmentChoices::default()).expect("body")
 }
 
@@ -20,8 +26,13 @@ fn static_evaluation(c: &mut Criterion) {
     let posture = Posture::from_array([80.0, 145.0, 55.0, -100.0, -60.0, -60.0]).expect("posture");
     c.bench_function("static evaluation (Table 3 row 1, 300 N)", |b| {
         b.iter(|| {
-            let e = evaluate_static(black_box(&body), black_box(&posture), black_box(300.0), &options)
-                .expect("valid");
+            let e = evaluate_static(
+                black_box(&body),
+                black_box(&posture),
+                black_box(300.0),
+                &options,
+            )
+            .expect("valid");
             black_box(e.l5s1.compression)
         })
     });

@@ -4,12 +4,25 @@ use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, Preset
 use sagittal_model::{evaluate_static, Body, Options, Posture, SegmentChoices};
 
 fn main() {
-    let a = Anthropometry::preset(Sex::Male, Percentile::P50, PresetSet::NhanesII, fractions::PELVIS, None).unwrap();
+    let a = Anthropometry::preset(
+        Sex::Male,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        fractions::PELVIS,
+        None,
+    )
+    .unwrap();
     let body = Body::new(a, SegmentChoices::default()).unwrap();
     let posture = Posture::from_array([80.0, 145.0, 55.0, -100.0, -60.0, -60.0]).unwrap();
     let mut sum = 0.0;
     for i in 0..100_000 {
-        let e = evaluate_static(&body, &posture, 300.0 + i as f64 * 1e-6, &Options::default()).unwrap();
+        let e = evaluate_static(
+            &body,
+            &posture,
+            300.0 + i as f64 * 1e-6,
+            &Options::default(),
+        )
+        .unwrap();
         sum += e.l5s1.compression;
     }
     println!("{sum}");

@@ -54,7 +54,12 @@ pub fn directions(angles: &[f64; LINK_COUNT]) -> [Vec2; LINK_COUNT] {
     let hi = wide::f64x4::new([angles[4], angles[5], angles[6], angles[7]]);
     let (s_lo, c_lo) = lo.sin_cos();
     let (s_hi, c_hi) = hi.sin_cos();
-    let (s_lo, c_lo, s_hi, c_hi) = (s_lo.to_array(), c_lo.to_array(), s_hi.to_array(), c_hi.to_array());
+    let (s_lo, c_lo, s_hi, c_hi) = (
+        s_lo.to_array(),
+        c_lo.to_array(),
+        s_hi.to_array(),
+        c_hi.to_array(),
+    );
     std::array::from_fn(|i| {
         if i < 4 {
             Vec2::new(c_lo[i], s_lo[i])
