@@ -23,6 +23,7 @@ pub mod links;
 pub mod max_load;
 pub mod posture;
 pub mod segments;
+pub mod trajectory;
 pub mod units;
 
 pub use anthropometry::{Anthropometry, LinkLengths, Percentile, PresetSet, Sex};
@@ -37,3 +38,4 @@ pub use links::{Joint, Link};
 pub use max_load::{MaxLoad, SafeLoadInterval};
 pub use posture::{Posture, TrunkSplit};
 pub use segments::{Gyration, MassResidual, SegmentChoices, TrunkMassSplit};
+pub use trajectory::{Motion, MotionFit, PostureSample, Sampling};

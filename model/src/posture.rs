@@ -144,6 +144,42 @@ pub mod pelvic_rhythm {
         P_STRAIGHT + (P_BENT - P_STRAIGHT) * t
     }
 
+    /// (θ3, ω3, α3) and (θ4, ω4, α4) in radians from the states (angle, rate, acceleration,
+    /// radians) of θ1, θ2 and θ8: [`trunk_link_angles`] differentiated twice by the chain rule.
+    /// The pelvic share is linear in knee flexion inside its clamp, constant outside it.
+    pub fn trunk_link_states(
+        (t1, w1, a1): (f64, f64, f64),
+        (t2, w2, a2): (f64, f64, f64),
+        (t8, w8, a8): (f64, f64, f64),
+        ratio: f64,
+    ) -> ((f64, f64, f64), (f64, f64, f64)) {
+        use std::f64::consts::FRAC_PI_2;
+        let knee = (t2 - t1).to_degrees();
+        let p = pelvic_share(knee);
+        // dp/d(knee flexion in radians), zero where the share is clamped.
+        let slope = if (0.0..=FULL_KNEE_FLEXION).contains(&knee) {
+            (P_BENT - P_STRAIGHT) / FULL_KNEE_FLEXION * 180.0 / std::f64::consts::PI
+        } else {
+            0.0
+        };
+        let (dp, ddp) = (slope * (w2 - w1), slope * (a2 - a1));
+        let flexion = FRAC_PI_2 - t8;
+        let t3 = FRAC_PI_2 - p * flexion;
+        let w3 = -dp * flexion + p * w8;
+        let a3 = -ddp * flexion + 2.0 * dp * w8 + p * a8;
+        // θ4 = θ8 − ψ, ψ = asin(s), s = r·sin φ, φ = θ3 − θ8.
+        let (phi, dphi, ddphi) = (t3 - t8, w3 - w8, a3 - a8);
+        let (sin, cos) = phi.sin_cos();
+        let s = ratio * sin;
+        let ds = ratio * cos * dphi;
+        let dds = ratio * (cos * ddphi - sin * dphi * dphi);
+        let c = (1.0 - s * s).sqrt();
+        let psi = s.asin();
+        let dpsi = ds / c;
+        let ddpsi = dds / c + s * ds * ds / (c * c * c);
+        ((t3, w3, a3), (t8 - psi, w8 - dpsi, a8 - ddpsi))
+    }
+
     /// (θ3, θ4) in degrees. `ratio` is pelvis length over torso length (< 1). θ4 makes the
     /// component of hip→shoulder normal to the θ8 line vanish:
     /// Lp·sin(θ3 − θ8) + Lt·sin(θ4 − θ8) = 0.

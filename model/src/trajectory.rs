@@ -1,0 +1,422 @@
+//! Motions for the dynamic mode (§2.1): every input angle follows the displacement–time law of
+//! Slote & Stone (1963), which MODEL.md reads as the cycloidal law
+//!
+//! θ(t) = θ0 + D·(s − sin(2πs)/2π),  s = (t − t0)/T,
+//! ω(t) = (D/T)·(1 − cos 2πs),  α(t) = (2πD/T²)·sin 2πs,
+//!
+//! zero velocity at both ends and zero acceleration at the beginning, middle and end. Three
+//! input forms: a start and end posture with a duration (or the trunk's mean velocity,
+//! T = D/ω̄); postures at constant time increments; postures at elapsed times. Sampled
+//! postures are fitted per angle — the Slote–Stone law from each angle's first to its last
+//! sample (default), or a cubic smoothing spline for measured data — and the fit's residual
+//! is reported. θ3 and θ4 follow from the inputs by the trunk split, differentiated with it.
+
+use std::f64::consts::TAU;
+
+use crate::error::ModelError;
+use crate::kinematics::LinkMotion;
+use crate::links::LINK_COUNT;
+use crate::posture::{Posture, TrunkSplit};
+
+/// One angle's cycloidal law, radians and seconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cycloid {
+    pub start: f64,
+    pub displacement: f64,
+    pub start_time: f64,
+    pub duration: f64,
+}
+
+impl Cycloid {
+    /// (θ, ω, α) at time `t`; before the start and after the end the angle rests at its end
+    /// values (the law's velocity and acceleration are zero there, so this is continuous).
+    pub fn state(&self, t: f64) -> (f64, f64, f64) {
+        let s = ((t - self.start_time) / self.duration).clamp(0.0, 1.0);
+        let (sin, cos) = (TAU * s).sin_cos();
+        let d = self.displacement;
+        let big_t = self.duration;
+        (
+            self.start + d * (s - sin / TAU),
+            (d / big_t) * (1.0 - cos),
+            (TAU * d / (big_t * big_t)) * sin,
+        )
+    }
+}
+
+/// A cubic (or lower-order) piecewise polynomial in csaps' pp form, with its derivatives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PiecewisePolynomial {
+    breaks: Vec<f64>,
+    /// coefficients[k][piece] multiplies (t − break)^(order − 1 − k).
+    coefficients: Vec<Vec<f64>>,
+}
+
+impl PiecewisePolynomial {
+    /// (value, first, second derivative) at `t`, clamped to the fitted interval.
+    pub fn state(&self, t: f64) -> (f64, f64, f64) {
+        let first = self.breaks[0];
+        let last = *self.breaks.last().expect("at least two breaks");
+        let t = t.clamp(first, last);
+        let piece = match self.breaks[1..self.breaks.len() - 1]
+            .iter()
+            .position(|&b| t < b)
+        {
+            Some(p) => p,
+            None => self.breaks.len() - 2,
+        };
+        let x = t - self.breaks[piece];
+        let order = self.coefficients.len();
+        // Horner's rule on the value and its two derivatives at once.
+        let (mut v, mut d1, mut d2) = (0.0, 0.0, 0.0);
+        for k in 0..order {
+            d2 = d2 * x + 2.0 * d1;
+            d1 = d1 * x + v;
+            v = v * x + self.coefficients[k][piece];
+        }
+        (v, d1, d2)
+    }
+}
+
+/// How one input angle moves.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AngleLaw {
+    Cycloid(Cycloid),
+    Spline(PiecewisePolynomial),
+}
+
+impl AngleLaw {
+    fn state(&self, t: f64) -> (f64, f64, f64) {
+        match self {
+            AngleLaw::Cycloid(c) => c.state(t),
+            AngleLaw::Spline(p) => p.state(t),
+        }
+    }
+}
+
+/// **Choice** (`motion fit`): how sampled postures become a motion.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum MotionFit {
+    /// Each angle follows the Slote–Stone law from its first to its last sample (default).
+    #[default]
+    SloteStone,
+    /// A cubic smoothing spline through the samples (csaps), for measured data; `smoothing`
+    /// in [0, 1] (0 a straight line, 1 the interpolating spline), `None` chosen by csaps.
+    Spline { smoothing: Option<f64> },
+}
+
+impl MotionFit {
+    pub fn name(self) -> &'static str {
+        match self {
+            MotionFit::SloteStone => "slote-stone",
+            MotionFit::Spline { .. } => "spline",
+        }
+    }
+}
+
+/// A posture at an elapsed time, seconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PostureSample {
+    pub t: f64,
+    pub posture: Posture,
+}
+
+/// How far the fitted motion is from the samples it was fitted to, degrees, per input angle in
+/// the order of [`Posture::NAMES`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FitResidual {
+    pub rms: [f64; 6],
+    pub max: [f64; 6],
+}
+
+/// A motion of the six input angles over `[start_time, start_time + duration]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motion {
+    pub start_time: f64,
+    pub duration: f64,
+    pub laws: [AngleLaw; 6],
+    pub fit: Option<MotionFit>,
+}
+
+/// The six input angles with their rates, radians, rad/s, rad/s², in [`Posture::NAMES`] order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputState {
+    pub angle: [f64; 6],
+    pub omega: [f64; 6],
+    pub alpha: [f64; 6],
+}
+
+/// When the motion is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sampling {
+    /// N instants evenly from start to end inclusive (N ≥ 2).
+    Samples(usize),
+    /// Every `step` seconds from the start; the end is included as the last instant.
+    Step(f64),
+}
+
+fn require_duration(field: &str, duration: f64) -> Result<f64, ModelError> {
+    if duration.is_finite() && duration > 0.0 {
+        Ok(duration)
+    } else {
+        Err(ModelError::new(
+            field,
+            duration,
+            "a time in seconds greater than 0",
+        ))
+    }
+}
+
+impl Motion {
+    /// Every angle from `from` to `to` along the Slote–Stone law in `duration` seconds.
+    pub fn slote_stone(from: &Posture, to: &Posture, duration: f64) -> Result<Self, ModelError> {
+        let duration = require_duration("duration", duration)?;
+        let (a, b) = (
+            Posture::from_array(from.to_array())?.to_array(),
+            Posture::from_array(to.to_array())?.to_array(),
+        );
+        Ok(Motion {
+            start_time: 0.0,
+            duration,
+            laws: std::array::from_fn(|i| {
+                AngleLaw::Cycloid(Cycloid {
+                    start: a[i].to_radians(),
+                    displacement: (b[i] - a[i]).to_radians(),
+                    start_time: 0.0,
+                    duration,
+                })
+            }),
+            fit: None,
+        })
+    }
+
+    /// As [`Motion::slote_stone`], the duration set by the trunk's mean angular velocity
+    /// (deg/s): T = |Δθ8| / ω̄, as the paper states its case study's speeds.
+    pub fn with_mean_trunk_velocity(
+        from: &Posture,
+        to: &Posture,
+        mean_velocity: f64,
+    ) -> Result<Self, ModelError> {
+        if !(mean_velocity.is_finite() && mean_velocity > 0.0) {
+            return Err(ModelError::new(
+                "mean_velocity",
+                mean_velocity,
+                "an angular velocity in deg/s greater than 0",
+            ));
+        }
+        let sweep = (to.theta8 - from.theta8).abs();
+        if !(sweep > 0.0) {
+            return Err(ModelError::new(
+                "mean_velocity",
+                mean_velocity,
+                "a motion whose trunk angle θ8 changes (give a duration instead)",
+            ));
+        }
+        Self::slote_stone(from, to, sweep / mean_velocity)
+    }
+
+    /// A motion fitted to postures at increasing times (at least two).
+    pub fn fit(
+        samples: &[PostureSample],
+        fit: MotionFit,
+    ) -> Result<(Self, FitResidual), ModelError> {
+        if samples.len() < 2 {
+            return Err(ModelError::new(
+                "motion",
+                format!("{} sample(s)", samples.len()),
+                "at least two postures",
+            ));
+        }
+        for (i, s) in samples.iter().enumerate() {
+            if !s.t.is_finite() {
+                return Err(ModelError::new(
+                    format!("motion sample {} t", i + 1),
+                    s.t,
+                    "a finite time",
+                ));
+            }
+            Posture::from_array(s.posture.to_array()).map_err(|e| ModelError {
+                field: format!("motion sample {} {}", i + 1, e.field),
+                ..e
+            })?;
+            if i > 0 && !(s.t > samples[i - 1].t) {
+                return Err(ModelError::new(
+                    format!("motion sample {} t", i + 1),
+                    s.t,
+                    format!("a time after the previous sample's {}", samples[i - 1].t),
+                ));
+            }
+        }
+        let first = samples[0];
+        let last = samples[samples.len() - 1];
+        let duration = last.t - first.t;
+        let times: Vec<f64> = samples.iter().map(|s| s.t).collect();
+        let mut laws = Vec::with_capacity(6);
+        for i in 0..6 {
+            let values: Vec<f64> = samples
+                .iter()
+                .map(|s| s.posture.to_array()[i].to_radians())
+                .collect();
+            laws.push(match fit {
+                MotionFit::SloteStone => AngleLaw::Cycloid(Cycloid {
+                    start: values[0],
+                    displacement: values[values.len() - 1] - values[0],
+                    start_time: first.t,
+                    duration,
+                }),
+                MotionFit::Spline { smoothing } => {
+                    AngleLaw::Spline(smoothing_spline(&times, &values, smoothing)?)
+                }
+            });
+        }
+        let laws: [AngleLaw; 6] = laws.try_into().expect("six laws");
+        let motion = Motion {
+            start_time: first.t,
+            duration,
+            laws,
+            fit: Some(fit),
+        };
+        let mut rms = [0.0; 6];
+        let mut max = [0.0f64; 6];
+        for s in samples {
+            let state = motion.input_state(s.t);
+            let given = s.posture.to_array();
+            for i in 0..6 {
+                let e = (state.angle[i].to_degrees() - given[i]).abs();
+                rms[i] += e * e;
+                max[i] = max[i].max(e);
+            }
+        }
+        let rms = rms.map(|r| (r / samples.len() as f64).sqrt());
+        Ok((motion, FitResidual { rms, max }))
+    }
+
+    pub fn end_time(&self) -> f64 {
+        self.start_time + self.duration
+    }
+
+    /// The input angles and their rates at `t`.
+    pub fn input_state(&self, t: f64) -> InputState {
+        let mut s = InputState {
+            angle: [0.0; 6],
+            omega: [0.0; 6],
+            alpha: [0.0; 6],
+        };
+        for (i, law) in self.laws.iter().enumerate() {
+            (s.angle[i], s.omega[i], s.alpha[i]) = law.state(t);
+        }
+        s
+    }
+
+    /// The posture (degrees) at `t`.
+    pub fn posture_at(&self, t: f64) -> Posture {
+        let a = self.input_state(t).angle.map(f64::to_degrees);
+        Posture {
+            theta1: a[0],
+            theta2: a[1],
+            theta8: a[2],
+            theta5: a[3],
+            theta6: a[4],
+            theta7: a[5],
+        }
+    }
+
+    /// Every link's angle, velocity and acceleration at `t`, θ3 and θ4 by `split`.
+    pub fn link_motion(&self, t: f64, split: TrunkSplit, pelvis: f64, torso: f64) -> LinkMotion {
+        link_motion(&self.input_state(t), split, pelvis / torso)
+    }
+
+    /// The instants to evaluate.
+    pub fn sample_times(&self, sampling: Sampling) -> Result<Vec<f64>, ModelError> {
+        match sampling {
+            Sampling::Samples(n) => {
+                if n < 2 {
+                    return Err(ModelError::new("samples", n, "at least 2 instants"));
+                }
+                Ok((0..n)
+                    .map(|k| self.start_time + self.duration * k as f64 / (n - 1) as f64)
+                    .collect())
+            }
+            Sampling::Step(dt) => {
+                let dt = require_duration("step", dt)?;
+                let count = (self.duration / dt * (1.0 + 1e-12)).floor() as usize;
+                if count > 10_000_000 {
+                    return Err(ModelError::new(
+                        "step",
+                        dt,
+                        "a step giving at most 10^7 instants",
+                    ));
+                }
+                let mut times: Vec<f64> = (0..=count)
+                    .map(|k| self.start_time + dt * k as f64)
+                    .collect();
+                // The end is always an instant: the paper's motion ends at rest there.
+                let end = self.end_time();
+                if end - times[times.len() - 1] > 1e-9 * dt {
+                    times.push(end);
+                }
+                Ok(times)
+            }
+        }
+    }
+}
+
+fn smoothing_spline(
+    times: &[f64],
+    values: &[f64],
+    smoothing: Option<f64>,
+) -> Result<PiecewisePolynomial, ModelError> {
+    if let Some(p) = smoothing {
+        if !(0.0..=1.0).contains(&p) {
+            return Err(ModelError::new(
+                "smoothing",
+                p,
+                "a smoothing parameter from 0 to 1",
+            ));
+        }
+    }
+    let spline = csaps::CubicSmoothingSpline::new(times, values)
+        .with_optional_smooth(smoothing)
+        .make()
+        .map_err(|e| {
+            ModelError::new(
+                "motion",
+                "the samples",
+                format!("samples a smoothing spline can fit ({e})"),
+            )
+        })?;
+    let pp = spline.spline().expect("made");
+    let breaks = pp.breaks().to_vec();
+    let coeffs = pp.coeffs();
+    let pieces = pp.pieces();
+    let order = pp.order();
+    let coefficients = (0..order)
+        .map(|k| (0..pieces).map(|p| coeffs[[0, k * pieces + p]]).collect())
+        .collect();
+    Ok(PiecewisePolynomial {
+        breaks,
+        coefficients,
+    })
+}
+
+/// All eight link states from the input states: the foot at rest, θ3 and θ4 by the split with
+/// their derivatives by the chain rule (`ratio` = pelvis length / torso length).
+pub fn link_motion(input: &InputState, split: TrunkSplit, ratio: f64) -> LinkMotion {
+    let [t1, t2, t8, t5, t6, t7] = input.angle;
+    let [w1, w2, w8, w5, w6, w7] = input.omega;
+    let [a1, a2, a8, a5, a6, a7] = input.alpha;
+    let ((t3, w3, a3), (t4, w4, a4)) = match split {
+        TrunkSplit::Rigid => ((t8, w8, a8), (t8, w8, a8)),
+        TrunkSplit::PelvicRhythm => crate::posture::pelvic_rhythm::trunk_link_states(
+            (t1, w1, a1),
+            (t2, w2, a2),
+            (t8, w8, a8),
+            ratio,
+        ),
+    };
+    let angle: [f64; LINK_COUNT] = [0.0, t1, t2, t3, t4, t5, t6, t7];
+    LinkMotion {
+        angle,
+        omega: [0.0, w1, w2, w3, w4, w5, w6, w7],
+        alpha: [0.0, a1, a2, a3, a4, a5, a6, a7],
+    }
+}
