@@ -1,7 +1,50 @@
 //! The physics-engine side of sagittal's cross-check: a rapier2d (f64) articulated multibody
-//! driven along the same postures and Slote–Stone motions as the analytic model, whose joint
-//! loads are measured with rapier's own machinery.
+//! driven along the same postures and motions as the analytic model, whose joint loads are
+//! measured with rapier's own machinery by three independent probes:
 //!
-//! Nothing is built here yet (issue 4). The invariant this crate will keep: it may take the
-//! model's *input* types (body, posture, trajectory) but never calls the model's mechanics —
-//! kinematics, joint loads or compression — or the cross-check would prove nothing.
+//! - [`inverse`]: reduced coordinates with free 3-DOF joints, Q = M·(q̈ − a) from rapier's mass
+//!   matrix and free accelerations;
+//! - [`replay`]: forward dynamics driven by given joint torques, the motion it follows and its
+//!   deviation from the prescribed one;
+//! - [`constraint`]: impulse joints with position motors, loads from the joint impulses.
+//!
+//! The invariant: this crate takes the model's *input* types (body, link motion) and plain
+//! containers (joint loads, vectors) but never calls the model's mechanics — kinematics, joint
+//! loads — or any copy of them, or the cross-check would prove nothing. Positions come from
+//! rapier's forward kinematics, accelerations and forces from its dynamics.
+
+pub mod body;
+pub mod chain;
+pub mod constraint;
+pub mod error;
+pub mod inverse;
+pub mod motion;
+pub mod replay;
+pub mod report;
+pub mod settings;
+mod world;
+
+pub use body::{l5s1_from_loads, probe_body, replay_body, BodyLoads, BodyReplay};
+pub use chain::{BaseShape, Chain, LinkSpec};
+pub use error::SimError;
+pub use motion::ChainSample;
+pub use report::{Health, ProbeMetadata, ProbeReport};
+pub use settings::{ProbeKind, ProbeSettings};
+
+/// rapier2d's version, as its crate reports it.
+pub const RAPIER_VERSION: &str = rapier2d_f64::VERSION;
+
+/// A force (N, world axes) and moment (N·m, CCW about the joint centre) that a joint's
+/// proximal side exerts on everything distal of it: MODEL.md's convention.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLoad {
+    pub force: sagittal_model::Vec2,
+    pub moment: f64,
+}
+
+/// Loads at every joint of a chain at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InstantLoads {
+    pub t: f64,
+    pub joints: Vec<JointLoad>,
+}

@@ -1,0 +1,99 @@
+//! The probes on the model's own inputs: a [`Body`], a load in the hands (N) and a motion as
+//! `(t, LinkMotion)` samples from any trajectory, with the loads handed back in the model's
+//! [`JointLoads`] container so that any model output can be put beside the engine's.
+
+use crate::chain::Chain;
+use crate::error::SimError;
+use crate::motion::ChainSample;
+use crate::replay::Followed;
+use crate::report::ProbeReport;
+use crate::settings::{ProbeKind, ProbeSettings};
+use crate::{constraint, inverse, replay, InstantLoads};
+use sagittal_model::compression::{l5s1, L5S1};
+use sagittal_model::links::{Joint, Link, JOINT_COUNT};
+use sagittal_model::{Body, JointLoads, LinkMotion, Vec2};
+
+/// The loads at every joint of the body at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyLoads {
+    pub t: f64,
+    pub loads: JointLoads,
+}
+
+/// The replay's followed motion, in chain order from the lower leg.
+pub type BodyReplay = Followed;
+
+/// The body's motion as the chain's samples (the foot is the fixed base).
+pub fn chain_motion(motion: &[(f64, LinkMotion)]) -> Vec<ChainSample> {
+    motion
+        .iter()
+        .map(|(t, m)| ChainSample::from_link_motion(*t, m))
+        .collect()
+}
+
+fn to_body(instants: Vec<InstantLoads>) -> Vec<BodyLoads> {
+    instants
+        .into_iter()
+        .map(|i| BodyLoads {
+            t: i.t,
+            loads: JointLoads {
+                force: std::array::from_fn(|j| i.joints[j].force),
+                moment: std::array::from_fn(|j| i.joints[j].moment),
+            },
+        })
+        .collect()
+}
+
+/// Runs the inverse or the constraint probe on `body` with `load` newtons in the hands along
+/// `motion`. The replay probe needs torques: [`replay_body`].
+pub fn probe_body(
+    kind: ProbeKind,
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<Vec<BodyLoads>>, SimError> {
+    settings.validate()?;
+    let chain = Chain::from_body(body, load)?;
+    let samples = chain_motion(motion);
+    match kind {
+        ProbeKind::Inverse => Ok(inverse::probe(&chain, &samples, settings)?.map(to_body)),
+        ProbeKind::Constraint => {
+            Ok(constraint::probe(&chain, &samples, settings)?.map(|run| to_body(run.loads)))
+        }
+        ProbeKind::Replay => Err(SimError::invalid(
+            "probe",
+            "replay",
+            "inverse or constraint here; the replay probe takes joint torques (replay_body)",
+        )),
+    }
+}
+
+/// Replays `motion` on `body` with `load` newtons in the hands, driven by the joint moments
+/// `torques` (one row per sample, N·m, ankle to wrist).
+pub fn replay_body(
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    torques: &[[f64; JOINT_COUNT]],
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<BodyReplay>, SimError> {
+    settings.validate()?;
+    let chain = Chain::from_body(body, load)?;
+    let rows: Vec<Vec<f64>> = torques.iter().map(|r| r.to_vec()).collect();
+    replay::probe(&chain, &chain_motion(motion), &rows, settings)
+}
+
+/// The L5/S1 compression from a probe's loads with the report's muscle rule
+/// ([`sagittal_model::compression::l5s1`]), the torso direction from the motion's own torso
+/// angle.
+pub fn l5s1_from_loads(loads: &JointLoads, motion: &LinkMotion, limit: f64) -> L5S1 {
+    let j = Joint::L5S1.index();
+    let a = motion.angle[Link::Torso.index()];
+    l5s1(
+        loads.force[j],
+        loads.moment[j],
+        Vec2::new(a.cos(), a.sin()),
+        limit,
+    )
+}

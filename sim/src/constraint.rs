@@ -1,0 +1,335 @@
+//! The constraint probe: the chain in maximal coordinates — every link a free rigid body —
+//! held together by rapier impulse joints (revolute) whose angular position motors drive each
+//! joint's relative angle along the motion. The joint loads are read from the impulses rapier's
+//! solver applied in the step that starts at each sample instant, divided by that step's dt:
+//! the reaction force from the two locked translation rows, the moment from the motor row.
+//!
+//! Un-mixing. rapier orthogonalises a joint's locked rows (modified Gram–Schmidt, in the
+//! metric of the two bodies' inverse masses and inertias) before solving, so the impulse it
+//! writes back for the second row is along the *orthogonalised* row c₁' = c₁ − κ·c₀. The
+//! physical impulse along the parent-frame axes e₀, e₁ is therefore (λ₀ − κ·λ₁, λ₁), with κ
+//! recomputed here from the same bodies' mass properties and lever arms at the start of the
+//! step. rapier applies +P to the parent and −P to the child, so the parent's force on the
+//! child is −P/dt, and likewise the motor moment −Λ/dt.
+//!
+//! Settings: stiffness 1e13 with the acceleration-based motor model makes the motor a rigid
+//! position constraint to 1e-7 relative softening at dt = 1 ms (cfm = 1/(dt²·k)); one substep
+//! so the impulses belong to one step; the PGS iteration count is the probe's `iterations`.
+//! A pre-roll of [`PRE_ROLL_STEPS`] steps along the motion's initial state (held still for a
+//! motion that starts at rest) lets the chain's velocities settle before the first reading.
+//! Steps end on every sample instant (dt shortened to divide the sampling interval); motor
+//! targets between samples come from the cubic Hermite curve through them. The error is first
+//! order in dt: the velocity terms are those of the previous step's end.
+
+use crate::chain::Chain;
+use crate::error::SimError;
+use crate::motion::{check_motion, extrapolate, hermite, ChainSample};
+use crate::report::{Health, ProbeMetadata, ProbeReport};
+use crate::settings::{steps_per_interval, ProbeKind, ProbeSettings};
+use crate::world::ChainWorld;
+use crate::{InstantLoads, JointLoad};
+use rapier2d_f64::prelude::*;
+use std::time::Instant;
+
+/// Position-motor stiffness (acceleration-based model): large enough to make the motor rigid.
+pub const MOTOR_STIFFNESS: f64 = 1e13;
+/// Steps run before the first sample instant.
+pub const PRE_ROLL_STEPS: usize = 20;
+/// A joint whose two anchors drift apart by more than this, m, has come apart: the solver did
+/// not converge and the impulses are not the joint's loads.
+pub const SEPARATION_LIMIT: f64 = 1e-3;
+
+/// The constraint probe's loads and how well the chain held together.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstraintRun {
+    pub loads: Vec<InstantLoads>,
+    /// Largest distance between a joint's two anchors over the run, m.
+    pub max_joint_separation: f64,
+    /// Largest |relative angle − motor target| over the run, rad.
+    pub max_angle_error: f64,
+}
+
+/// One joint's geometry and mass properties at the start of a step: what rapier's
+/// orthogonalisation used.
+struct RowMetric {
+    axes: [Vector; 2],
+    lever1: Vector,
+    lever2: Vector,
+    inv_mass: f64,
+    inv_inertia1: f64,
+    inv_inertia2: f64,
+}
+
+fn cross(a: Vector, b: Vector) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+impl RowMetric {
+    /// κ: the share of row 0 that rapier removed from row 1.
+    fn mixing(&self) -> f64 {
+        let [e0, e1] = self.axes;
+        let dot = |a: Vector, b: Vector| {
+            self.inv_mass * a.dot(b)
+                + self.inv_inertia1 * cross(self.lever1, a) * cross(self.lever1, b)
+                + self.inv_inertia2 * cross(self.lever2, a) * cross(self.lever2, b)
+        };
+        dot(e1, e0) / dot(e0, e0)
+    }
+}
+
+struct ImpulseChain {
+    cw: ChainWorld,
+    joints: Vec<ImpulseJointHandle>,
+    anchors: Vec<Vector>,
+}
+
+impl ImpulseChain {
+    fn new(chain: &Chain, state: (&[f64], &[f64]), dt: f64, iterations: usize) -> Self {
+        let mut cw = ChainWorld::free_bodies(chain, dt, iterations);
+        let (angle, omega) = state;
+        let rel = ChainSample::relative(angle);
+        let mut joints = Vec::new();
+        let mut anchors = Vec::new();
+        for i in 0..chain.len() {
+            let (parent, anchor) = cw.parent(chain, i);
+            // Place link i: its proximal joint where the parent's anchor is, its velocity at
+            // that point the parent's (rapier's velocity_at_point), spinning at ω_i.
+            let (joint_point, joint_velocity) = {
+                let p = &cw.world.bodies[parent];
+                let point = p.position().transform_point(anchor);
+                (point, p.velocity_at_point(point))
+            };
+            let child = &mut cw.world.bodies[cw.links[i]];
+            child.set_position(Pose::new(joint_point, angle[i]), true);
+            let com = child.center_of_mass();
+            let r = joint_point - com;
+            // v_com = v_joint − ω × (joint − com).
+            let linvel = joint_velocity - Vector::new(-omega[i] * r.y, omega[i] * r.x);
+            child.set_linvel(linvel, true);
+            child.set_angvel(omega[i], true);
+            let joint = RevoluteJointBuilder::new()
+                .local_anchor1(anchor)
+                .local_anchor2(Vector::ZERO)
+                .motor_position(rel[i], MOTOR_STIFFNESS, 0.0)
+                .build();
+            joints.push(
+                cw.world
+                    .impulse_joints
+                    .insert(parent, cw.links[i], joint, true),
+            );
+            anchors.push(anchor);
+        }
+        ImpulseChain {
+            cw,
+            joints,
+            anchors,
+        }
+    }
+
+    fn parent_of(&self, i: usize) -> RigidBodyHandle {
+        if i == 0 {
+            self.cw.base
+        } else {
+            self.cw.links[i - 1]
+        }
+    }
+
+    fn metrics(&self) -> Vec<RowMetric> {
+        (0..self.joints.len())
+            .map(|i| {
+                let p = &self.cw.world.bodies[self.parent_of(i)];
+                let c = &self.cw.world.bodies[self.cw.links[i]];
+                let anchor1 = p.position().transform_point(self.anchors[i]);
+                let anchor2 = c.position().translation;
+                let (pm, cm) = (p.mass_properties(), c.mass_properties());
+                RowMetric {
+                    axes: [
+                        *p.rotation() * Vector::new(1.0, 0.0),
+                        *p.rotation() * Vector::new(0.0, 1.0),
+                    ],
+                    lever1: anchor1 - p.center_of_mass(),
+                    lever2: anchor2 - c.center_of_mass(),
+                    inv_mass: pm.effective_inv_mass.x + cm.effective_inv_mass.x,
+                    inv_inertia1: pm.effective_world_inv_inertia,
+                    inv_inertia2: cm.effective_world_inv_inertia,
+                }
+            })
+            .collect()
+    }
+
+    fn set_targets(&mut self, angle: &[f64]) {
+        let rel = ChainSample::relative(angle);
+        for (i, &h) in self.joints.iter().enumerate() {
+            let j = self
+                .cw
+                .world
+                .impulse_joints
+                .get_mut(h, false)
+                .expect("joint");
+            j.data
+                .set_motor_position(JointAxis::AngX, rel[i], MOTOR_STIFFNESS, 0.0);
+        }
+    }
+
+    /// One step towards `target`; the loads of the step if `read`.
+    fn step(&mut self, target: &[f64], read: bool) -> (Option<Vec<JointLoad>>, f64, f64) {
+        self.set_targets(target);
+        let metrics = read.then(|| self.metrics());
+        self.cw.world.step();
+        let dt = self.cw.world.integration_parameters.dt;
+        let loads = metrics.map(|metrics| {
+            metrics
+                .iter()
+                .zip(&self.joints)
+                .map(|(m, &h)| {
+                    let j = self.cw.world.impulse_joints.get(h).expect("joint");
+                    let (l0, l1) = (j.impulses[0], j.impulses[1]);
+                    let kappa = m.mixing();
+                    let p = (l0 - kappa * l1) * m.axes[0] + l1 * m.axes[1];
+                    let motor = j.data.motors[JointAxis::AngX as usize].impulse;
+                    JointLoad {
+                        force: sagittal_model::Vec2::new(-p.x / dt, -p.y / dt),
+                        moment: -motor / dt,
+                    }
+                })
+                .collect()
+        });
+        // How well the chain holds together after the step.
+        let rel = ChainSample::relative(target);
+        let mut separation: f64 = 0.0;
+        let mut angle_error: f64 = 0.0;
+        for i in 0..self.joints.len() {
+            let p = &self.cw.world.bodies[self.parent_of(i)];
+            let c = &self.cw.world.bodies[self.cw.links[i]];
+            let a1 = p.position().transform_point(self.anchors[i]);
+            separation = separation.max((a1 - c.position().translation).length());
+            let relative = (p.rotation().inverse() * *c.rotation()).angle();
+            let e = (relative - rel[i]).rem_euclid(std::f64::consts::TAU);
+            let e = e.min(std::f64::consts::TAU - e);
+            angle_error = angle_error.max(if relative.is_finite() { e } else { f64::NAN });
+        }
+        (loads, separation, angle_error)
+    }
+}
+
+/// Runs the constraint probe along `motion`.
+pub fn probe(
+    chain: &Chain,
+    motion: &[ChainSample],
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<ConstraintRun>, SimError> {
+    let settings = settings.validate()?;
+    check_motion(motion, chain.len())?;
+    let started = Instant::now();
+    let first = &motion[0];
+    // The pre-roll steps at the first interval's step.
+    let first_dt = if motion.len() > 1 {
+        let interval = motion[1].t - first.t;
+        interval / steps_per_interval(interval, settings.dt) as f64
+    } else {
+        settings.dt
+    };
+    let pre_roll = PRE_ROLL_STEPS as f64 * first_dt;
+    let (a0, w0) = extrapolate(first, -pre_roll);
+    let mut ic = ImpulseChain::new(chain, (&a0, &w0), first_dt, settings.iterations);
+
+    let mut steps = 0;
+    let mut largest_dt = first_dt;
+    let mut health = Health::Ok;
+    let mut max_sep: f64 = 0.0;
+    let mut max_err: f64 = 0.0;
+    let mut loads = Vec::with_capacity(motion.len());
+    let mut check = |t: f64, sep: f64, err: f64, health: &mut Health| -> bool {
+        if !(sep.is_finite() && err.is_finite()) {
+            *health = Health::NonFinite {
+                t,
+                quantity: "body poses".into(),
+            };
+            return false;
+        }
+        max_sep = max_sep.max(sep);
+        max_err = max_err.max(err);
+        if sep > SEPARATION_LIMIT {
+            *health = Health::Diverged {
+                t,
+                quantity: "joint separation (m)".into(),
+                value: sep,
+                limit: SEPARATION_LIMIT,
+            };
+            return false;
+        }
+        true
+    };
+
+    'run: {
+        for p in 0..PRE_ROLL_STEPS {
+            let tau = -pre_roll + (p + 1) as f64 * first_dt;
+            let (target, _) = extrapolate(first, tau);
+            let (_, sep, err) = ic.step(&target, false);
+            steps += 1;
+            if !check(first.t + tau, sep, err, &mut health) {
+                break 'run;
+            }
+        }
+        for k in 0..motion.len() {
+            let s = &motion[k];
+            let (m, dt) = if k + 1 < motion.len() {
+                let interval = motion[k + 1].t - s.t;
+                let m = steps_per_interval(interval, settings.dt);
+                (m, interval / m as f64)
+            } else {
+                // One step past the last sample, to read its loads.
+                (1, ic.cw.world.integration_parameters.dt)
+            };
+            largest_dt = largest_dt.max(dt);
+            ic.cw.world.integration_parameters.dt = dt;
+            for step in 0..m {
+                let t_end = s.t + (step + 1) as f64 * dt;
+                let target = if k + 1 < motion.len() {
+                    hermite(s, &motion[k + 1], t_end).0
+                } else {
+                    extrapolate(s, dt).0
+                };
+                let (read, sep, err) = ic.step(&target, step == 0);
+                steps += 1;
+                if let Some(joints) = read {
+                    if joints
+                        .iter()
+                        .any(|l| !(l.force.iter().all(|v| v.is_finite()) && l.moment.is_finite()))
+                    {
+                        health = Health::NonFinite {
+                            t: s.t,
+                            quantity: "joint impulses".into(),
+                        };
+                        break 'run;
+                    }
+                    loads.push(InstantLoads { t: s.t, joints });
+                }
+                if !check(t_end, sep, err, &mut health) {
+                    break 'run;
+                }
+            }
+        }
+    }
+    let metadata = ProbeMetadata {
+        probe: ProbeKind::Constraint,
+        rapier_version: crate::RAPIER_VERSION,
+        precision: "f64",
+        requested_dt: settings.dt,
+        dt: largest_dt,
+        iterations: settings.iterations,
+        steps,
+        sampling: "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample",
+        wall_time: started.elapsed(),
+    };
+    let ok = health.is_ok();
+    Ok(ProbeReport {
+        metadata,
+        health,
+        output: ok.then_some(ConstraintRun {
+            loads,
+            max_joint_separation: max_sep,
+            max_angle_error: max_err,
+        }),
+    })
+}

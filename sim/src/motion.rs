@@ -1,0 +1,139 @@
+//! The motion a probe follows: a sequence of instants, each with every moving link's world
+//! angle (rad, from +x, CCW), angular velocity and acceleration. It comes from any trajectory —
+//! a posture held still, a cycloidal lift, measured data — as samples; between two samples a
+//! probe that steps more finely takes the cubic Hermite curve through the two samples' angles
+//! and velocities, whose error (O(h⁴) in angle over a sampling step h) stays far below the
+//! probes' own first-order error.
+
+use crate::error::SimError;
+use sagittal_model::LinkMotion;
+
+/// One instant of a chain's motion, in chain order (the base excluded).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainSample {
+    pub t: f64,
+    pub angle: Vec<f64>,
+    pub omega: Vec<f64>,
+    pub alpha: Vec<f64>,
+}
+
+impl ChainSample {
+    /// The body's seven moving links from a [`LinkMotion`] (the foot's entries are dropped:
+    /// the foot is the fixed base).
+    pub fn from_link_motion(t: f64, m: &LinkMotion) -> Self {
+        ChainSample {
+            t,
+            angle: m.angle[1..].to_vec(),
+            omega: m.omega[1..].to_vec(),
+            alpha: m.alpha[1..].to_vec(),
+        }
+    }
+
+    /// The same link angles held still.
+    pub fn at_rest(t: f64, angle: Vec<f64>) -> Self {
+        let n = angle.len();
+        ChainSample {
+            t,
+            angle,
+            omega: vec![0.0; n],
+            alpha: vec![0.0; n],
+        }
+    }
+
+    /// Relative joint angles: link i's angle minus its parent's (the base at 0).
+    pub fn relative(values: &[f64]) -> Vec<f64> {
+        (0..values.len())
+            .map(|i| values[i] - if i == 0 { 0.0 } else { values[i - 1] })
+            .collect()
+    }
+}
+
+/// Checks a motion for `links` moving links: one sample at least, finite times strictly
+/// increasing, finite angles, velocities and accelerations of the right length.
+pub fn check_motion(samples: &[ChainSample], links: usize) -> Result<(), SimError> {
+    if samples.is_empty() {
+        return Err(SimError::invalid(
+            "motion",
+            "no samples",
+            "at least one sample",
+        ));
+    }
+    for (k, s) in samples.iter().enumerate() {
+        if !s.t.is_finite() {
+            return Err(SimError::invalid(
+                format!("motion[{k}].t"),
+                s.t,
+                "a finite time in s",
+            ));
+        }
+        if k > 0 && s.t <= samples[k - 1].t {
+            return Err(SimError::invalid(
+                format!("motion[{k}].t"),
+                s.t,
+                format!("a time after the previous sample's {} s", samples[k - 1].t),
+            ));
+        }
+        for (name, v) in [
+            ("angle", &s.angle),
+            ("omega", &s.omega),
+            ("alpha", &s.alpha),
+        ] {
+            if v.len() != links {
+                return Err(SimError::invalid(
+                    format!("motion[{k}].{name}"),
+                    format!("{} values", v.len()),
+                    format!("{links} values, one per moving link"),
+                ));
+            }
+            if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+                return Err(SimError::invalid(
+                    format!("motion[{k}].{name}[{i}]"),
+                    v[i],
+                    "a finite number",
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Link angles and velocities at `t` within `[a.t, b.t]`, from the cubic Hermite curve through
+/// both samples' angles and velocities.
+pub fn hermite(a: &ChainSample, b: &ChainSample, t: f64) -> (Vec<f64>, Vec<f64>) {
+    let h = b.t - a.t;
+    let s = (t - a.t) / h;
+    let (s2, s3) = (s * s, s * s * s);
+    let (h00, h10, h01, h11) = (
+        2.0 * s3 - 3.0 * s2 + 1.0,
+        s3 - 2.0 * s2 + s,
+        -2.0 * s3 + 3.0 * s2,
+        s3 - s2,
+    );
+    // Derivatives of the basis with respect to s.
+    let (d00, d10, d01, d11) = (
+        6.0 * s2 - 6.0 * s,
+        3.0 * s2 - 4.0 * s + 1.0,
+        -6.0 * s2 + 6.0 * s,
+        3.0 * s2 - 2.0 * s,
+    );
+    let n = a.angle.len();
+    let angle = (0..n)
+        .map(|i| h00 * a.angle[i] + h10 * h * a.omega[i] + h01 * b.angle[i] + h11 * h * b.omega[i])
+        .collect();
+    let omega = (0..n)
+        .map(|i| (d00 * a.angle[i] + d01 * b.angle[i]) / h + d10 * a.omega[i] + d11 * b.omega[i])
+        .collect();
+    (angle, omega)
+}
+
+/// Link angles and velocities `tau` seconds from sample `s` (either side), by its second-order
+/// Taylor expansion: for the steps a probe takes before the first or after the last sample.
+pub fn extrapolate(s: &ChainSample, tau: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = s.angle.len();
+    (
+        (0..n)
+            .map(|i| s.angle[i] + s.omega[i] * tau + 0.5 * s.alpha[i] * tau * tau)
+            .collect(),
+        (0..n).map(|i| s.omega[i] + s.alpha[i] * tau).collect(),
+    )
+}

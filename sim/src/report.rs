@@ -1,0 +1,87 @@
+//! What a probe hands back besides its numbers: how it ran (rapier version, precision, dt,
+//! iterations, wall time) and whether its numbers can be trusted. A probe whose state went
+//! non-finite or drifted off the motion says so and returns no loads.
+
+use crate::settings::ProbeKind;
+use std::time::Duration;
+
+/// How a probe ran.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProbeMetadata {
+    pub probe: ProbeKind,
+    /// rapier2d's version, from the crate itself.
+    pub rapier_version: &'static str,
+    /// The floating-point precision of the rapier build: always "f64" here.
+    pub precision: &'static str,
+    /// The dt asked for, s.
+    pub requested_dt: f64,
+    /// The largest dt actually used, s: the requested one shortened so that a whole number of
+    /// steps spans each sampling interval.
+    pub dt: f64,
+    /// Internal solver iterations per step.
+    pub iterations: usize,
+    /// rapier steps taken, pre-roll included.
+    pub steps: usize,
+    /// How an instant between two steps is obtained.
+    pub sampling: &'static str,
+    pub wall_time: Duration,
+}
+
+/// Whether a probe's output can be used.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Health {
+    Ok,
+    /// A non-finite number appeared at time `t`, s, in `quantity`.
+    NonFinite {
+        t: f64,
+        quantity: String,
+    },
+    /// The probe left the motion it should follow: `quantity` reached `value` at `t`, beyond
+    /// `limit`.
+    Diverged {
+        t: f64,
+        quantity: String,
+        value: f64,
+        limit: f64,
+    },
+}
+
+impl Health {
+    pub fn is_ok(&self) -> bool {
+        matches!(self, Health::Ok)
+    }
+
+    /// A one-line description for reports.
+    pub fn describe(&self) -> String {
+        match self {
+            Health::Ok => "ok".into(),
+            Health::NonFinite { t, quantity } => {
+                format!("non-finite {quantity} at t = {t} s")
+            }
+            Health::Diverged {
+                t,
+                quantity,
+                value,
+                limit,
+            } => format!("diverged: {quantity} = {value:.3e} at t = {t} s, limit {limit:.3e}"),
+        }
+    }
+}
+
+/// A probe's result: `output` is `None` exactly when `health` is not [`Health::Ok`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProbeReport<T> {
+    pub metadata: ProbeMetadata,
+    pub health: Health,
+    pub output: Option<T>,
+}
+
+impl<T> ProbeReport<T> {
+    pub fn map<U>(self, f: impl FnOnce(T) -> U) -> ProbeReport<U> {
+        ProbeReport {
+            metadata: self.metadata,
+            health: self.health,
+            output: self.output.map(f),
+        }
+    }
+}

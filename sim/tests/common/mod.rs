@@ -1,0 +1,63 @@
+//! Shared test helpers: a preset body and the cycloidal (Slote–Stone) law, written here so
+//! the sim's tests depend on no trajectory module.
+#![allow(dead_code)]
+
+use sagittal_model::anthropometry::fractions;
+use sagittal_model::{Anthropometry, Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
+use std::f64::consts::TAU;
+
+/// The 50th-percentile male under MODEL.md's defaults.
+pub fn male50() -> Body {
+    let a = Anthropometry::preset(
+        Sex::Male,
+        Percentile::P50,
+        PresetSet::default(),
+        fractions::PELVIS,
+        None,
+    )
+    .unwrap();
+    Body::new(a, SegmentChoices::default()).unwrap()
+}
+
+/// θ(t), ω(t), α(t) of the cycloidal law from θ0 through D in T.
+pub fn cycloid(theta0: f64, d: f64, period: f64, t: f64) -> (f64, f64, f64) {
+    let s = t / period;
+    (
+        theta0 + d * (s - (TAU * s).sin() / TAU),
+        d / period * (1.0 - (TAU * s).cos()),
+        TAU * d / (period * period) * (TAU * s).sin(),
+    )
+}
+
+/// Every link from `from` to `to` (link angles, degrees, chain order) along the cycloidal law
+/// in `period` s, sampled every `step` s, the end included.
+pub fn cycloidal_motion(
+    from: [f64; 8],
+    to: [f64; 8],
+    period: f64,
+    step: f64,
+) -> Vec<(f64, LinkMotion)> {
+    let n = (period / step).round() as usize;
+    (0..=n)
+        .map(|k| {
+            let t = k as f64 * step;
+            let mut m = LinkMotion::at_rest([0.0; 8]);
+            for i in 1..8 {
+                let (a, w, al) = cycloid(
+                    from[i].to_radians(),
+                    (to[i] - from[i]).to_radians(),
+                    period,
+                    t,
+                );
+                m.angle[i] = a;
+                m.omega[i] = w;
+                m.alpha[i] = al;
+            }
+            (t, m)
+        })
+        .collect()
+}
+
+/// A stoop: legs upright, trunk from 20° to 80°, arms from hanging to forward.
+pub const STOOP_FROM: [f64; 8] = [0.0, 90.0, 90.0, 20.0, 20.0, -90.0, -60.0, -60.0];
+pub const STOOP_TO: [f64; 8] = [0.0, 85.0, 100.0, 80.0, 80.0, -60.0, -10.0, 0.0];
