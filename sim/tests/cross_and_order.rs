@@ -1,0 +1,207 @@
+//! The three probes against one another on one stoop lift, and the integrating probes'
+//! errors shrinking at first order as rapier's dt halves.
+
+mod common;
+
+use common::*;
+use sagittal_sim::*;
+
+const LOAD: f64 = 100.0;
+/// The stoop in 1 s: the trunk's peak angular velocity is 2·60°/1 s ≈ 2.1 rad/s.
+const PERIOD: f64 = 1.0;
+const PEAK_OMEGA: f64 = 2.0 * (80.0 - 20.0) * std::f64::consts::PI / 180.0 / PERIOD;
+
+fn relative_error(a: &[BodyLoads], b: &[BodyLoads]) -> (f64, f64) {
+    let (mut ef, mut em, mut sf, mut sm) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for (x, y) in a.iter().zip(b) {
+        assert_eq!(x.t, y.t);
+        for j in 0..7 {
+            ef = ef.max((x.loads.force[j] - y.loads.force[j]).norm());
+            em = em.max((x.loads.moment[j] - y.loads.moment[j]).abs());
+            sf = sf.max(y.loads.force[j].norm());
+            sm = sm.max(y.loads.moment[j].abs());
+        }
+    }
+    (ef / sf, em / sm)
+}
+
+/// The least-squares slope of log(error) against log(dt).
+fn observed_order(dts: &[f64], errors: &[f64]) -> f64 {
+    let x: Vec<f64> = dts.iter().map(|d| d.ln()).collect();
+    let y: Vec<f64> = errors.iter().map(|e| e.ln()).collect();
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxy: f64 = x.iter().zip(&y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    sxy / sxx
+}
+
+const DTS: [f64; 4] = [1.0 / 250.0, 1.0 / 500.0, 1.0 / 1000.0, 1.0 / 2000.0];
+
+fn exact(motion: &[(f64, sagittal_model::LinkMotion)]) -> Vec<BodyLoads> {
+    let report = probe_body(
+        ProbeKind::Inverse,
+        &male50(),
+        LOAD,
+        motion,
+        &ProbeSettings::default_for(ProbeKind::Inverse),
+    )
+    .unwrap();
+    report.output.unwrap()
+}
+
+#[test]
+fn the_three_probes_agree_on_one_lift() {
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, 1e-3);
+    let exact = exact(&motion);
+    let dt = 1e-3;
+
+    // Constraint against inverse: the constraint probe's velocity terms lag by about dt/2, a
+    // relative error of order |ω|·dt ≈ 2e-3 at the trunk's peak speed.
+    let c = probe_body(
+        ProbeKind::Constraint,
+        &male50(),
+        LOAD,
+        &motion,
+        &ProbeSettings {
+            dt,
+            iterations: 1000,
+        },
+    )
+    .unwrap();
+    assert!(c.health.is_ok(), "{}", c.health.describe());
+    let (ef, em) = relative_error(&c.output.unwrap(), &exact);
+    eprintln!("constraint vs inverse: forces {ef:.2e}, moments {em:.2e}");
+    assert!(ef < PEAK_OMEGA * dt && em < PEAK_OMEGA * dt);
+
+    // The inverse probe with rapier's dt at the sampling step: its dt·C term is of the same
+    // order, |ω|·dt.
+    let coarse = probe_body(
+        ProbeKind::Inverse,
+        &male50(),
+        LOAD,
+        &motion,
+        &ProbeSettings { dt, iterations: 1 },
+    )
+    .unwrap();
+    let (ef, em) = relative_error(&coarse.output.unwrap(), &exact);
+    eprintln!("inverse at dt = 1 ms vs inverse exact: forces {ef:.2e}, moments {em:.2e}");
+    assert!(ef < PEAK_OMEGA * dt && em < PEAK_OMEGA * dt);
+    assert!(
+        ef > 1e-6,
+        "rapier's first-order term should show at dt = 1 ms"
+    );
+
+    // Replay of the inverse probe's torques: the forward–inverse round trip. The standing chain
+    // is open-loop unstable (its fastest mode grows as e^{15 t}), so the round trip is judged
+    // over the first 0.3 s, where a first-order error ~|α|·t·dt stays a small angle: 1e-3 rad
+    // bounds 2·|α|max·t·dt = 2·6.6·0.3·1e-3 ≈ 4e-3 with the growth not yet dominant.
+    let short = &motion[..=300];
+    let torques: Vec<[f64; 7]> = exact[..=300].iter().map(|l| l.loads.moment).collect();
+    let r = replay_body(
+        &male50(),
+        LOAD,
+        short,
+        &torques,
+        &ProbeSettings { dt, iterations: 1 },
+    )
+    .unwrap();
+    assert!(r.health.is_ok(), "{}", r.health.describe());
+    let deviation = r.output.unwrap().max_angle_deviation();
+    eprintln!("replay round trip, 0.3 s: {deviation:.2e} rad");
+    assert!(deviation < 1e-3);
+}
+
+#[test]
+fn over_a_whole_lift_the_open_loop_replay_reports_divergence() {
+    // The same torques over the whole second: rapier's first-order error grows with the
+    // chain's instability until the replay leaves the motion, and says so with no output.
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, 1e-3);
+    let torques: Vec<[f64; 7]> = exact(&motion).iter().map(|l| l.loads.moment).collect();
+    let r = replay_body(
+        &male50(),
+        LOAD,
+        &motion,
+        &torques,
+        &ProbeSettings {
+            dt: 1e-3,
+            iterations: 1,
+        },
+    )
+    .unwrap();
+    assert!(
+        matches!(r.health, Health::Diverged { .. }),
+        "{:?}",
+        r.health
+    );
+    assert!(r.output.is_none());
+}
+
+#[test]
+fn constraint_error_is_first_order_in_dt() {
+    // Sampled at the coarsest dt so every dt divides the sampling step.
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, DTS[0]);
+    let exact = exact(&motion);
+    let errors: Vec<f64> = DTS
+        .iter()
+        .map(|&dt| {
+            let c = probe_body(
+                ProbeKind::Constraint,
+                &male50(),
+                LOAD,
+                &motion,
+                &ProbeSettings {
+                    dt,
+                    iterations: 1000,
+                },
+            )
+            .unwrap();
+            let (ef, em) = relative_error(&c.output.unwrap(), &exact);
+            ef.max(em)
+        })
+        .collect();
+    let order = observed_order(&DTS, &errors);
+    eprintln!(
+        "constraint errors {:?}, order {order:.3}",
+        errors
+            .iter()
+            .map(|e| format!("{e:.2e}"))
+            .collect::<Vec<_>>()
+    );
+    assert!((0.8..=1.2).contains(&order), "order {order}");
+}
+
+#[test]
+fn replay_error_is_first_order_in_dt() {
+    // Torques sampled at the finest dt so each replay uses exact torques at its own steps,
+    // with no interpolation; 0.3 s keeps the unstable chain in its linear regime.
+    let fine = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, DTS[3]);
+    let fine = &fine[..=600];
+    let torques: Vec<[f64; 7]> = exact(fine).iter().map(|l| l.loads.moment).collect();
+    let errors: Vec<f64> = DTS
+        .iter()
+        .map(|&dt| {
+            let every = (dt / DTS[3]).round() as usize;
+            let m: Vec<_> = fine.iter().step_by(every).cloned().collect();
+            let t: Vec<_> = torques.iter().step_by(every).cloned().collect();
+            let r = replay_body(
+                &male50(),
+                LOAD,
+                &m,
+                &t,
+                &ProbeSettings { dt, iterations: 1 },
+            )
+            .unwrap();
+            r.output.unwrap().max_angle_deviation()
+        })
+        .collect();
+    let order = observed_order(&DTS, &errors);
+    eprintln!(
+        "replay errors {:?}, order {order:.3}",
+        errors
+            .iter()
+            .map(|e| format!("{e:.2e}"))
+            .collect::<Vec<_>>()
+    );
+    assert!((0.8..=1.2).contains(&order), "order {order}");
+}
