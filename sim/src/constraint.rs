@@ -172,6 +172,8 @@ impl ImpulseChain {
     }
 
     /// One step towards `target`; the loads of the step if `read`.
+    // Parallel per-joint arrays (targets, anchors, bodies) are indexed by the joint number.
+    #[allow(clippy::needless_range_loop)]
     fn step(&mut self, target: &[f64], read: bool) -> (Option<Vec<JointLoad>>, f64, f64) {
         self.set_targets(target);
         let metrics = read.then(|| self.metrics());

@@ -40,6 +40,8 @@ impl Followed {
     }
 }
 
+// Parallel per-joint arrays (angles, torques, bodies) are indexed by the joint number.
+#[allow(clippy::needless_range_loop)]
 /// Replays `motion` driven by `torques` (one row per sample, N·m, the joint moments of
 /// MODEL.md's convention).
 pub fn probe(

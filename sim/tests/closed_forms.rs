@@ -125,10 +125,10 @@ fn double_pendulum_inverse_and_constraint_match_the_closed_form() {
     let first_order = 2.0 * 2.5 * dt;
     for (k, s) in motion.iter().enumerate() {
         let exact = double_pendulum_torques(p, s);
-        for j in 0..2 {
-            let e = (inverse[k].joints[j].moment - exact[j]).abs() / scale;
+        for (j, &exact) in exact.iter().enumerate() {
+            let e = (inverse[k].joints[j].moment - exact).abs() / scale;
             assert!(e < EXACT, "inverse joint {j} at {} s: {e:e}", s.t);
-            let e = (constraint.loads_moment(k, j) - exact[j]).abs() / scale;
+            let e = (constraint.loads_moment(k, j) - exact).abs() / scale;
             assert!(e < first_order, "constraint joint {j} at {} s: {e:e}", s.t);
         }
     }
