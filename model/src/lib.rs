@@ -14,6 +14,7 @@
 pub mod anthropometry;
 pub mod body;
 pub mod compression;
+pub mod dynamic_mode;
 pub mod dynamics;
 pub mod error;
 pub mod evaluation;

@@ -204,7 +204,7 @@ impl Motion {
             ));
         }
         let sweep = (to.theta8 - from.theta8).abs();
-        if !(sweep > 0.0) {
+        if sweep.is_nan() || sweep <= 0.0 {
             return Err(ModelError::new(
                 "mean_velocity",
                 mean_velocity,
@@ -238,7 +238,7 @@ impl Motion {
                 field: format!("motion sample {} {}", i + 1, e.field),
                 ..e
             })?;
-            if i > 0 && !(s.t > samples[i - 1].t) {
+            if i > 0 && s.t <= samples[i - 1].t {
                 return Err(ModelError::new(
                     format!("motion sample {} t", i + 1),
                     s.t,

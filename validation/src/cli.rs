@@ -25,8 +25,11 @@ pub struct Cli {
 pub enum Command {
     /// Menu option 3: the stress on L5/S1 and every joint load in a static posture.
     Static(StaticArgs),
-    /// Menu option 4: the largest load that keeps L5/S1 within the limit in a static posture.
-    MaxLoad(StaticArgs),
+    /// Menu option 4 (and 2 with --dynamic): the largest load that keeps L5/S1 within the
+    /// limit in a static posture, or at every instant of a motion.
+    MaxLoad(MaxLoadArgs),
+    /// Menu option 1: the stress on L5/S1 and every joint load along a lifting motion.
+    Dynamic(DynamicArgs),
     /// Reproduce the paper's published results against the project's values.
     Reproduce(ReproduceArgs),
 }
@@ -60,6 +63,164 @@ pub struct StaticArgs {
     /// Write an SVG stick figure of the posture with the load (the paper's Fig. 4B).
     #[arg(long, value_name = "FILE")]
     pub figure: Option<PathBuf>,
+}
+
+/// Options of `max-load`.
+#[derive(Debug, Args)]
+pub struct MaxLoadArgs {
+    #[command(flatten)]
+    pub body: BodyArgs,
+
+    /// The static posture θ1,θ2,θ8,θ5,θ6,θ7 (degrees); not with --dynamic.
+    #[arg(
+        long,
+        value_name = "ANGLES",
+        allow_hyphen_values = true,
+        required_unless_present = "dynamic",
+        conflicts_with = "dynamic"
+    )]
+    pub posture: Option<String>,
+
+    /// Menu option 2: the largest load that keeps L5/S1 within the limit at every instant
+    /// of the motion (the paper's rule: the motion's no-load kinematics, the load added).
+    #[arg(long)]
+    pub dynamic: bool,
+
+    #[command(flatten)]
+    pub motion: MotionArgs,
+
+    /// Accept postures outside the ranges of motion.
+    #[arg(long)]
+    pub allow_any_posture: bool,
+
+    /// Rejected: max-load solves for the load.
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true, hide = true)]
+    pub load: Option<String>,
+
+    #[command(flatten)]
+    pub choices: ChoiceArgs,
+
+    #[command(flatten)]
+    pub dynamics: DynamicChoiceArgs,
+
+    #[command(flatten)]
+    pub output: OutputArgs,
+
+    /// Write an SVG stick figure of the posture with the load (static), or of the motion
+    /// with its compression over time (--dynamic).
+    #[arg(long, value_name = "FILE")]
+    pub figure: Option<PathBuf>,
+}
+
+/// Options of `dynamic`.
+#[derive(Debug, Args)]
+pub struct DynamicArgs {
+    #[command(flatten)]
+    pub body: BodyArgs,
+
+    #[command(flatten)]
+    pub motion: MotionArgs,
+
+    /// Accept postures outside the ranges of motion.
+    #[arg(long)]
+    pub allow_any_posture: bool,
+
+    /// Weight held at the grip, N (lbf with --units us); its mass moves with the grip.
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
+    pub load: Option<String>,
+
+    #[command(flatten)]
+    pub choices: ChoiceArgs,
+
+    #[command(flatten)]
+    pub dynamics: DynamicChoiceArgs,
+
+    #[command(flatten)]
+    pub output: OutputArgs,
+
+    /// Write every instant as a CSV row (SI, degrees, deg/s, deg/s²).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+
+    /// Write an SVG of the compression over time with the limit, and the stick figure at
+    /// the sampled instants (a strobe of the motion, the paper's Fig. 4A).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
+/// A lifting motion: a start and end posture with a duration or the trunk's mean velocity, or
+/// sampled postures from a file; and the instants at which it is evaluated.
+#[derive(Debug, Args, Clone, Default)]
+pub struct MotionArgs {
+    /// Start posture θ1,θ2,θ8,θ5,θ6,θ7 (degrees).
+    #[arg(
+        long,
+        value_name = "ANGLES",
+        allow_hyphen_values = true,
+        requires = "to",
+        conflicts_with = "motion"
+    )]
+    pub from: Option<String>,
+
+    /// End posture θ1,θ2,θ8,θ5,θ6,θ7 (degrees).
+    #[arg(
+        long,
+        value_name = "ANGLES",
+        allow_hyphen_values = true,
+        requires = "from"
+    )]
+    pub to: Option<String>,
+
+    /// Movement time, s.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        allow_hyphen_values = true,
+        conflicts_with = "mean_velocity"
+    )]
+    pub duration: Option<String>,
+
+    /// The trunk's mean angular velocity, deg/s: the movement time is |Δθ8| / this.
+    #[arg(long, value_name = "DEG_PER_S", allow_hyphen_values = true)]
+    pub mean_velocity: Option<String>,
+
+    /// Sampled postures: CSV with the header t,theta1,theta2,theta8,theta5,theta6,theta7
+    /// (seconds, degrees), at constant increments or elapsed times; or JSON, an array of
+    /// objects with those keys.
+    #[arg(long, value_name = "FILE")]
+    pub motion: Option<PathBuf>,
+
+    /// How sampled postures become a motion: the Slote–Stone law from each angle's first to
+    /// its last sample, or a cubic smoothing spline (measured data).
+    #[arg(long, value_enum, default_value_t = MotionFitArg::SloteStone)]
+    pub motion_fit: MotionFitArg,
+
+    /// Smoothing parameter of the spline fit, 0 (a line) to 1 (interpolating); chosen by the
+    /// fit when absent.
+    #[arg(long, value_name = "P", allow_hyphen_values = true)]
+    pub smoothing: Option<String>,
+
+    /// Number of instants, evenly from start to end inclusive (default 5).
+    #[arg(
+        long,
+        value_name = "N",
+        conflicts_with = "step",
+        allow_hyphen_values = true
+    )]
+    pub samples: Option<String>,
+
+    /// Time between instants, s (the end is always included).
+    #[arg(long, value_name = "DT", allow_hyphen_values = true)]
+    pub step: Option<String>,
+}
+
+/// The dynamic-mode choice.
+#[derive(Debug, Args, Clone)]
+pub struct DynamicChoiceArgs {
+    /// newton-euler (the full chain) or literal (each centre of mass accelerated only about
+    /// its own proximal joint, as the paper's equations read).
+    #[arg(long, value_enum, default_value_t = FormulationArg::NewtonEuler)]
+    pub formulation: FormulationArg,
 }
 
 /// Who is lifting.
@@ -208,6 +369,19 @@ pub enum MassResidualArg {
 pub enum GyrationArg {
     Winter,
     DeLeva,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum MotionFitArg {
+    #[default]
+    SloteStone,
+    Spline,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormulationArg {
+    NewtonEuler,
+    Literal,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -2,14 +2,20 @@
 //! document or a file. No mechanics here: every number comes from `sagittal_model`.
 
 use std::io::Write;
+use std::path::Path;
 
 use anyhow::{Context, Result};
+use sagittal_model::dynamic_mode::analyse;
 use sagittal_model::evaluation::resolve_posture;
-use sagittal_model::{evaluate_static, MaxLoad, ModelError};
+use sagittal_model::{evaluate_static, Formulation, MaxLoad, ModelError};
 
-use crate::cli::{Cli, Command, ReproduceWhat, StaticArgs};
-use crate::figure::write_stick_figure;
+use crate::cli::{
+    BodyArgs, ChoiceArgs, Cli, Command, FormulationArg, MotionArgs, OutputArgs, ReproduceWhat,
+};
+use crate::dynamic_report::DynamicCase;
+use crate::figure::{write_motion_plot, write_stick_figure};
 use crate::inputs;
+use crate::motion_input;
 use crate::reproduce;
 use crate::static_report::StaticCase;
 use crate::units::Units;
@@ -18,8 +24,78 @@ use crate::units::Units;
 /// fix (bad input or an unwritable file): the binary exits with code 2.
 pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
     match cli.command {
-        Command::Static(args) => run_static(&args, "static", out),
-        Command::MaxLoad(args) => run_static(&args, "max-load", out),
+        Command::Static(args) => run_static(
+            &StaticInputs {
+                body: &args.body,
+                choices: &args.choices,
+                formulation: None,
+                output: &args.output,
+                posture: &args.posture,
+                allow_any_posture: args.allow_any_posture,
+                load: args.load.as_deref(),
+                figure: args.figure.as_deref(),
+            },
+            "static",
+            out,
+        ),
+        Command::MaxLoad(args) => {
+            if let Some(load) = &args.load {
+                return Err(ModelError::new(
+                    "--load",
+                    load,
+                    "no --load with max-load, which solves for the load",
+                )
+                .into());
+            }
+            if args.dynamic {
+                run_dynamic(
+                    &DynamicInputs {
+                        body: &args.body,
+                        choices: &args.choices,
+                        formulation: args.dynamics.formulation,
+                        output: &args.output,
+                        motion: &args.motion,
+                        allow_any_posture: args.allow_any_posture,
+                        load: None,
+                        csv: None,
+                        plot: args.figure.as_deref(),
+                    },
+                    "max-load",
+                    out,
+                )
+            } else {
+                let posture = args.posture.as_deref().unwrap_or_default();
+                run_static(
+                    &StaticInputs {
+                        body: &args.body,
+                        choices: &args.choices,
+                        formulation: Some(args.dynamics.formulation),
+                        output: &args.output,
+                        posture,
+                        allow_any_posture: args.allow_any_posture,
+                        load: None,
+                        figure: args.figure.as_deref(),
+                    },
+                    "max-load",
+                    out,
+                )
+            }
+        }
+        Command::Dynamic(args) => run_dynamic(
+            &DynamicInputs {
+                body: &args.body,
+                choices: &args.choices,
+                formulation: args.dynamics.formulation,
+                output: &args.output,
+                motion: &args.motion,
+                allow_any_posture: args.allow_any_posture,
+                load: args.load.as_deref(),
+                csv: args.csv.as_deref(),
+                plot: args.plot.as_deref(),
+            },
+            "dynamic",
+            out,
+        ),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;
@@ -54,7 +130,7 @@ pub fn check_writable(option: &str, path: &std::path::Path) -> Result<(), ModelE
 
 /// Adds the way out to a range-of-motion error.
 fn with_posture_hint(e: ModelError) -> ModelError {
-    if e.field.starts_with("posture (") {
+    if e.field.contains("posture (") {
         ModelError {
             expected: format!("{}; --allow-any-posture accepts it", e.expected),
             ..e
@@ -64,24 +140,117 @@ fn with_posture_hint(e: ModelError) -> ModelError {
     }
 }
 
-fn run_static(args: &StaticArgs, command: &'static str, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
-    if command == "max-load" && args.load.is_some() {
-        return Err(ModelError::new(
-            "--load",
-            args.load.as_deref().unwrap_or_default(),
-            "no --load with max-load, which solves for the load",
-        )
-        .into());
+/// What the static commands read, from whichever subcommand's arguments.
+struct StaticInputs<'a> {
+    body: &'a BodyArgs,
+    choices: &'a ChoiceArgs,
+    formulation: Option<FormulationArg>,
+    output: &'a OutputArgs,
+    posture: &'a str,
+    allow_any_posture: bool,
+    load: Option<&'a str>,
+    figure: Option<&'a Path>,
+}
+
+/// What the dynamic commands read.
+struct DynamicInputs<'a> {
+    body: &'a BodyArgs,
+    choices: &'a ChoiceArgs,
+    formulation: FormulationArg,
+    output: &'a OutputArgs,
+    motion: &'a MotionArgs,
+    allow_any_posture: bool,
+    load: Option<&'a str>,
+    csv: Option<&'a Path>,
+    plot: Option<&'a Path>,
+}
+
+fn formulation(arg: FormulationArg) -> Formulation {
+    match arg {
+        FormulationArg::NewtonEuler => Formulation::NewtonEuler,
+        FormulationArg::Literal => Formulation::Literal,
     }
-    if let Some(path) = &args.figure {
+}
+
+fn run_dynamic(args: &DynamicInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
+    let units: Units = args.output.units.into();
+    for (option, path) in [("--csv", args.csv), ("--plot", args.plot)] {
+        if let Some(path) = path {
+            check_writable(
+                if command == "max-load" {
+                    "--figure"
+                } else {
+                    option
+                },
+                path,
+            )?;
+        }
+    }
+    let body = inputs::body(args.body, args.choices, units)?;
+    let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
+    options.formulation = formulation(args.formulation);
+    let given_load = inputs::load(args.load, units)?;
+    let motion = motion_input::motion(args.motion)?;
+    let mut analysis = analyse(&body, &motion.motion, &motion.times, given_load, &options)
+        .map_err(with_posture_hint)?;
+    let (max_load, min_safe_load) = if command == "max-load" {
+        let safe = analysis.safe_loads;
+        let max = safe.max_load();
+        let at = match max {
+            MaxLoad::Largest(w) => w,
+            _ => safe.smallest_above_zero().unwrap_or(0.0),
+        };
+        // The joint loads shown are those with the largest safe load in the hands.
+        analysis = analyse(&body, &motion.motion, &motion.times, at, &options)?;
+        (Some(max), safe.smallest_above_zero())
+    } else {
+        (None, None)
+    };
+    let case = DynamicCase {
+        command,
+        body: &body,
+        options: &options,
+        pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        form: motion.form,
+        fit: motion.motion.fit.map(|f| f.name()),
+        residual: motion.residual,
+        start_time: motion.motion.start_time,
+        duration: motion.motion.duration,
+        analysis: &analysis,
+        max_load,
+        min_safe_load,
+    };
+    if let Some(path) = args.csv {
+        let file =
+            std::fs::File::create(path).with_context(|| format!("--csv {}", path.display()))?;
+        case.write_csv(file)
+            .with_context(|| format!("--csv {}", path.display()))?;
+    }
+    if let Some(path) = args.plot {
+        write_motion_plot(path, &analysis).with_context(|| format!("{}", path.display()))?;
+    }
+    if args.output.json {
+        serde_json::to_writer_pretty(&mut *out, &case.to_json())?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", case.to_text(units))?;
+    }
+    Ok(())
+}
+
+fn run_static(args: &StaticInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
+    let units: Units = args.output.units.into();
+    if let Some(path) = args.figure {
         check_writable("--figure", path)?;
     }
-    let body = inputs::body(&args.body, &args.choices, units)?;
-    let options = inputs::options(&args.choices, units, args.allow_any_posture)?;
-    let posture = inputs::posture(&args.posture)?;
+    let body = inputs::body(args.body, args.choices, units)?;
+    let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
+    if let Some(f) = args.formulation {
+        options.formulation = formulation(f);
+    }
+    let posture = inputs::posture(args.posture)?;
     let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
-    let given_load = inputs::load(args.load.as_deref(), units)?;
+    let given_load = inputs::load(args.load, units)?;
 
     // max-load reports the joint loads with the largest safe load in the hands.
     let unloaded = evaluate_static(&body, &posture, given_load, &options)?;
@@ -105,7 +274,7 @@ fn run_static(args: &StaticArgs, command: &'static str, out: &mut dyn Write) -> 
         command,
         body: &body,
         options: &options,
-        pelvis_fraction: inputs::pelvis_fraction(&args.choices)?,
+        pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
         posture,
         link_angles,
         evaluation,
@@ -113,7 +282,7 @@ fn run_static(args: &StaticArgs, command: &'static str, out: &mut dyn Write) -> 
         min_safe_load,
     };
 
-    if let Some(path) = &args.figure {
+    if let Some(path) = args.figure {
         let l = &case.evaluation.l5s1;
         let caption = format!(
             "L5/S1 compression {:.0} N, limit {:.0} N ({})",

@@ -1,10 +1,12 @@
-//! The configuration picture (the paper's Fig. 4B): an SVG stick figure of a posture with the
-//! load at the grip, drawn with plotters' SVG backend.
+//! The configuration pictures, drawn with plotters' SVG backend: the stick figure of a posture
+//! with the load at the grip (the paper's Fig. 4B), and for a motion the L5/S1 compression over
+//! time beside a strobe of the figure (Fig. 4A).
 
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use plotters::prelude::*;
+use sagittal_model::dynamic_mode::{DynamicAnalysis, Instant};
 use sagittal_model::{Joint, Kinematics, Link, Vec2};
 
 const WIDTH: u32 = 640;
@@ -19,6 +21,11 @@ struct Frame {
 
 impl Frame {
     fn around(points: &[Vec2]) -> Frame {
+        Self::around_in(points, WIDTH as f64, HEIGHT as f64)
+    }
+
+    /// The frame fitting `points` into a `width` × `height` pixel area.
+    fn around_in(points: &[Vec2], width: f64, height: f64) -> Frame {
         let mut min = Vec2::new(f64::INFINITY, f64::INFINITY);
         let mut max = Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
         for p in points {
@@ -26,8 +33,7 @@ impl Frame {
             max = max.sup(p);
         }
         let span = (max - min).map(|v| v.max(0.1));
-        let scale =
-            ((WIDTH as f64 - 2.0 * MARGIN) / span.x).min((HEIGHT as f64 - 3.0 * MARGIN) / span.y);
+        let scale = ((width - 2.0 * MARGIN) / span.x).min((height - 3.0 * MARGIN) / span.y);
         Frame {
             min: Vec2::new(min.x, max.y),
             scale,
@@ -119,5 +125,96 @@ pub fn write_stick_figure(
     }
     root.present()
         .with_context(|| format!("writing the figure to {}", path.display()))?;
+    Ok(())
+}
+
+/// Writes the dynamic mode's picture: the L5/S1 compression over time with the limit (left)
+/// and a strobe of stick figures at the sampled instants (right; the paper's Fig. 4A).
+pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> {
+    let instants = &analysis.instants;
+    let root = SVGBackend::new(path, (1100, 560)).into_drawing_area();
+    root.fill(&WHITE).context("drawing the plot")?;
+    let (left, right) = root.split_horizontally(620);
+
+    let t0 = instants.first().map(|i| i.t).unwrap_or(0.0);
+    let t1 = instants.last().map(|i| i.t).unwrap_or(1.0).max(t0 + 1e-9);
+    let limit = instants[0].evaluation.l5s1.limit;
+    let c_max = instants
+        .iter()
+        .map(|i| i.evaluation.l5s1.compression)
+        .fold(limit, f64::max)
+        * 1.1;
+    let c_min = instants
+        .iter()
+        .map(|i| i.evaluation.l5s1.compression)
+        .fold(0.0, f64::min);
+    let mut chart = ChartBuilder::on(&left)
+        .caption("L5/S1 compression over the motion", ("sans-serif", 16))
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(56)
+        .build_cartesian_2d(t0..t1, c_min..c_max)?;
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc("compression (N)")
+        .draw()?;
+    chart
+        .draw_series(LineSeries::new(
+            instants
+                .iter()
+                .map(|i| (i.t, i.evaluation.l5s1.compression)),
+            RGBColor(40, 90, 180).stroke_width(2),
+        ))?
+        .label("compression")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(40, 90, 180)));
+    chart
+        .draw_series(LineSeries::new(
+            [(t0, limit), (t1, limit)],
+            RGBColor(200, 40, 40).stroke_width(2),
+        ))?
+        .label(format!("limit {limit:.0} N"))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(200, 40, 40)));
+    let peak = analysis.peak_instant();
+    chart.draw_series(std::iter::once(Circle::new(
+        (peak.t, peak.evaluation.l5s1.compression),
+        4,
+        BLACK.filled(),
+    )))?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+
+    // Strobe: at most a dozen instants, evenly chosen, drawn light to dark.
+    let every = instants.len().div_ceil(12).max(1);
+    let chosen: Vec<&Instant> = instants.iter().step_by(every).collect();
+    let mut points: Vec<Vec2> = Vec::new();
+    for i in &chosen {
+        let k = &i.evaluation.kinematics;
+        points.extend(k.proximal.iter().chain(k.distal.iter()).copied());
+    }
+    let frame = Frame::around_in(&points, 480.0, 560.0);
+    right.draw(&Text::new(
+        "stick figure at the sampled instants (Fig. 4A)",
+        (10, 10),
+        ("sans-serif", 14).into_font(),
+    ))?;
+    for (n, i) in chosen.iter().enumerate() {
+        let shade = (200.0 * (1.0 - (n as f64 + 1.0) / chosen.len() as f64)) as u8;
+        let colour = RGBColor(shade, shade, shade);
+        let k = &i.evaluation.kinematics;
+        for link in Link::ALL {
+            let l = link.index();
+            right.draw(&PathElement::new(
+                vec![frame.px(k.proximal[l]), frame.px(k.distal[l])],
+                colour.stroke_width(2),
+            ))?;
+        }
+        right.draw(&Circle::new(frame.px(k.grip), 3, colour.filled()))?;
+    }
+    root.present()
+        .with_context(|| format!("writing the plot to {}", path.display()))?;
     Ok(())
 }

@@ -4,8 +4,10 @@
 
 pub mod cli;
 pub mod commands;
+pub mod dynamic_report;
 pub mod figure;
 pub mod inputs;
+pub mod motion_input;
 pub mod reproduce;
 pub mod static_report;
 pub mod units;

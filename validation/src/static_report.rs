@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 
 use sagittal_model::anthropometry::Source;
-use sagittal_model::{Body, Evaluation, Joint, Link, MaxLoad, Options, Posture, Vec2};
+use sagittal_model::{Body, Evaluation, Joint, Link, MaxLoad, Options, Posture, Vec2, L5S1};
 use serde::Serialize;
 
 use crate::units::Units;
@@ -152,8 +152,56 @@ pub struct MaxLoadJson {
     pub min_safe_load: Option<f64>,
 }
 
-fn xy(v: Vec2) -> [f64; 2] {
+pub fn xy(v: Vec2) -> [f64; 2] {
     [v.x, v.y]
+}
+
+/// The seven joints' positions and loads of an evaluation.
+pub fn joints_json(e: &Evaluation) -> Vec<JointJson> {
+    Joint::ALL
+        .iter()
+        .map(|&joint| {
+            let j = joint.index();
+            JointJson {
+                name: joint.name(),
+                position: xy(e.kinematics.joint(j)),
+                fx: e.loads.force[j].x,
+                fy: e.loads.force[j].y,
+                moment: e.loads.moment[j],
+            }
+        })
+        .collect()
+}
+
+impl From<&L5S1> for L5S1Json {
+    fn from(l: &L5S1) -> Self {
+        L5S1Json {
+            compression: l.compression,
+            muscle_force: l.muscle_force,
+            shear: l.shear,
+            limit: l.limit,
+            within_limit: l.within_limit,
+            moment: l.moment,
+            flexor_moment: l.flexor_moment,
+        }
+    }
+}
+
+impl MaxLoadJson {
+    pub fn new(m: MaxLoad, min_safe_load: Option<f64>) -> Self {
+        MaxLoadJson {
+            max_load: match m {
+                MaxLoad::Largest(w) => Some(w),
+                _ => None,
+            },
+            max_load_status: match m {
+                MaxLoad::Largest(_) => "limited",
+                MaxLoad::Unlimited => "unlimited",
+                MaxLoad::NoneSafe => "none",
+            },
+            min_safe_load,
+        }
+    }
 }
 
 impl StaticCase<'_> {
@@ -259,67 +307,26 @@ impl StaticCase<'_> {
                     }
                 })
                 .collect(),
-            joints: Joint::ALL
-                .iter()
-                .map(|&joint| {
-                    let j = joint.index();
-                    JointJson {
-                        name: joint.name(),
-                        position: xy(k.joint(j)),
-                        fx: e.loads.force[j].x,
-                        fy: e.loads.force[j].y,
-                        moment: e.loads.moment[j],
-                    }
-                })
-                .collect(),
+            joints: joints_json(e),
             load: LoadJson {
                 force: e.load,
                 point: xy(k.grip),
             },
-            l5s1: L5S1Json {
-                compression: e.l5s1.compression,
-                muscle_force: e.l5s1.muscle_force,
-                shear: e.l5s1.shear,
-                limit: e.l5s1.limit,
-                within_limit: e.l5s1.within_limit,
-                moment: e.l5s1.moment,
-                flexor_moment: e.l5s1.flexor_moment,
-            },
-            max_load: self.max_load.map(|m| MaxLoadJson {
-                max_load: match m {
-                    MaxLoad::Largest(w) => Some(w),
-                    _ => None,
-                },
-                max_load_status: match m {
-                    MaxLoad::Largest(_) => "limited",
-                    MaxLoad::Unlimited => "unlimited",
-                    MaxLoad::NoneSafe => "none",
-                },
-                min_safe_load: self.min_safe_load,
-            }),
+            l5s1: L5S1Json::from(&e.l5s1),
+            max_load: self
+                .max_load
+                .map(|m| MaxLoadJson::new(m, self.min_safe_load)),
             messages: self.messages(Units::Si),
         }
     }
 
-    /// The human printout, in `units`.
-    pub fn to_text(&self, units: Units) -> String {
+    /// The body and choices lines shared by every printout.
+    pub fn header_lines(&self, units: Units) -> String {
         let body = self.body;
         let a = &body.anthropometry;
         let e = &self.evaluation;
-        let k = &e.kinematics;
-        let (len, mass, force, moment, inertia) = (
-            units.length(),
-            units.mass(),
-            units.force(),
-            units.moment(),
-            units.inertia(),
-        );
+        let (len, mass, force) = (units.length(), units.mass(), units.force());
         let mut s = String::new();
-        let title = match self.command {
-            "max-load" => "largest safe load for a static posture (menu option 4)",
-            _ => "stress on L5/S1 in a static posture (menu option 3)",
-        };
-        let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
         let source = match a.source {
             Source::Preset { percentile, set } => {
                 format!("{} {}th-percentile preset", set.name(), percentile.value())
@@ -354,6 +361,28 @@ impl StaticCase<'_> {
             force.to_user(e.l5s1.limit),
             force.symbol
         );
+        s
+    }
+
+    /// The human printout, in `units`.
+    pub fn to_text(&self, units: Units) -> String {
+        let body = self.body;
+        let e = &self.evaluation;
+        let k = &e.kinematics;
+        let (len, mass, force, moment, inertia) = (
+            units.length(),
+            units.mass(),
+            units.force(),
+            units.moment(),
+            units.inertia(),
+        );
+        let mut s = String::new();
+        let title = match self.command {
+            "max-load" => "largest safe load for a static posture (menu option 4)",
+            _ => "stress on L5/S1 in a static posture (menu option 3)",
+        };
+        let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
+        s.push_str(&self.header_lines(units));
         let p = &self.posture;
         let _ = writeln!(
             s,

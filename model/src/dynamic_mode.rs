@@ -1,0 +1,117 @@
+//! The dynamic mode (§2.1; menu options 1 and 2): the model evaluated at every instant of a
+//! motion — the stress on L5/S1 over the lift, its peak and when it occurs, and the largest
+//! load by the paper's conservative rule: the kinematics of the motion done with no load (the
+//! fastest), the load added to the hands, and the largest load whose compression stays within
+//! the limit at every instant. Each instant's safe loads are an exact interval
+//! ([`crate::max_load`]); over the motion they intersect.
+
+use crate::body::Body;
+use crate::error::ModelError;
+use crate::evaluation::{check_load, evaluate, Evaluation, Options};
+use crate::kinematics::{LinkMotion, Vec2};
+use crate::max_load::SafeLoadInterval;
+use crate::posture::check_range_of_motion;
+use crate::trajectory::Motion;
+
+/// One evaluated instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instant {
+    pub t: f64,
+    pub motion: LinkMotion,
+    pub evaluation: Evaluation,
+}
+
+/// The model along a motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicAnalysis {
+    pub instants: Vec<Instant>,
+    /// Index of the instant of greatest compression.
+    pub peak: usize,
+    /// The loads that keep the compression within the limit at every instant.
+    pub safe_loads: SafeLoadInterval,
+}
+
+impl DynamicAnalysis {
+    pub fn peak_instant(&self) -> &Instant {
+        &self.instants[self.peak]
+    }
+}
+
+/// The link states at `times`, each posture checked against the ranges of motion unless the
+/// options allow any.
+pub fn link_motions(
+    body: &Body,
+    motion: &Motion,
+    times: &[f64],
+    options: &Options,
+) -> Result<Vec<(f64, LinkMotion)>, ModelError> {
+    let l = &body.anthropometry.lengths;
+    times
+        .iter()
+        .map(|&t| {
+            let m = motion.link_motion(t, options.trunk_split, l.pelvis, l.torso);
+            if !options.allow_any_posture {
+                let degrees = m.angle.map(f64::to_degrees);
+                check_range_of_motion(&degrees, motion.posture_at(t).theta8).map_err(|e| {
+                    ModelError {
+                        field: format!("motion at t = {t} s: {}", e.field),
+                        ..e
+                    }
+                })?;
+            }
+            Ok((t, m))
+        })
+        .collect()
+}
+
+/// Evaluates `body` along `motion` at `times` with `load` newtons in the hands.
+pub fn analyse(
+    body: &Body,
+    motion: &Motion,
+    times: &[f64],
+    load: f64,
+    options: &Options,
+) -> Result<DynamicAnalysis, ModelError> {
+    let load = check_load(load)?;
+    let states = link_motions(body, motion, times, options)?;
+    analyse_states(body, &states, load, options)
+}
+
+/// Evaluates `body` at given link states (at least one).
+pub fn analyse_states(
+    body: &Body,
+    states: &[(f64, LinkMotion)],
+    load: f64,
+    options: &Options,
+) -> Result<DynamicAnalysis, ModelError> {
+    if states.is_empty() {
+        return Err(ModelError::new("samples", 0, "at least one instant"));
+    }
+    let instants: Vec<Instant> = states
+        .iter()
+        .map(|&(t, motion)| Instant {
+            t,
+            motion,
+            evaluation: evaluate(body, &motion, load, options, Vec2::zeros()),
+        })
+        .collect();
+    let peak = instants
+        .iter()
+        .enumerate()
+        .max_by(|a, b| {
+            a.1.evaluation
+                .l5s1
+                .compression
+                .total_cmp(&b.1.evaluation.l5s1.compression)
+        })
+        .map(|(i, _)| i)
+        .unwrap_or(0);
+    let safe_loads = instants.iter().fold(SafeLoadInterval::ALL, |acc, i| {
+        acc.intersect(i.evaluation.safe_loads())
+    });
+    Ok(DynamicAnalysis {
+        instants,
+        peak,
+        safe_loads,
+    })
+}

@@ -1,0 +1,422 @@
+//! The report of the dynamic mode (menu options 1 and 2): per instant the link angles with
+//! their angular velocity and acceleration, the joint positions and loads and the L5/S1
+//! compression (§2.3's output items (1)–(6) over time); as JSON (`samples`), as a table, and
+//! as CSV. Angles in degrees, ω in deg/s, α in deg/s²; JSON and CSV always SI.
+
+use std::fmt::Write as _;
+
+use sagittal_model::dynamic_mode::{DynamicAnalysis, Instant};
+use sagittal_model::trajectory::FitResidual;
+use sagittal_model::{Body, Joint, Link, MaxLoad, Options, Posture};
+use serde::Serialize;
+
+use crate::static_report::{
+    BodyJson, ChoicesJson, JointJson, L5S1Json, LinkJson, LoadJson, MaxLoadJson,
+};
+use crate::units::Units;
+
+/// The JSON schema identifier of the dynamic report.
+pub const SCHEMA: &str = "sagittal/dynamic/1";
+
+/// Everything a dynamic run produced.
+pub struct DynamicCase<'a> {
+    pub command: &'static str,
+    pub body: &'a Body,
+    pub options: &'a Options,
+    pub pelvis_fraction: f64,
+    pub form: &'static str,
+    pub fit: Option<&'static str>,
+    pub residual: Option<FitResidual>,
+    pub start_time: f64,
+    pub duration: f64,
+    pub analysis: &'a DynamicAnalysis,
+    pub max_load: Option<MaxLoad>,
+    pub min_safe_load: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct DynamicReport {
+    pub schema: &'static str,
+    pub command: &'static str,
+    pub body: BodyJson,
+    pub choices: ChoicesJson,
+    pub motion: MotionJson,
+    /// Segment parameters, positions at the first instant.
+    pub links: Vec<LinkJson>,
+    /// The load, its point at the first instant.
+    pub load: LoadJson,
+    pub samples: Vec<SampleJson>,
+    pub peak: PeakJson,
+    #[serde(flatten)]
+    pub max_load: Option<MaxLoadJson>,
+    pub messages: Vec<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct MotionJson {
+    /// `from-to` or `samples`.
+    pub form: &'static str,
+    /// `slote-stone` or `spline` for a fitted motion; null for from–to.
+    pub fit: Option<&'static str>,
+    /// s
+    pub start_time: f64,
+    /// s
+    pub duration: f64,
+    /// Degrees, per input angle: how far the fitted motion is from the given samples.
+    pub residual: Option<Vec<ResidualJson>>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ResidualJson {
+    pub angle: &'static str,
+    pub rms: f64,
+    pub max: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct SampleJson {
+    /// s
+    pub t: f64,
+    pub links: Vec<LinkStateJson>,
+    pub joints: Vec<JointJson>,
+    pub l5s1: L5S1Json,
+}
+
+#[derive(Debug, Serialize)]
+pub struct LinkStateJson {
+    pub name: &'static str,
+    /// degrees
+    pub angle: f64,
+    /// deg/s
+    pub omega: f64,
+    /// deg/s²
+    pub alpha: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct PeakJson {
+    /// s
+    pub t: f64,
+    /// N
+    pub compression: f64,
+    pub within_limit: bool,
+}
+
+impl DynamicCase<'_> {
+    fn instants(&self) -> &[Instant] {
+        &self.analysis.instants
+    }
+
+    pub fn messages(&self, units: Units) -> Vec<String> {
+        let f = units.force();
+        let mut out = Vec::new();
+        let over: Vec<&Instant> = self
+            .instants()
+            .iter()
+            .filter(|i| !i.evaluation.l5s1.within_limit)
+            .collect();
+        if let (Some(first), Some(last)) = (over.first(), over.last()) {
+            let peak = self.analysis.peak_instant();
+            out.push(format!(
+                "OVER THE LIMIT at {} of {} instants (t = {:.3} s to {:.3} s): peak compression \
+                 {:.0} {} at t = {:.3} s against the limit {:.0} {}",
+                over.len(),
+                self.instants().len(),
+                first.t,
+                last.t,
+                f.to_user(peak.evaluation.l5s1.compression),
+                f.symbol,
+                peak.t,
+                f.to_user(peak.evaluation.l5s1.limit),
+                f.symbol
+            ));
+        }
+        let flexor = self
+            .instants()
+            .iter()
+            .filter(|i| i.evaluation.l5s1.flexor_moment)
+            .count();
+        if flexor > 0 {
+            out.push(format!(
+                "the L5/S1 moment is flexor at {flexor} instant(s): the erector spinae are taken as slack there"
+            ));
+        }
+        match self.max_load {
+            Some(MaxLoad::NoneSafe) => {
+                out.push("no load is safe at every instant of this motion".into())
+            }
+            Some(MaxLoad::Unlimited) => out.push(
+                "every load is safe: the load does not raise the compression at any instant".into(),
+            ),
+            _ => {}
+        }
+        if let Some(lo) = self.min_safe_load {
+            out.push(format!(
+                "loads below {:.1} {} are over the limit at some instant",
+                f.to_user(lo),
+                f.symbol
+            ));
+        }
+        out
+    }
+
+    pub fn to_json(&self) -> DynamicReport {
+        let first = &self.instants()[0];
+        let static_like = crate::static_report::StaticCase {
+            command: self.command,
+            body: self.body,
+            options: self.options,
+            pelvis_fraction: self.pelvis_fraction,
+            posture: Posture::UPRIGHT,
+            link_angles: first.motion.angle.map(f64::to_degrees),
+            evaluation: first.evaluation,
+            max_load: None,
+            min_safe_load: None,
+        }
+        .to_json();
+        let peak = self.analysis.peak_instant();
+        DynamicReport {
+            schema: SCHEMA,
+            command: self.command,
+            body: static_like.body,
+            choices: static_like.choices,
+            motion: MotionJson {
+                form: self.form,
+                fit: self.fit,
+                start_time: self.start_time,
+                duration: self.duration,
+                residual: self.residual.map(|r| {
+                    Posture::NAMES
+                        .iter()
+                        .enumerate()
+                        .map(|(i, name)| ResidualJson {
+                            angle: name,
+                            rms: r.rms[i],
+                            max: r.max[i],
+                        })
+                        .collect()
+                }),
+            },
+            links: static_like.links,
+            load: static_like.load,
+            samples: self
+                .instants()
+                .iter()
+                .map(|i| SampleJson {
+                    t: i.t,
+                    links: Link::ALL
+                        .iter()
+                        .map(|&l| {
+                            let k = l.index();
+                            LinkStateJson {
+                                name: l.name(),
+                                angle: i.motion.angle[k].to_degrees(),
+                                omega: i.motion.omega[k].to_degrees(),
+                                alpha: i.motion.alpha[k].to_degrees(),
+                            }
+                        })
+                        .collect(),
+                    joints: crate::static_report::joints_json(&i.evaluation),
+                    l5s1: L5S1Json::from(&i.evaluation.l5s1),
+                })
+                .collect(),
+            peak: PeakJson {
+                t: peak.t,
+                compression: peak.evaluation.l5s1.compression,
+                within_limit: peak.evaluation.l5s1.within_limit,
+            },
+            max_load: self
+                .max_load
+                .map(|m| MaxLoadJson::new(m, self.min_safe_load)),
+            messages: self.messages(Units::Si),
+        }
+    }
+
+    /// The human printout: a block per instant, then a summary.
+    pub fn to_text(&self, units: Units) -> String {
+        let (len, force, moment) = (units.length(), units.force(), units.moment());
+        let mut s = String::new();
+        let title = match self.command {
+            "max-load" => "largest safe load for a motion (menu option 2)",
+            _ => "stress on L5/S1 during a motion (menu option 1)",
+        };
+        let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
+        let first = &self.instants()[0];
+        let head = crate::static_report::StaticCase {
+            command: self.command,
+            body: self.body,
+            options: self.options,
+            pelvis_fraction: self.pelvis_fraction,
+            posture: Posture::UPRIGHT,
+            link_angles: first.motion.angle.map(f64::to_degrees),
+            evaluation: first.evaluation,
+            max_load: None,
+            min_safe_load: None,
+        };
+        s.push_str(&head.header_lines(units));
+        let _ = writeln!(
+            s,
+            "Motion: {} over {:.3} s from t = {:.3} s{}; {} instants",
+            self.form,
+            self.duration,
+            self.start_time,
+            self.fit
+                .map(|f| format!(", fitted by {f}"))
+                .unwrap_or_default(),
+            self.instants().len()
+        );
+        if let Some(r) = self.residual {
+            let parts: Vec<String> = Posture::NAMES
+                .iter()
+                .enumerate()
+                .map(|(i, n)| format!("{n} {:.3}/{:.3}", r.rms[i], r.max[i]))
+                .collect();
+            let _ = writeln!(s, "Fit residual (deg, rms/max): {}", parts.join(", "));
+        }
+        let _ = writeln!(
+            s,
+            "Load: {:.1} {} (its mass moves with the grip)",
+            force.to_user(first.evaluation.load),
+            force.symbol
+        );
+        for i in self.instants() {
+            let e = &i.evaluation;
+            let _ = writeln!(s, "\nt = {:.4} s", i.t);
+            let _ = writeln!(
+                s,
+                "  {:<10} {:>9} {:>11} {:>12}   {:<9} {:>8} {:>8} {:>9} {:>9} {:>10}",
+                "link",
+                "θ (deg)",
+                "ω (deg/s)",
+                "α (deg/s²)",
+                "joint",
+                format!("x ({})", len.symbol),
+                format!("y ({})", len.symbol),
+                format!("Fx ({})", force.symbol),
+                format!("Fy ({})", force.symbol),
+                format!("M ({})", moment.symbol)
+            );
+            for link in Link::ALL {
+                let k = link.index();
+                let _ = write!(
+                    s,
+                    "  {:<10} {:>9.2} {:>11.3} {:>12.3}",
+                    link.label(),
+                    i.motion.angle[k].to_degrees(),
+                    i.motion.omega[k].to_degrees(),
+                    i.motion.alpha[k].to_degrees()
+                );
+                if k < 7 {
+                    let joint = Joint::ALL[k];
+                    let p = e.kinematics.joint(k);
+                    let _ = write!(
+                        s,
+                        "   {:<9} {:>8.4} {:>8.4} {:>9.1} {:>9.1} {:>10.2}",
+                        joint.label(),
+                        len.to_user(p.x),
+                        len.to_user(p.y),
+                        force.to_user(e.loads.force[k].x),
+                        force.to_user(e.loads.force[k].y),
+                        moment.to_user(e.loads.moment[k])
+                    );
+                }
+                let _ = writeln!(s);
+            }
+            let l = &e.l5s1;
+            let _ = writeln!(
+                s,
+                "  L5/S1: compression {:.1} {}, erector spinae {:.1} {}, shear {:.1} {}: {}",
+                force.to_user(l.compression),
+                force.symbol,
+                force.to_user(l.muscle_force),
+                force.symbol,
+                force.to_user(l.shear),
+                force.symbol,
+                if l.within_limit {
+                    "within the limit"
+                } else {
+                    "over the limit"
+                }
+            );
+        }
+        let peak = self.analysis.peak_instant();
+        let _ = writeln!(
+            s,
+            "\nPeak compression {:.1} {} at t = {:.4} s (limit {:.0} {})",
+            force.to_user(peak.evaluation.l5s1.compression),
+            force.symbol,
+            peak.t,
+            force.to_user(peak.evaluation.l5s1.limit),
+            force.symbol
+        );
+        if let Some(m) = self.max_load {
+            let text = match m {
+                MaxLoad::Largest(w) => format!("{:.1} {}", force.to_user(w), force.symbol),
+                MaxLoad::Unlimited => "unlimited".into(),
+                MaxLoad::NoneSafe => "none (no load is safe at every instant)".into(),
+            };
+            let _ = writeln!(s, "Largest safe load over the motion: {text}");
+        }
+        for msg in self.messages(units) {
+            let _ = writeln!(s, "note: {msg}");
+        }
+        s
+    }
+
+    /// Every instant as a CSV row: t, each link's angle/omega/alpha (deg, deg/s, deg/s²), each
+    /// joint's x, y, fx, fy, moment, and the L5/S1 figures.
+    pub fn write_csv<W: std::io::Write>(&self, writer: W) -> csv::Result<()> {
+        let mut w = csv::Writer::from_writer(writer);
+        let mut header = vec!["t".to_string()];
+        for l in Link::ALL {
+            for q in ["angle", "omega", "alpha"] {
+                header.push(format!("{}_{q}", l.name()));
+            }
+        }
+        for j in Joint::ALL {
+            for q in ["x", "y", "fx", "fy", "moment"] {
+                header.push(format!("{}_{q}", j.name()));
+            }
+        }
+        header.extend(
+            [
+                "l5s1_compression",
+                "l5s1_muscle_force",
+                "l5s1_shear",
+                "l5s1_limit",
+                "l5s1_within_limit",
+            ]
+            .map(String::from),
+        );
+        w.write_record(&header)?;
+        for i in self.instants() {
+            let e = &i.evaluation;
+            let mut row = vec![format!("{}", i.t)];
+            for k in 0..8 {
+                row.push(format!("{}", i.motion.angle[k].to_degrees()));
+                row.push(format!("{}", i.motion.omega[k].to_degrees()));
+                row.push(format!("{}", i.motion.alpha[k].to_degrees()));
+            }
+            for k in 0..7 {
+                let p = e.kinematics.joint(k);
+                for v in [
+                    p.x,
+                    p.y,
+                    e.loads.force[k].x,
+                    e.loads.force[k].y,
+                    e.loads.moment[k],
+                ] {
+                    row.push(format!("{v}"));
+                }
+            }
+            let l = &e.l5s1;
+            for v in [l.compression, l.muscle_force, l.shear, l.limit] {
+                row.push(format!("{v}"));
+            }
+            row.push(format!("{}", l.within_limit));
+            w.write_record(&row)?;
+        }
+        w.flush()?;
+        Ok(())
+    }
+}

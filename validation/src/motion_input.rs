@@ -1,0 +1,266 @@
+//! Motion input for the dynamic mode: `--from/--to` with `--duration` or `--mean-velocity`, or
+//! a file of sampled postures (CSV `t,theta1,theta2,theta8,theta5,theta6,theta7`, or JSON, an
+//! array of objects with those keys), fitted by the chosen motion fit; and the sampling.
+//! Errors name the option, or the file's line and column.
+
+use std::path::Path;
+
+use sagittal_model::trajectory::{FitResidual, Motion, MotionFit, PostureSample, Sampling};
+use sagittal_model::{ModelError, Posture};
+use serde::Deserialize;
+
+use crate::cli::{MotionArgs, MotionFitArg};
+use crate::inputs::{parse_number, posture, InputError};
+
+/// The column names of a motion file, in order.
+pub const COLUMNS: [&str; 7] = [
+    "t", "theta1", "theta2", "theta8", "theta5", "theta6", "theta7",
+];
+
+/// A motion with where it came from.
+pub struct MotionInput {
+    pub motion: Motion,
+    /// `from-to` or `samples`.
+    pub form: &'static str,
+    /// Present for a fitted motion.
+    pub residual: Option<FitResidual>,
+    /// The instants to evaluate.
+    pub times: Vec<f64>,
+}
+
+/// The motion and its sampling from the command line.
+pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
+    let (motion, form, residual) = match (&args.from, &args.to, &args.motion) {
+        (Some(from), Some(to), None) => {
+            let from = posture(from).map_err(|e| rename(e, "--posture", "--from"))?;
+            let to = posture(to).map_err(|e| rename(e, "--posture", "--to"))?;
+            let motion = match (&args.duration, &args.mean_velocity) {
+                (Some(d), None) => Motion::slote_stone(&from, &to, parse_number("--duration", d)?)
+                    .map_err(|e| rename(e, "duration", "--duration"))?,
+                (None, Some(v)) => Motion::with_mean_trunk_velocity(
+                    &from,
+                    &to,
+                    parse_number("--mean-velocity", v)?,
+                )
+                .map_err(|e| rename(e, "mean_velocity", "--mean-velocity"))?,
+                _ => {
+                    return Err(ModelError::new(
+                        "--from/--to",
+                        "no movement time",
+                        "--duration SECONDS or --mean-velocity DEG_PER_S",
+                    ))
+                }
+            };
+            (motion, "from-to", None)
+        }
+        (None, None, Some(path)) => {
+            if args.duration.is_some() || args.mean_velocity.is_some() {
+                return Err(ModelError::new(
+                    "--motion",
+                    path.display(),
+                    "no --duration or --mean-velocity with a motion file (its times set the duration)",
+                ));
+            }
+            let samples = read_samples(path)?;
+            let fit = match args.motion_fit {
+                MotionFitArg::SloteStone => MotionFit::SloteStone,
+                MotionFitArg::Spline => MotionFit::Spline {
+                    smoothing: args
+                        .smoothing
+                        .as_deref()
+                        .map(|s| parse_number("--smoothing", s))
+                        .transpose()?,
+                },
+            };
+            let (motion, residual) =
+                Motion::fit(&samples, fit).map_err(|e| rename(e, "smoothing", "--smoothing"))?;
+            (motion, "samples", Some(residual))
+        }
+        _ => {
+            return Err(ModelError::new(
+                "motion",
+                "none given",
+                "--from ANGLES --to ANGLES with --duration or --mean-velocity, or --motion FILE",
+            ))
+        }
+    };
+    let sampling = match (&args.samples, &args.step) {
+        (Some(n), None) => {
+            let n = n.trim().parse::<usize>().map_err(|_| {
+                ModelError::new(
+                    "--samples",
+                    format!("'{n}'"),
+                    "a whole number of instants, at least 2",
+                )
+            })?;
+            Sampling::Samples(n)
+        }
+        (None, Some(dt)) => Sampling::Step(parse_number("--step", dt)?),
+        _ => Sampling::Samples(5),
+    };
+    let times = motion
+        .sample_times(sampling)
+        .map_err(|e| match e.field.as_str() {
+            "samples" => rename(e, "samples", "--samples"),
+            _ => rename(e, "step", "--step"),
+        })?;
+    Ok(MotionInput {
+        motion,
+        form,
+        residual,
+        times,
+    })
+}
+
+fn rename(e: ModelError, from: &str, to: &str) -> ModelError {
+    ModelError {
+        field: e.field.replacen(from, to, 1),
+        ..e
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JsonSample {
+    t: f64,
+    theta1: f64,
+    theta2: f64,
+    theta8: f64,
+    theta5: f64,
+    theta6: f64,
+    theta7: f64,
+}
+
+/// Reads sampled postures from a CSV or (by its `.json` extension) JSON file.
+pub fn read_samples(path: &Path) -> Result<Vec<PostureSample>, InputError> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| ModelError::new("--motion", &name, format!("a readable file ({e})")))?;
+    let samples = if path
+        .extension()
+        .is_some_and(|x| x.eq_ignore_ascii_case("json"))
+    {
+        let rows: Vec<JsonSample> = serde_json::from_str(&text).map_err(|e| {
+            ModelError::new(
+                format!("--motion {name} line {} column {}", e.line(), e.column()),
+                format!("{e}"),
+                "a JSON array of {t, theta1, theta2, theta8, theta5, theta6, theta7} objects",
+            )
+        })?;
+        let labels: Vec<String> = (1..=rows.len())
+            .map(|i| format!("--motion {name} sample {i}"))
+            .collect();
+        let samples = rows
+            .iter()
+            .zip(&labels)
+            .map(|(r, at)| {
+                sample(
+                    &[
+                        r.t, r.theta1, r.theta2, r.theta8, r.theta5, r.theta6, r.theta7,
+                    ],
+                    at,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        (samples, labels)
+    } else {
+        read_csv(&text, &name)?
+    };
+    check_order(&samples.0, &samples.1, &name)?;
+    Ok(samples.0)
+}
+
+/// The samples with, for each, where it is in the file (for messages).
+type Located = (Vec<PostureSample>, Vec<String>);
+
+fn read_csv(text: &str, name: &str) -> Result<Located, InputError> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let headers = reader
+        .headers()
+        .map_err(|e| ModelError::new(format!("--motion {name} line 1"), e, "a CSV header"))?
+        .clone();
+    let columns: Vec<usize> = COLUMNS
+        .iter()
+        .map(|c| {
+            headers.iter().position(|h| h == *c).ok_or_else(|| {
+                ModelError::new(
+                    format!("--motion {name} line 1"),
+                    format!("header '{}'", headers.iter().collect::<Vec<_>>().join(",")),
+                    format!(
+                        "a column named {c} (header t,theta1,theta2,theta8,theta5,theta6,theta7)"
+                    ),
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut samples = Vec::new();
+    let mut labels = Vec::new();
+    for record in reader.records() {
+        let record = record.map_err(|e| {
+            let line = e.position().map(|p| p.line()).unwrap_or(0);
+            ModelError::new(
+                format!("--motion {name} line {line}"),
+                e,
+                "a CSV row with one cell per column",
+            )
+        })?;
+        let line = record.position().map(|p| p.line()).unwrap_or(0);
+        let mut values = [0.0; 7];
+        for (k, &col) in columns.iter().enumerate() {
+            let cell = record.get(col).unwrap_or("");
+            values[k] = match cell.parse::<f64>() {
+                Ok(v) if v.is_finite() => v,
+                _ => {
+                    return Err(ModelError::new(
+                        format!("--motion {name} line {line} column {}", COLUMNS[k]),
+                        format!("'{cell}'"),
+                        "a finite number",
+                    ))
+                }
+            };
+        }
+        let at = format!("--motion {name} line {line}");
+        samples.push(sample(&values, &at)?);
+        labels.push(at);
+    }
+    Ok((samples, labels))
+}
+
+fn sample(values: &[f64; 7], at: &str) -> Result<PostureSample, InputError> {
+    if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+        return Err(ModelError::new(
+            format!("{at} {}", COLUMNS[k]),
+            values[k],
+            "a finite number",
+        ));
+    }
+    let posture = Posture::from_array([
+        values[1], values[2], values[3], values[4], values[5], values[6],
+    ])?;
+    Ok(PostureSample {
+        t: values[0],
+        posture,
+    })
+}
+
+fn check_order(samples: &[PostureSample], labels: &[String], name: &str) -> Result<(), InputError> {
+    if samples.len() < 2 {
+        return Err(ModelError::new(
+            format!("--motion {name}"),
+            format!("{} sample(s)", samples.len()),
+            "at least two postures",
+        ));
+    }
+    for (i, pair) in samples.windows(2).enumerate() {
+        if pair[1].t <= pair[0].t {
+            return Err(ModelError::new(
+                format!("{} t", labels[i + 1]),
+                pair[1].t,
+                format!("a time after the previous sample's {} s", pair[0].t),
+            ));
+        }
+    }
+    Ok(())
+}
