@@ -43,6 +43,31 @@ impl Cycloid {
     }
 }
 
+/// The phase s ∈ [0, 1] at which the cycloidal law has covered `fraction` of its
+/// displacement: the inverse of s − sin(2πs)/2π, which is strictly increasing (its derivative
+/// 1 − cos 2πs is positive inside the interval), found by bisection to the last bit.
+pub fn cycloid_phase(fraction: f64) -> f64 {
+    let f = fraction.clamp(0.0, 1.0);
+    // The law is flat (cubic) at both ends; solving near s = 1 would lose the last digits of f
+    // to rounding, so the upper half is solved by the symmetry f(1 − s) = 1 − f(s).
+    if f > 0.5 {
+        return 1.0 - cycloid_phase(1.0 - f);
+    }
+    if f == 0.0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (0.0f64, 0.5f64);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if mid - (TAU * mid).sin() / TAU < f {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
 /// A cubic (or lower-order) piecewise polynomial in csaps' pp form, with its derivatives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PiecewisePolynomial {

@@ -335,6 +335,16 @@ pub enum ReproduceWhat {
         #[arg(long)]
         json: bool,
     },
+    /// Case study 1, Fig. 5: L5/S1 compression against trunk angle in a stoop lift with
+    /// 300 N, static and dynamic at 25 and 40 deg/s, 50th-percentile male.
+    Fig5 {
+        /// Print JSON instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Write the SVG plot of the three curves.
+        #[arg(long, value_name = "FILE")]
+        plot: Option<PathBuf>,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -13,7 +13,7 @@ use crate::cli::{
     BodyArgs, ChoiceArgs, Cli, Command, FormulationArg, MotionArgs, OutputArgs, ReproduceWhat,
 };
 use crate::dynamic_report::DynamicCase;
-use crate::figure::{write_motion_plot, write_stick_figure};
+use crate::figure::{write_fig5_plot, write_motion_plot, write_stick_figure};
 use crate::inputs;
 use crate::motion_input;
 use crate::reproduce;
@@ -104,6 +104,22 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
                     writeln!(out)?;
                 } else {
                     write!(out, "{}", reproduce::table3_text(&report))?;
+                }
+                Ok(())
+            }
+            ReproduceWhat::Fig5 { json, plot } => {
+                if let Some(path) = &plot {
+                    check_writable("--plot", path)?;
+                }
+                let report = reproduce::fig5::report()?;
+                if let Some(path) = &plot {
+                    write_fig5_plot(path, &report)?;
+                }
+                if json {
+                    serde_json::to_writer_pretty(&mut *out, &report)?;
+                    writeln!(out)?;
+                } else {
+                    write!(out, "{}", reproduce::fig5::text(&report))?;
                 }
                 Ok(())
             }

@@ -218,3 +218,88 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
         .with_context(|| format!("writing the plot to {}", path.display()))?;
     Ok(())
 }
+
+/// Writes the case-study-1 plot (the paper's Fig. 5): L5/S1 compression against trunk angle,
+/// static and dynamic at each speed, with the limit and the paper's five angles marked.
+pub fn write_fig5_plot(path: &Path, report: &crate::reproduce::fig5::Fig5Report) -> Result<()> {
+    let root = SVGBackend::new(path, (760, 520)).into_drawing_area();
+    root.fill(&WHITE).context("drawing the plot")?;
+    let top = report
+        .curve
+        .iter()
+        .flat_map(|p| {
+            std::iter::once(p.static_compression).chain(p.dynamic.iter().map(|d| d.compression))
+        })
+        .fold(report.limit, f64::max)
+        * 1.05;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "Case study 1: stoop lift, {} N (Khalil & Ramadan 1988, Fig. 5)",
+                report.load
+            ),
+            ("sans-serif", 16),
+        )
+        .margin(14)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..80.0, 0.0..top)?;
+    chart
+        .configure_mesh()
+        .x_desc("trunk angle θ8 from the horizontal (deg)")
+        .y_desc("L5/S1 compression (N)")
+        .draw()?;
+    let colours = [RGBColor(40, 90, 180), RGBColor(200, 120, 0)];
+    chart
+        .draw_series(LineSeries::new(
+            report
+                .curve
+                .iter()
+                .map(|p| (p.trunk_angle, p.static_compression)),
+            BLACK.stroke_width(2),
+        ))?
+        .label("static")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLACK));
+    for (k, colour) in colours.iter().enumerate() {
+        let v = report.curve[0].dynamic[k].mean_velocity;
+        let c = *colour;
+        chart
+            .draw_series(LineSeries::new(
+                report
+                    .curve
+                    .iter()
+                    .map(|p| (p.trunk_angle, p.dynamic[k].compression)),
+                c.stroke_width(2),
+            ))?
+            .label(format!("dynamic {v} deg/s"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], c));
+        chart.draw_series(
+            report
+                .paper_angles
+                .iter()
+                .map(|p| Circle::new((p.trunk_angle, p.dynamic[k].compression), 4, c.filled())),
+        )?;
+    }
+    chart.draw_series(
+        report
+            .paper_angles
+            .iter()
+            .map(|p| Circle::new((p.trunk_angle, p.static_compression), 4, BLACK.filled())),
+    )?;
+    chart
+        .draw_series(LineSeries::new(
+            [(0.0, report.limit), (80.0, report.limit)],
+            RGBColor(200, 40, 40).stroke_width(1),
+        ))?
+        .label(format!("limit {:.0} N", report.limit))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(200, 40, 40)));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    root.present()
+        .with_context(|| format!("writing the plot to {}", path.display()))?;
+    Ok(())
+}
