@@ -14,6 +14,7 @@
 pub mod anthropometry;
 pub mod body;
 pub mod compression;
+pub mod critical;
 pub mod dynamics;
 pub mod error;
 pub mod evaluation;

@@ -1,0 +1,110 @@
+//! The grid of postures (MODEL.md, "Critical postures"): every posture whose six input angles
+//! are integer multiples of their increments and whose joint angles lie in the ranges of
+//! motion, so that two programs sweeping the same range at the same increments consider the
+//! same postures. An angle is `k · increment` degrees for an integer `k`, computed as exactly
+//! that product, and each range-of-motion test is the very expression of
+//! [`crate::posture::joint_angles`], so the grid is the set `evaluate_static` accepts.
+
+use crate::error::ModelError;
+use crate::posture::{JointRange, Posture, RANGES_OF_MOTION};
+
+/// The increment of each input angle, degrees, in input order θ1, θ2, θ8, θ5, θ6, θ7.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Increments(pub [f64; 6]);
+
+/// The joint whose range of motion bounds each input angle's sweep, in input order: θ1 the
+/// ankle, θ2 the knee (from θ1), θ8 the hip (from θ2), θ5 the shoulder (from θ4), θ6 the elbow,
+/// θ7 the wrist.
+pub const BOUNDING_JOINT: [usize; 6] = [0, 1, 2, 4, 5, 6];
+
+/// The default increment, degrees (MODEL.md).
+pub const DEFAULT_INCREMENT: f64 = 5.0;
+
+impl Default for Increments {
+    fn default() -> Self {
+        Increments([DEFAULT_INCREMENT; 6])
+    }
+}
+
+impl Increments {
+    /// Checks each increment: finite, above zero and no larger than the span of the range of
+    /// motion it steps through (a larger step could miss the range entirely).
+    pub fn new(values: [f64; 6]) -> Result<Self, ModelError> {
+        for (i, &v) in values.iter().enumerate() {
+            let r: &JointRange = &RANGES_OF_MOTION[BOUNDING_JOINT[i]];
+            let span = r.max - r.min;
+            if !(v.is_finite() && v > 0.0 && v <= span) {
+                return Err(ModelError::new(
+                    format!("step.{}", Posture::NAMES[i]),
+                    v,
+                    format!(
+                        "an increment in degrees above 0 and at most {span} (the span of the {} \
+                         range of motion, {} from {}° to {}°)",
+                        r.joint, r.definition, r.min, r.max
+                    ),
+                ));
+            }
+        }
+        Ok(Increments(values))
+    }
+
+    /// The same increment for all six angles.
+    pub fn uniform(value: f64) -> Result<Self, ModelError> {
+        Self::new([value; 6])
+    }
+
+    /// The angle of grid index `k` for input angle `i`, degrees.
+    #[inline]
+    pub fn angle(&self, i: usize, k: i32) -> f64 {
+        k as f64 * self.0[i]
+    }
+}
+
+/// The grid indices of a posture: input angle `i` is `key[i] · increment[i]`. Ordered
+/// lexicographically, which breaks ties between equally bad postures the same way every run.
+pub type GridKey = [i32; 6];
+
+/// The posture of a grid key.
+pub fn posture_of(key: &GridKey, increments: &Increments) -> Posture {
+    let a = |i| increments.angle(i, key[i]);
+    Posture {
+        theta1: a(0),
+        theta2: a(1),
+        theta8: a(2),
+        theta5: a(3),
+        theta6: a(4),
+        theta7: a(5),
+    }
+}
+
+/// The inclusive range of grid indices `k` of input angle `i` whose angle passes `inside`,
+/// given that `inside` holds on one interval of angles within roughly [`lo`, `hi`] degrees:
+/// it starts one step wider on both sides and shrinks each end until the exact test passes.
+/// Empty when `first > last`.
+#[inline]
+pub fn index_range(
+    increments: &Increments,
+    i: usize,
+    lo: f64,
+    hi: f64,
+    inside: impl Fn(f64) -> bool,
+) -> (i32, i32) {
+    let step = increments.0[i];
+    let mut first = (lo / step).floor() as i32 - 1;
+    let mut last = (hi / step).ceil() as i32 + 1;
+    while first <= last && !inside(increments.angle(i, first)) {
+        first += 1;
+    }
+    while last >= first && !inside(increments.angle(i, last)) {
+        last -= 1;
+    }
+    (first, last)
+}
+
+/// Whether `angle` lies in joint `j`'s range of motion, as
+/// [`crate::posture::range_of_motion_violation`] tests it.
+#[inline]
+pub fn in_range(j: usize, angle: f64) -> bool {
+    let r = &RANGES_OF_MOTION[j];
+    angle >= r.min && angle <= r.max
+}

@@ -1,0 +1,22 @@
+//! Critical postures of a lift (the paper's menu option 5; §2.2, last paragraph): every posture
+//! a worker may take while the hands move through a lifting range is simulated, and the ones
+//! whose L5/S1 compression reaches the limit are reported, with the worst and most favourable
+//! posture in each band of hand height.
+//!
+//! MODEL.md, "Critical postures", fixes what the paper leaves open: the six [`range`]s and
+//! their reference heights, the [`grid`] of postures (each input angle an integer multiple of
+//! its increment, within the ranges of motion) and the filters a posture must pass to be kept
+//! ([`checks`]: balance, floor, clearance of the links drawn as capsules of [`clearance`]
+//! thickness). [`sweep`] is the exhaustive, parallel sweep.
+
+pub mod checks;
+pub mod clearance;
+pub mod grid;
+pub mod range;
+pub mod sweep;
+
+pub use checks::{posture_checks, PostureChecks};
+pub use clearance::{ClearancePairs, CAPSULE_RADIUS_FRACTION};
+pub use grid::{GridKey, Increments};
+pub use range::{LiftRange, ReferenceHeights};
+pub use sweep::{sweep, Band, BandResult, CriticalPosture, Extreme, SweepResult, SweepSpec};

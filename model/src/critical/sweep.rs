@@ -1,0 +1,741 @@
+//! The exhaustive sweep of a lifting range (menu option 5; §2.2, last paragraph): every grid
+//! posture is considered, the kept ones are binned by grip height, and per band the worst
+//! posture (highest L5/S1 compression at the given load), the most favourable one (largest
+//! safe load) and the largest load safe in every kept posture are found, with the critical
+//! postures (compression at or over the limit).
+//!
+//! Why it is fast: the static model is a sum over links, so the loops nest from the ankle out
+//! — θ1, θ2, θ8 (legs and trunk), then θ5, θ6, θ7 (the arm) — and each level adds only its own
+//! link's terms to the partial sums of the levels outside it: position, centre-of-mass moment
+//! about the ankle (balance), moment about L5/S1. The innermost loop over θ7 places the hand
+//! and finishes the sums. The largest safe load is the closed form of
+//! [`SafeLoadInterval`]. Subtrees whose every posture fails a rule that does not depend on the
+//! inner angles (a joint below the floor, two trunk links overlapping, a grip that cannot reach
+//! the range) are counted, not visited. The (θ1, θ2) pairs are spread over the cores with
+//! rayon; each worker keeps one accumulator per band, so memory does not grow with the grid.
+//!
+//! The figures equal the static model's up to rounding (summation order differs); positions
+//! and grip heights are computed with the same operations as [`crate::kinematics`], bit for
+//! bit, so a posture falls into the same band either way.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use rayon::prelude::*;
+
+use crate::body::Body;
+use crate::compression::ERECTOR_SPINAE_LEVER_ARM;
+use crate::critical::clearance::{
+    capsules_intersect_fast, point_segment_distance, ClearancePairs, AMBIGUITY,
+    CAPSULE_RADIUS_FRACTION,
+};
+use crate::critical::grid::{in_range, index_range, posture_of, GridKey, Increments};
+use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
+use crate::error::ModelError;
+use crate::evaluation::{check_load, Options};
+use crate::kinematics::{direction, Vec2};
+use crate::links::{Link, LINK_COUNT};
+use crate::max_load::SafeLoadInterval;
+use crate::posture::Posture;
+use crate::units::GRAVITY;
+
+/// The default width of a band of grip height, m (5 cm).
+pub const DEFAULT_BAND: f64 = 0.05;
+/// The default number of critical postures listed (all are counted).
+pub const DEFAULT_CRITICAL_CAP: usize = 100;
+/// At most this many bands: a finer band than range / 100 000 says nothing more and would only
+/// cost memory per worker.
+pub const MAX_BANDS: usize = 100_000;
+
+/// What to sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepSpec {
+    pub range: LiftRange,
+    pub increments: Increments,
+    /// Width of a band of grip height, m.
+    pub band: f64,
+    /// The load in the hands, N; `None` sweeps the body alone (balance without a load) and the
+    /// results that matter are the safe loads.
+    pub load: Option<f64>,
+    pub clearance: ClearancePairs,
+    /// How many critical postures are listed, the highest compression first.
+    pub critical_cap: usize,
+}
+
+impl SweepSpec {
+    /// Checks the band (above zero) and the load (zero or more).
+    pub fn new(
+        range: LiftRange,
+        increments: Increments,
+        band: f64,
+        load: Option<f64>,
+        clearance: ClearancePairs,
+        critical_cap: usize,
+    ) -> Result<Self, ModelError> {
+        if !(band.is_finite() && band > 0.0) {
+            return Err(ModelError::new(
+                "band",
+                band,
+                "a band of grip height in metres above 0",
+            ));
+        }
+        if let Some(w) = load {
+            check_load(w)?;
+        }
+        Ok(SweepSpec {
+            range,
+            increments,
+            band,
+            load,
+            clearance,
+            critical_cap,
+        })
+    }
+}
+
+/// A band of grip height, m above the floor: `low ≤ h < high` (the last band includes its top).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    pub low: f64,
+    pub high: f64,
+}
+
+/// One posture singled out by the sweep, with the figure it was singled out for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extreme {
+    pub key: GridKey,
+    pub posture: Posture,
+    /// The compression (N) for a worst posture; the largest safe load (N; `+∞` when every load
+    /// is safe, `−∞` when none is) for a best one or the band's safe-in-every load.
+    pub value: f64,
+    /// m above the floor.
+    pub grip_height: f64,
+}
+
+/// The results for one band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandResult {
+    pub band: Band,
+    /// Kept postures with their grip in this band.
+    pub kept: u64,
+    /// Highest compression at the load.
+    pub worst: Option<Extreme>,
+    /// Largest safe load (the most favourable posture).
+    pub best: Option<Extreme>,
+    /// Smallest of the largest safe loads: the load safe in every kept posture of the band,
+    /// with the posture that limits it.
+    pub safe_in_every: Option<Extreme>,
+}
+
+/// A posture whose compression at the load reaches the limit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CriticalPosture {
+    pub key: GridKey,
+    pub posture: Posture,
+    pub compression: f64,
+    pub grip_height: f64,
+}
+
+/// What a sweep found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepResult {
+    pub spec: SweepSpec,
+    pub heights: ReferenceHeights,
+    /// The range's grip heights, m above the floor.
+    pub grip_low: f64,
+    pub grip_high: f64,
+    /// The load the sweep was run with, N (0 without one).
+    pub load: f64,
+    /// The compression limit, N.
+    pub limit: f64,
+    /// Grid postures considered: every posture of the grid.
+    pub considered: u64,
+    /// Of those, the ones that reached the innermost loop (the rest were decided by a rule
+    /// that holds for their whole subtree).
+    pub visited: u64,
+    /// Postures that passed every filter and lie in the range.
+    pub kept: u64,
+    pub bands: Vec<BandResult>,
+    /// The critical postures, highest compression first, at most `critical_cap` of them.
+    pub critical: Vec<CriticalPosture>,
+    /// How many kept postures are critical.
+    pub critical_total: u64,
+}
+
+/// Per-band running extremes inside a worker. NaN marks "none yet" for the safe loads, which
+/// may legitimately be ±∞.
+#[derive(Debug, Clone, Copy)]
+struct BandAcc {
+    kept: u64,
+    worst: f64,
+    worst_at: (GridKey, f64),
+    best: f64,
+    best_at: (GridKey, f64),
+    least: f64,
+    least_at: (GridKey, f64),
+}
+
+impl BandAcc {
+    const EMPTY: BandAcc = BandAcc {
+        kept: 0,
+        worst: f64::NEG_INFINITY,
+        worst_at: ([0; 6], 0.0),
+        best: f64::NAN,
+        best_at: ([0; 6], 0.0),
+        least: f64::NAN,
+        least_at: ([0; 6], 0.0),
+    };
+
+    /// Combines two workers' extremes; on a tie the smaller key wins, as it does within a
+    /// worker (keys arrive in increasing order there), so the result is the same however rayon
+    /// splits the work.
+    fn merge(mut self, o: &BandAcc) -> BandAcc {
+        self.kept += o.kept;
+        if o.worst > self.worst || (o.worst == self.worst && o.worst_at.0 < self.worst_at.0) {
+            self.worst = o.worst;
+            self.worst_at = o.worst_at;
+        }
+        let better = |a: f64, ak: &GridKey, b: f64, bk: &GridKey, more: bool| {
+            if b.is_nan() {
+                false
+            } else if a.is_nan() {
+                true
+            } else if b == a {
+                bk < ak
+            } else {
+                (b > a) == more
+            }
+        };
+        if better(self.best, &self.best_at.0, o.best, &o.best_at.0, true) {
+            self.best = o.best;
+            self.best_at = o.best_at;
+        }
+        if better(self.least, &self.least_at.0, o.least, &o.least_at.0, false) {
+            self.least = o.least;
+            self.least_at = o.least_at;
+        }
+        self
+    }
+}
+
+/// One worker's results.
+#[derive(Debug, Clone)]
+struct Acc {
+    considered: u64,
+    visited: u64,
+    kept: u64,
+    bands: Vec<BandAcc>,
+    critical: Vec<CriticalPosture>,
+    critical_total: u64,
+    cap: usize,
+}
+
+impl Acc {
+    fn new(bands: usize, cap: usize) -> Acc {
+        Acc {
+            considered: 0,
+            visited: 0,
+            kept: 0,
+            bands: vec![BandAcc::EMPTY; bands],
+            critical: Vec::new(),
+            critical_total: 0,
+            cap,
+        }
+    }
+
+    fn push_critical(&mut self, c: CriticalPosture) {
+        self.critical_total += 1;
+        if self.cap == 0 {
+            return;
+        }
+        self.critical.push(c);
+        if self.critical.len() >= 2 * self.cap.max(16) {
+            self.trim_critical();
+        }
+    }
+
+    fn trim_critical(&mut self) {
+        self.critical.sort_by(|a, b| {
+            b.compression
+                .total_cmp(&a.compression)
+                .then_with(|| a.key.cmp(&b.key))
+        });
+        self.critical.truncate(self.cap);
+    }
+
+    fn merge(mut self, other: Acc) -> Acc {
+        self.considered += other.considered;
+        self.visited += other.visited;
+        self.kept += other.kept;
+        for (a, b) in self.bands.iter_mut().zip(&other.bands) {
+            *a = a.merge(b);
+        }
+        self.critical.extend(other.critical);
+        self.critical_total += other.critical_total;
+        self.trim_critical();
+        self
+    }
+}
+
+/// Everything about the body the loops need, in the form they need it.
+struct Frame {
+    length: [f64; LINK_COUNT],
+    com_fraction: [f64; LINK_COUNT],
+    mass: [f64; LINK_COUNT],
+    radius: [f64; LINK_COUNT],
+    /// Hand: wrist to grip, m (the grip is the hand's centre of mass).
+    to_grip: f64,
+    heel: Vec2,
+    toe: Vec2,
+    foot_com_x: f64,
+    ankle_height: f64,
+    floor_y: f64,
+    /// The range's grip heights, above the floor.
+    grip_low: f64,
+    grip_high: f64,
+    band: f64,
+    bands: usize,
+    load: f64,
+    load_mass: f64,
+    limit: f64,
+    pairs: Vec<(usize, usize)>,
+    /// Direction tables for θ5, θ6, θ7 by grid index, offset by `table_offset`.
+    table_offset: i32,
+    dir: [Vec<Vec2>; 3],
+}
+
+impl Frame {
+    #[inline]
+    fn dir(&self, which: usize, k: i32) -> Vec2 {
+        self.dir[which][(k + self.table_offset) as usize]
+    }
+
+    #[inline]
+    fn band_of(&self, h: f64) -> usize {
+        (((h - self.grip_low) / self.band).floor() as usize).min(self.bands - 1)
+    }
+
+    fn pair_clear(&self, i: usize, j: usize, seg: &[(Vec2, Vec2); LINK_COUNT]) -> bool {
+        !capsules_intersect_fast(
+            seg[i].0,
+            seg[i].1,
+            self.radius[i],
+            seg[j].0,
+            seg[j].1,
+            self.radius[j],
+        )
+    }
+}
+
+/// The band that grip height `h` (m above the floor, within the range) falls in, for a range
+/// starting at `low` with bands of `band` m and `count` bands.
+pub fn band_index(h: f64, low: f64, band: f64, count: usize) -> usize {
+    (((h - low) / band).floor() as usize).min(count - 1)
+}
+
+/// Arm angles are at most 720° from zero by the ranges of motion (θ7 ≤ θ4 + 80 + 150 with θ4
+/// below 330°, and symmetrically below): the direction tables span that.
+const TABLE_SPAN_DEG: f64 = 720.0;
+
+/// Sweeps `spec.range` for `body` under `options` (trunk split and limit). `progress` is
+/// called with (done, total) units of work as they finish, from any thread.
+pub fn sweep(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> Result<SweepResult, ModelError> {
+    let a = &body.anthropometry;
+    let heights = ReferenceHeights::of(body);
+    let (grip_low, grip_high) = heights.bounds(spec.range);
+    let bands_f = ((grip_high - grip_low) / spec.band).ceil().max(1.0);
+    if bands_f > MAX_BANDS as f64 {
+        return Err(ModelError::new(
+            "band",
+            spec.band,
+            format!(
+                "a band of at least {:.3e} m (at most {MAX_BANDS} bands over the {:.3} m range)",
+                (grip_high - grip_low) / MAX_BANDS as f64,
+                grip_high - grip_low
+            ),
+        ));
+    }
+    let bands = bands_f as usize;
+    let load = spec.load.unwrap_or(0.0);
+    let inc = spec.increments;
+    let min_step = inc.0[3..].iter().cloned().fold(f64::INFINITY, f64::min);
+    let table_offset = (TABLE_SPAN_DEG / min_step).ceil() as i32 + 2;
+    let dir = [3, 4, 5].map(|i| {
+        (-table_offset..=table_offset)
+            .map(|k| direction(inc.angle(i, k).to_radians()))
+            .collect::<Vec<_>>()
+    });
+    let seg = &body.segments;
+    let heel = Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
+    let frame = Frame {
+        length: std::array::from_fn(|i| seg[i].length),
+        com_fraction: std::array::from_fn(|i| seg[i].com_fraction),
+        mass: std::array::from_fn(|i| seg[i].mass),
+        radius: CAPSULE_RADIUS_FRACTION.map(|f| f * a.stature),
+        to_grip: seg[Link::Hand.index()].com_fraction * seg[Link::Hand.index()].length,
+        heel,
+        toe: heel + Vec2::new(a.foot_length, 0.0),
+        foot_com_x: (heel + Vec2::new(seg[0].com_fraction * a.foot_length, 0.0)).x,
+        ankle_height: a.ankle_height,
+        floor_y: heel.y,
+        grip_low,
+        grip_high,
+        band: spec.band,
+        bands,
+        load,
+        load_mass: load / GRAVITY,
+        limit: options.limit.newtons(a.sex),
+        pairs: spec.clearance.pairs(),
+        table_offset,
+        dir,
+    };
+
+    // Work units: the (θ1, θ2) pairs of the grid.
+    let (k1_first, k1_last) = index_range(&inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
+    let mut units = Vec::new();
+    for k1 in k1_first..=k1_last {
+        let t1 = inc.angle(0, k1);
+        let (f, l) = index_range(&inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
+        units.extend((f..=l).map(|k2| (k1, k2)));
+    }
+    let total = units.len() as u64;
+    let done = AtomicU64::new(0);
+    let acc = units
+        .par_iter()
+        .fold(
+            || Acc::new(bands, spec.critical_cap),
+            |mut acc, &(k1, k2)| {
+                sweep_legs(body, options, &inc, &frame, k1, k2, &mut acc);
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                acc
+            },
+        )
+        .reduce(|| Acc::new(bands, spec.critical_cap), Acc::merge);
+
+    let extreme = |value: f64, (key, h): (GridKey, f64)| Extreme {
+        key,
+        posture: posture_of(&key, &inc),
+        value,
+        grip_height: h,
+    };
+    let band_results = acc
+        .bands
+        .iter()
+        .enumerate()
+        .map(|(b, ba)| BandResult {
+            band: Band {
+                low: grip_low + b as f64 * spec.band,
+                high: (grip_low + (b + 1) as f64 * spec.band).min(grip_high),
+            },
+            kept: ba.kept,
+            worst: (ba.kept > 0).then(|| extreme(ba.worst, ba.worst_at)),
+            best: (!ba.best.is_nan()).then(|| extreme(ba.best, ba.best_at)),
+            safe_in_every: (!ba.least.is_nan()).then(|| extreme(ba.least, ba.least_at)),
+        })
+        .collect();
+    let mut critical = acc.critical;
+    critical.sort_by(|a, b| {
+        b.compression
+            .total_cmp(&a.compression)
+            .then_with(|| a.key.cmp(&b.key))
+    });
+    critical.truncate(spec.critical_cap);
+    Ok(SweepResult {
+        spec: *spec,
+        heights,
+        grip_low,
+        grip_high,
+        load,
+        limit: frame.limit,
+        considered: acc.considered,
+        visited: acc.visited,
+        kept: acc.kept,
+        bands: band_results,
+        critical,
+        critical_total: acc.critical_total,
+    })
+}
+
+/// The grid indices of θ5 for torso angle θ4 (shoulder range of motion).
+#[inline]
+fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
+    index_range(inc, 3, t4 - 240.0, t4, |t5| in_range(4, t5 - t4 + 180.0))
+}
+#[inline]
+fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
+    index_range(inc, 4, t5, t5 + 150.0, |t6| in_range(5, t6 - t5))
+}
+#[inline]
+fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
+    index_range(inc, 5, t6 - 80.0, t6 + 80.0, |t7| in_range(6, t7 - t6))
+}
+
+#[inline]
+fn span((first, last): (i32, i32)) -> u64 {
+    if last >= first {
+        (last - first + 1) as u64
+    } else {
+        0
+    }
+}
+
+/// The number of grid arm postures (θ6, θ7) for a given θ5.
+fn count_from_theta6(inc: &Increments, t5: f64) -> u64 {
+    let (f6, l6) = theta6_range(inc, t5);
+    (f6..=l6)
+        .map(|k6| span(theta7_range(inc, inc.angle(4, k6))))
+        .sum()
+}
+
+/// The number of grid arm postures (θ5, θ6, θ7) for a given θ4.
+fn count_from_theta5(inc: &Increments, t4: f64) -> u64 {
+    let (f5, l5) = theta5_range(inc, t4);
+    (f5..=l5)
+        .map(|k5| count_from_theta6(inc, inc.angle(3, k5)))
+        .sum()
+}
+
+/// All postures with the given θ1, θ2: the loops over θ8 and the arm.
+fn sweep_legs(
+    body: &Body,
+    options: &Options,
+    inc: &Increments,
+    f: &Frame,
+    k1: i32,
+    k2: i32,
+    acc: &mut Acc,
+) {
+    let l = &body.anthropometry.lengths;
+    let (t1, t2) = (inc.angle(0, k1), inc.angle(1, k2));
+    let ankle = Vec2::zeros();
+    let d1 = direction(t1.to_radians());
+    let d2 = direction(t2.to_radians());
+    let knee = ankle + f.length[1] * d1;
+    let hip = knee + f.length[2] * d2;
+    let com1 = ankle + f.com_fraction[1] * (f.length[1] * d1);
+    let com2 = knee + f.com_fraction[2] * (f.length[2] * d2);
+    let sx_legs = f.mass[0] * f.foot_com_x + f.mass[1] * com1.x + f.mass[2] * com2.x;
+    let legs_above_floor = knee.y >= f.floor_y && hip.y >= f.floor_y;
+
+    let (f8, l8) = index_range(inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8));
+    for k8 in f8..=l8 {
+        let t8 = inc.angle(2, k8);
+        let trunk = Posture {
+            theta1: t1,
+            theta2: t2,
+            theta8: t8,
+            ..Posture::UPRIGHT
+        };
+        let (t3, t4) = options
+            .trunk_split
+            .trunk_link_angles(&trunk, l.pelvis, l.torso);
+        if !in_range(3, t4 - t3) {
+            continue; // not a grid posture: L5/S1 out of its range of motion
+        }
+        let d3 = direction(t3.to_radians());
+        let d4 = direction(t4.to_radians());
+        let l5s1 = hip + f.length[3] * d3;
+        let shoulder = l5s1 + f.length[4] * d4;
+        let com3 = hip + f.com_fraction[3] * (f.length[3] * d3);
+        let com4 = l5s1 + f.com_fraction[4] * (f.length[4] * d4);
+
+        let mut seg = [(Vec2::zeros(), Vec2::zeros()); LINK_COUNT];
+        seg[0] = (f.heel, f.toe);
+        seg[1] = (ankle, knee);
+        seg[2] = (knee, hip);
+        seg[3] = (hip, l5s1);
+        seg[4] = (l5s1, shoulder);
+
+        // The grip is within arm's reach of the shoulder: if no grip height of the range can
+        // be reached, or a joint of the legs and trunk is below the floor, or two of their
+        // capsules overlap, every arm posture fails too. (The slack covers rounding only.)
+        let reach = f.length[5] + f.length[6] + f.to_grip + 1e-9;
+        let shoulder_h = height_above_floor(shoulder.y, f.ankle_height);
+        let prune = !legs_above_floor
+            || l5s1.y < f.floor_y
+            || shoulder.y < f.floor_y
+            || shoulder_h + reach < f.grip_low
+            || shoulder_h - reach > f.grip_high
+            || f.pairs
+                .iter()
+                .any(|&(i, j)| j <= Link::Torso.index() && !f.pair_clear(i, j, &seg));
+        if prune {
+            acc.considered += count_from_theta5(inc, t4);
+            continue;
+        }
+
+        let sx_trunk = sx_legs + f.mass[3] * com3.x + f.mass[4] * com4.x;
+        let g = GRAVITY;
+        let m_trunk = f.mass[4] * g * (com4.x - l5s1.x);
+        // Force on the torso at L5/S1, body alone: the weight of everything above it.
+        let f0 = g * (f.mass[4] + f.mass[5] + f.mass[6] + f.mass[7]);
+        let s4 = d4.y;
+        let key3 = [k1, k2, k8];
+        sweep_arm(
+            f, inc, t4, key3, &mut seg, shoulder, l5s1, sx_trunk, m_trunk, f0, s4, acc,
+        );
+    }
+}
+
+/// The loops over θ5, θ6, θ7 for one leg-and-trunk posture.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn sweep_arm(
+    f: &Frame,
+    inc: &Increments,
+    t4: f64,
+    key3: [i32; 3],
+    seg: &mut [(Vec2, Vec2); LINK_COUNT],
+    shoulder: Vec2,
+    l5s1: Vec2,
+    sx_trunk: f64,
+    m_trunk: f64,
+    f0: f64,
+    s4: f64,
+    acc: &mut Acc,
+) {
+    let g = GRAVITY;
+    let inv_d = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
+    let (hand, forearm, upper_arm) = (
+        Link::Hand.index(),
+        Link::Forearm.index(),
+        Link::UpperArm.index(),
+    );
+    let load = f.load;
+    let m_total: f64 = f.mass.iter().sum::<f64>() + f.load_mass;
+    let (heel_moment, toe_moment) = (f.heel.x * m_total, f.toe.x * m_total);
+    let hand_and_load = f.mass[hand] + f.load_mass;
+    let hand_weight = f.mass[hand] * g;
+    let f_loaded = f0 + load;
+    let fs0 = f0 * s4;
+    let fs_loaded = f_loaded * s4;
+
+    let (f5, l5) = theta5_range(inc, t4);
+    for k5 in f5..=l5 {
+        let t5 = inc.angle(3, k5);
+        let d5 = f.dir(0, k5);
+        let elbow = shoulder + f.length[5] * d5;
+        seg[upper_arm] = (shoulder, elbow);
+        let com5 = shoulder + f.com_fraction[5] * (f.length[5] * d5);
+        let arm_reach = f.length[6] + f.to_grip + 1e-9;
+        let elbow_h = height_above_floor(elbow.y, f.ankle_height);
+        if elbow.y < f.floor_y
+            || elbow_h + arm_reach < f.grip_low
+            || elbow_h - arm_reach > f.grip_high
+            || f.pairs
+                .iter()
+                .any(|&(i, j)| j == upper_arm && !f.pair_clear(i, j, seg))
+        {
+            acc.considered += count_from_theta6(inc, t5);
+            continue;
+        }
+        let sx5 = sx_trunk + f.mass[5] * com5.x;
+        let m5 = m_trunk + f.mass[5] * g * (com5.x - l5s1.x);
+
+        let (f6, l6) = theta6_range(inc, t5);
+        for k6 in f6..=l6 {
+            let t6 = inc.angle(4, k6);
+            let d6 = f.dir(1, k6);
+            let wrist = elbow + f.length[6] * d6;
+            seg[forearm] = (elbow, wrist);
+            let (f7, l7) = theta7_range(inc, t6);
+            let n7 = span((f7, l7));
+            acc.considered += n7;
+            let wrist_h = height_above_floor(wrist.y, f.ankle_height);
+            if wrist.y < f.floor_y
+                || wrist_h + f.to_grip + 1e-9 < f.grip_low
+                || wrist_h - f.to_grip - 1e-9 > f.grip_high
+                || f.pairs
+                    .iter()
+                    .any(|&(i, j)| j == forearm && !f.pair_clear(i, j, seg))
+            {
+                continue;
+            }
+            acc.visited += n7;
+            let com6 = elbow + f.com_fraction[6] * (f.length[6] * d6);
+            let sx6 = sx5 + f.mass[6] * com6.x;
+            let m6 = m5 + f.mass[6] * g * (com6.x - l5s1.x);
+
+            // Hand pairs that no hand angle can bring to touch: every point of the hand is
+            // within its length of the wrist, so a link farther than that (with a margin twice
+            // the ambiguity band) is clear of it whatever θ7 is, exactly as the per-posture
+            // test would find.
+            let mut near = [0usize; LINK_COUNT];
+            let mut n_near = 0;
+            for &(i, j) in &f.pairs {
+                if j == hand {
+                    let d = point_segment_distance(wrist, seg[i].0, seg[i].1);
+                    if d - f.length[hand] - (f.radius[i] + f.radius[hand]) <= 2.0 * AMBIGUITY {
+                        near[n_near] = i;
+                        n_near += 1;
+                    }
+                }
+            }
+
+            for k7 in f7..=l7 {
+                let d7 = f.dir(2, k7);
+                let grip = wrist + f.to_grip * d7;
+                let h = height_above_floor(grip.y, f.ankle_height);
+                if !(h >= f.grip_low && h <= f.grip_high) || grip.y < f.floor_y {
+                    continue;
+                }
+                let sx = sx6 + hand_and_load * grip.x;
+                if !(sx >= heel_moment && sx <= toe_moment) {
+                    continue;
+                }
+                if n_near > 0 {
+                    seg[hand] = (wrist, wrist + f.length[hand] * d7);
+                    if near[..n_near].iter().any(|&i| !f.pair_clear(i, hand, seg)) {
+                        continue;
+                    }
+                }
+                // L5/S1: moment of the body alone and per newton of load, compression at
+                // the load, and the closed-form safe-load interval.
+                let arm = grip.x - l5s1.x;
+                let m0 = m6 + hand_weight * arm;
+                let moment = m0 + load * arm;
+                let compression = moment.max(0.0) * inv_d + fs_loaded;
+                let safe =
+                    SafeLoadInterval::affine_at_most(m0 * inv_d + fs0, arm * inv_d + s4, f.limit)
+                        .intersect(SafeLoadInterval::affine_at_most(fs0, s4, f.limit));
+                let max_load = if safe.is_empty() {
+                    f64::NEG_INFINITY
+                } else {
+                    safe.hi
+                };
+
+                acc.kept += 1;
+                let b = &mut acc.bands[f.band_of(h)];
+                b.kept += 1;
+                let key = || [key3[0], key3[1], key3[2], k5, k6, k7];
+                // Keys arrive in increasing order: a strict comparison keeps the first of
+                // equals, the tie-break the merge applies.
+                if compression > b.worst {
+                    b.worst = compression;
+                    b.worst_at = (key(), h);
+                }
+                if max_load > b.best || b.best.is_nan() {
+                    b.best = max_load;
+                    b.best_at = (key(), h);
+                }
+                if max_load < b.least || b.least.is_nan() {
+                    b.least = max_load;
+                    b.least_at = (key(), h);
+                }
+                if compression >= f.limit {
+                    let key = key();
+                    acc.push_critical(CriticalPosture {
+                        key,
+                        posture: posture_of(&key, inc),
+                        compression,
+                        grip_height: h,
+                    });
+                }
+            }
+        }
+    }
+}
