@@ -29,6 +29,9 @@ pub enum Command {
     MaxLoad(StaticArgs),
     /// Reproduce the paper's published results against the project's values.
     Reproduce(ReproduceArgs),
+    /// Menu option 5: sweep every posture of a lifting range for the critical ones, the worst
+    /// and the most favourable posture per band of grip height.
+    Critical(crate::critical_report::CriticalArgs),
 }
 
 /// Options of `static` and `max-load`.

@@ -20,6 +20,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
     match cli.command {
         Command::Static(args) => run_static(&args, "static", out),
         Command::MaxLoad(args) => run_static(&args, "max-load", out),
+        Command::Critical(args) => crate::critical_report::run(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;

@@ -4,6 +4,7 @@
 
 pub mod cli;
 pub mod commands;
+pub mod critical_report;
 pub mod figure;
 pub mod inputs;
 pub mod reproduce;

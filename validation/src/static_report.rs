@@ -40,6 +40,10 @@ pub struct StaticReport {
     pub joints: Vec<JointJson>,
     pub load: LoadJson,
     pub l5s1: L5S1Json,
+    /// m above the floor.
+    pub grip_height: f64,
+    /// MODEL.md's critical-posture rules for this posture (default clearance pairs).
+    pub posture_checks: crate::critical_report::PostureChecksJson,
     #[serde(flatten)]
     pub max_load: Option<MaxLoadJson>,
     pub messages: Vec<String>,
@@ -208,6 +212,8 @@ impl StaticCase<'_> {
             Source::Preset { percentile, set } => ("preset", Some(percentile.value()), set),
             Source::WeightAndStature => ("weight-and-stature", None, Default::default()),
         };
+        let (grip_height, posture_checks) =
+            crate::critical_report::static_checks(body, e, &self.link_angles, self.posture.theta8);
         StaticReport {
             schema: SCHEMA,
             command: self.command,
@@ -285,6 +291,8 @@ impl StaticCase<'_> {
                 moment: e.l5s1.moment,
                 flexor_moment: e.l5s1.flexor_moment,
             },
+            grip_height,
+            posture_checks,
             max_load: self.max_load.map(|m| MaxLoadJson {
                 max_load: match m {
                     MaxLoad::Largest(w) => Some(w),

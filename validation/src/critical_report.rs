@@ -1,0 +1,692 @@
+//! `sagittal critical` (menu option 5, §2.2's last paragraph): the command's options, its run,
+//! its JSON document and table of bands, and the `--plot` SVG of the compression envelope
+//! against grip height with the worst posture drawn. The sweep itself is
+//! `sagittal_model::critical`.
+
+use std::fmt::Write as _;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use plotters::prelude::*;
+use sagittal_model::critical::checks::posture_checks;
+use sagittal_model::critical::range::height_above_floor;
+use sagittal_model::critical::sweep::DEFAULT_CRITICAL_CAP;
+use sagittal_model::critical::{
+    sweep, ClearancePairs, Extreme, Increments, LiftRange, SweepResult, SweepSpec,
+};
+use sagittal_model::{
+    evaluate_static, Body, Evaluation, Kinematics, Link, ModelError, Options, Posture,
+};
+use serde::Serialize;
+
+use crate::cli::{BodyArgs, ChoiceArgs, OutputArgs};
+use crate::inputs::{self, parse_number};
+use crate::units::Units;
+
+/// The JSON schema identifier of `critical --json`.
+pub const SCHEMA: &str = "sagittal/critical/1";
+
+/// Options of `critical`.
+#[derive(Debug, Args)]
+pub struct CriticalArgs {
+    #[command(flatten)]
+    pub body: BodyArgs,
+
+    /// The lifting range: floor-knuckle, floor-shoulder, floor-reach, knuckle-shoulder,
+    /// knuckle-reach or shoulder-reach.
+    #[arg(long, value_name = "RANGE")]
+    pub range: String,
+
+    /// Weight held at the grip, N (lbf with --units us). Without it the body is swept alone
+    /// and the safe loads are the result.
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
+    pub load: Option<String>,
+
+    /// Angle increment, degrees: one for all six input angles, or six comma-separated
+    /// (θ1,θ2,θ8,θ5,θ6,θ7).
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value = "5",
+        allow_hyphen_values = true
+    )]
+    pub step: String,
+
+    /// Width of a band of grip height, m (in with --units us).
+    #[arg(
+        long,
+        value_name = "HEIGHT",
+        default_value = "0.05",
+        allow_hyphen_values = true
+    )]
+    pub band: String,
+
+    /// Which link pairs must be clear of one another.
+    #[arg(long, value_enum, default_value_t = ClearanceArg::LateralArms)]
+    pub clearance: ClearanceArg,
+
+    /// How many critical postures to list (all are counted).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_CRITICAL_CAP)]
+    pub critical_cap: usize,
+
+    #[command(flatten)]
+    pub choices: ChoiceArgs,
+
+    #[command(flatten)]
+    pub output: OutputArgs,
+
+    /// Write an SVG of the compression envelope against grip height, the worst posture drawn.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ClearanceArg {
+    /// Trunk and legs among themselves, the hand against the upper arm (the arms hang beside
+    /// the body).
+    LateralArms,
+    /// Every pair of links that do not share a joint.
+    All,
+}
+
+impl From<ClearanceArg> for ClearancePairs {
+    fn from(c: ClearanceArg) -> Self {
+        match c {
+            ClearanceArg::LateralArms => ClearancePairs::LateralArms,
+            ClearanceArg::All => ClearancePairs::All,
+        }
+    }
+}
+
+/// The increments from `--step`: one number or six.
+pub fn increments(text: &str) -> Result<Increments, ModelError> {
+    let values: [f64; 6] = if text.contains(',') {
+        inputs::parse_list("--step", text, &Posture::NAMES)?
+    } else {
+        [parse_number("--step", text)?; 6]
+    };
+    Increments::new(values).map_err(|e| ModelError {
+        field: if text.contains(',') {
+            e.field.replace("step.", "--step ")
+        } else {
+            "--step".into()
+        },
+        ..e
+    })
+}
+
+/// The band width from `--band`, m.
+pub fn band(text: &str, units: Units) -> Result<f64, ModelError> {
+    let v = parse_number("--band", text)?;
+    if v <= 0.0 {
+        return Err(ModelError::new(
+            "--band",
+            v,
+            format!("a band of grip height above 0 {}", units.length().symbol),
+        ));
+    }
+    Ok(units.length().from_user(v))
+}
+
+/// Runs `critical`.
+pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
+    let units: Units = args.output.units.into();
+    let range = LiftRange::from_name(&args.range)?;
+    let increments = increments(&args.step)?;
+    let band = band(&args.band, units)?;
+    let load = match &args.load {
+        Some(text) => Some(inputs::load(Some(text), units)?),
+        None => None,
+    };
+    let body = inputs::body(&args.body, &args.choices, units)?;
+    let options = inputs::options(&args.choices, units, false)?;
+    let spec = SweepSpec::new(
+        range,
+        increments,
+        band,
+        load,
+        args.clearance.into(),
+        args.critical_cap,
+    )
+    .map_err(|e| rename_field(e, units))?;
+
+    let bar = progress_bar();
+    let started = Instant::now();
+    let result = sweep(&body, &options, &spec, &|done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    })
+    .map_err(|e| rename_field(e, units))?;
+    let elapsed = started.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+
+    if let Some(path) = &args.plot {
+        write_plot(path, &body, &options, &result)
+            .with_context(|| format!("--plot {}", path.display()))?;
+    }
+    if args.output.json {
+        serde_json::to_writer_pretty(&mut *out, &to_json(&body, &options, &result, elapsed))?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", to_text(&body, &options, &result, elapsed, units))?;
+    }
+    Ok(())
+}
+
+fn rename_field(e: ModelError, units: Units) -> ModelError {
+    match e.field.as_str() {
+        "band" => ModelError {
+            field: "--band".into(),
+            value: format!(
+                "{} {}",
+                units.length().to_user(e.value.parse().unwrap_or(f64::NAN)),
+                units.length().symbol
+            ),
+            expected: e.expected,
+        },
+        "load" => ModelError {
+            field: "--load".into(),
+            ..e
+        },
+        _ => e,
+    }
+}
+
+/// A bar with the time left, on stderr when it is a terminal; hidden otherwise (pipes, CI).
+fn progress_bar() -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(0);
+    if let Ok(style) = ProgressStyle::with_template(
+        "{bar:40} {percent:>3}% of the leg postures, {elapsed} elapsed, {eta} left",
+    ) {
+        bar.set_style(style);
+    }
+    bar
+}
+
+#[derive(Debug, Serialize)]
+pub struct PostureAngles {
+    pub theta1: f64,
+    pub theta2: f64,
+    pub theta8: f64,
+    pub theta5: f64,
+    pub theta6: f64,
+    pub theta7: f64,
+}
+
+impl From<Posture> for PostureAngles {
+    fn from(p: Posture) -> Self {
+        PostureAngles {
+            theta1: p.theta1,
+            theta2: p.theta2,
+            theta8: p.theta8,
+            theta5: p.theta5,
+            theta6: p.theta6,
+            theta7: p.theta7,
+        }
+    }
+}
+
+/// The rules of MODEL.md's "Critical postures" for one posture, as `static --json` reports
+/// them.
+#[derive(Debug, Serialize)]
+pub struct PostureChecksJson {
+    pub within_rom: bool,
+    pub balanced: bool,
+    pub links_clear: bool,
+    pub above_floor: bool,
+}
+
+/// `grip_height` (m above the floor) and `posture_checks` of a static evaluation, under the
+/// default clearance pairs.
+pub fn static_checks(
+    body: &Body,
+    evaluation: &Evaluation,
+    link_angles: &[f64; 8],
+    theta8: f64,
+) -> (f64, PostureChecksJson) {
+    let k = &evaluation.kinematics;
+    let c = posture_checks(
+        body,
+        k,
+        link_angles,
+        theta8,
+        evaluation.load,
+        ClearancePairs::default(),
+    );
+    (
+        height_above_floor(k.grip.y, body.anthropometry.ankle_height),
+        PostureChecksJson {
+            within_rom: c.within_rom,
+            balanced: c.balanced,
+            links_clear: c.links_clear,
+            above_floor: c.above_floor,
+        },
+    )
+}
+
+#[derive(Debug, Serialize)]
+pub struct CriticalReport {
+    pub schema: &'static str,
+    pub range: &'static str,
+    /// m above the floor.
+    pub grip_low: f64,
+    pub grip_high: f64,
+    pub reference_heights: HeightsJson,
+    pub body: BodySummary,
+    pub choices: CriticalChoices,
+    /// Degrees, input order.
+    pub increments: PostureAngles,
+    /// m
+    pub band: f64,
+    /// N; null when swept without a load.
+    pub load: Option<f64>,
+    /// N
+    pub limit: f64,
+    /// Grid postures considered (all of them).
+    pub considered: u64,
+    /// Of those, the ones that reached the innermost loop.
+    pub visited: u64,
+    /// Postures that passed every filter with the grip in the range.
+    pub kept: u64,
+    pub elapsed_seconds: f64,
+    pub bands: Vec<BandJson>,
+    pub critical: CriticalJson,
+}
+
+#[derive(Debug, Serialize)]
+pub struct HeightsJson {
+    pub floor: f64,
+    pub knuckle: f64,
+    pub shoulder: f64,
+    pub reach: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct BodySummary {
+    pub sex: &'static str,
+    pub mass: f64,
+    pub stature: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CriticalChoices {
+    pub trunk_split: &'static str,
+    pub limit: String,
+    pub clearance: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct BandJson {
+    pub grip_low: f64,
+    pub grip_high: f64,
+    pub kept: u64,
+    pub worst: Option<WorstJson>,
+    pub best: Option<LoadJson>,
+    /// The largest load safe in every kept posture of the band, and the posture limiting it.
+    pub safe_in_every: Option<LoadJson>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct WorstJson {
+    pub posture: PostureAngles,
+    /// N, at the load.
+    pub compression: f64,
+    pub grip_height: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct LoadJson {
+    pub posture: PostureAngles,
+    /// N; null when every load is safe or none is (see `max_load_status`).
+    pub max_load: Option<f64>,
+    /// `limited`, `unlimited` or `none`.
+    pub max_load_status: &'static str,
+    pub grip_height: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CriticalJson {
+    /// Kept postures whose compression at the load reaches the limit.
+    pub total: u64,
+    pub cap: usize,
+    /// The highest compression first, at most `cap`.
+    pub postures: Vec<WorstJson>,
+}
+
+fn load_json(e: &Extreme) -> LoadJson {
+    let (max_load, status) = load_status(e.value);
+    LoadJson {
+        posture: e.posture.into(),
+        max_load,
+        max_load_status: status,
+        grip_height: e.grip_height,
+    }
+}
+
+/// The sweep's encoding of a largest safe load (±∞) as the static report's.
+fn load_status(v: f64) -> (Option<f64>, &'static str) {
+    if v == f64::INFINITY {
+        (None, "unlimited")
+    } else if v == f64::NEG_INFINITY {
+        (None, "none")
+    } else {
+        (Some(v), "limited")
+    }
+}
+
+pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) -> CriticalReport {
+    let a = &body.anthropometry;
+    let inc = r.spec.increments.0;
+    CriticalReport {
+        schema: SCHEMA,
+        range: r.spec.range.name(),
+        grip_low: r.grip_low,
+        grip_high: r.grip_high,
+        reference_heights: HeightsJson {
+            floor: r.heights.floor,
+            knuckle: r.heights.knuckle,
+            shoulder: r.heights.shoulder,
+            reach: r.heights.reach,
+        },
+        body: BodySummary {
+            sex: a.sex.name(),
+            mass: a.mass,
+            stature: a.stature,
+        },
+        choices: CriticalChoices {
+            trunk_split: options.trunk_split.name(),
+            limit: options.limit.name(),
+            clearance: r.spec.clearance.name(),
+        },
+        increments: PostureAngles {
+            theta1: inc[0],
+            theta2: inc[1],
+            theta8: inc[2],
+            theta5: inc[3],
+            theta6: inc[4],
+            theta7: inc[5],
+        },
+        band: r.spec.band,
+        load: r.spec.load,
+        limit: r.limit,
+        considered: r.considered,
+        visited: r.visited,
+        kept: r.kept,
+        elapsed_seconds: elapsed,
+        bands: r
+            .bands
+            .iter()
+            .map(|b| BandJson {
+                grip_low: b.band.low,
+                grip_high: b.band.high,
+                kept: b.kept,
+                worst: b.worst.map(|w| WorstJson {
+                    posture: w.posture.into(),
+                    compression: w.value,
+                    grip_height: w.grip_height,
+                }),
+                best: b.best.as_ref().map(load_json),
+                safe_in_every: b.safe_in_every.as_ref().map(load_json),
+            })
+            .collect(),
+        critical: CriticalJson {
+            total: r.critical_total,
+            cap: r.spec.critical_cap,
+            postures: r
+                .critical
+                .iter()
+                .map(|c| WorstJson {
+                    posture: c.posture.into(),
+                    compression: c.compression,
+                    grip_height: c.grip_height,
+                })
+                .collect(),
+        },
+    }
+}
+
+fn angles(p: &Posture) -> String {
+    p.to_array().map(|v| format!("{v}")).join(",")
+}
+
+fn load_text(v: f64, units: Units) -> String {
+    match load_status(v) {
+        (Some(w), _) => format!("{:.0}", units.force().to_user(w)),
+        (None, s) => s.into(),
+    }
+}
+
+pub fn to_text(
+    body: &Body,
+    options: &Options,
+    r: &SweepResult,
+    elapsed: f64,
+    units: Units,
+) -> String {
+    let (len, force) = (units.length(), units.force());
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "sagittal — Khalil & Ramadan (1988), critical postures of a lift (menu option 5)"
+    );
+    let a = &body.anthropometry;
+    let _ = writeln!(
+        s,
+        "Range {}: grip {:.3}–{:.3} {} above the floor (knuckle {:.3}, shoulder {:.3}, reach {:.3})",
+        r.spec.range.name(),
+        len.to_user(r.grip_low),
+        len.to_user(r.grip_high),
+        len.symbol,
+        len.to_user(r.heights.knuckle),
+        len.to_user(r.heights.shoulder),
+        len.to_user(r.heights.reach),
+    );
+    let _ = writeln!(
+        s,
+        "Body {}, stature {:.3} {}; trunk split {}, clearance {}, limit {:.0} {}; load {}",
+        a.sex.name(),
+        len.to_user(a.stature),
+        len.symbol,
+        options.trunk_split.name(),
+        r.spec.clearance.name(),
+        force.to_user(r.limit),
+        force.symbol,
+        match r.spec.load {
+            Some(w) => format!("{:.1} {}", force.to_user(w), force.symbol),
+            None => "none (body alone)".into(),
+        }
+    );
+    let _ = writeln!(
+        s,
+        "Increments (deg) {}; {} grid postures considered, {} kept, in {:.2} s ({:.3e} per second)",
+        r.spec.increments.0.map(|v| format!("{v}")).join(","),
+        r.considered,
+        r.kept,
+        elapsed,
+        r.considered as f64 / elapsed.max(1e-9)
+    );
+    let _ = writeln!(s);
+    let _ = writeln!(
+        s,
+        "{:>15} {:>10} {:>9}  {:<28} {:>9}  {:<28} {:>9}",
+        format!("grip ({})", len.symbol),
+        "kept",
+        format!("worst {}", force.symbol),
+        "worst posture",
+        format!("best {}", force.symbol),
+        "most favourable posture",
+        format!("all {}", force.symbol),
+    );
+    for b in &r.bands {
+        let band = format!(
+            "{:.3}–{:.3}",
+            len.to_user(b.band.low),
+            len.to_user(b.band.high)
+        );
+        let (wc, wp) = b.worst.map_or(("—".into(), "—".into()), |w| {
+            (format!("{:.0}", force.to_user(w.value)), angles(&w.posture))
+        });
+        let (bl, bp) = b.best.map_or(("—".into(), "—".into()), |w| {
+            (load_text(w.value, units), angles(&w.posture))
+        });
+        let every = b
+            .safe_in_every
+            .map_or("—".into(), |w| load_text(w.value, units));
+        let _ = writeln!(
+            s,
+            "{band:>15} {:>10} {wc:>9}  {wp:<28} {bl:>9}  {bp:<28} {every:>9}",
+            b.kept
+        );
+    }
+    let _ = writeln!(s);
+    let _ = writeln!(
+        s,
+        "Critical postures (compression at or over the limit): {} ({} listed)",
+        r.critical_total,
+        r.critical.len()
+    );
+    for c in r.critical.iter().take(10) {
+        let _ = writeln!(
+            s,
+            "  {:>7.0} {}  grip {:.3} {}  posture {}",
+            force.to_user(c.compression),
+            force.symbol,
+            len.to_user(c.grip_height),
+            len.symbol,
+            angles(&c.posture)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "Columns: worst = highest compression at the load; best = largest safe load (the most \
+         favourable posture); all = the largest load safe in every kept posture of the band."
+    );
+    s
+}
+
+/// The SVG: per band, the worst posture's compression (the upper envelope) against grip
+/// height with the limit, and beside it the overall worst posture as a stick figure.
+pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) -> Result<()> {
+    let points: Vec<(f64, f64)> = r
+        .bands
+        .iter()
+        .filter_map(|b| b.worst.map(|w| (0.5 * (b.band.low + b.band.high), w.value)))
+        .collect();
+    let worst = r
+        .bands
+        .iter()
+        .filter_map(|b| b.worst)
+        .max_by(|a, b| a.value.total_cmp(&b.value));
+    let y_max = points.iter().map(|p| p.1).fold(r.limit, f64::max).max(1.0) * 1.1;
+    let y_min = points.iter().map(|p| p.1).fold(0.0, f64::min);
+
+    let root = SVGBackend::new(path, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (left, right) = root.split_horizontally(640);
+    let mut chart = ChartBuilder::on(&left)
+        .caption(
+            format!(
+                "{}: worst L5/S1 compression per {:.0} cm band",
+                r.spec.range.name(),
+                r.spec.band * 100.0
+            ),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(r.grip_low..r.grip_high.max(r.grip_low + 1e-3), y_min..y_max)?;
+    chart
+        .configure_mesh()
+        .x_desc("grip height above the floor (m)")
+        .y_desc("compression (N)")
+        .draw()?;
+    chart
+        .draw_series(LineSeries::new(
+            points.iter().copied(),
+            BLUE.stroke_width(2),
+        ))?
+        .label("worst posture in the band")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+    chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))?;
+    chart
+        .draw_series(LineSeries::new(
+            [(r.grip_low, r.limit), (r.grip_high, r.limit)],
+            RED.stroke_width(2),
+        ))?
+        .label(format!("limit {:.0} N", r.limit))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+
+    if let Some(w) = worst {
+        let e = evaluate_static(body, &w.posture, r.load, options)?;
+        draw_stick(
+            &right,
+            &e.kinematics,
+            &format!(
+                "worst: {:.0} N at grip {:.2} m; posture {}",
+                w.value,
+                w.grip_height,
+                angles(&w.posture)
+            ),
+        )?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+fn draw_stick<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    k: &Kinematics,
+    caption: &str,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let (w, h) = area.dim_in_pixel();
+    let pts: Vec<_> = k.proximal.iter().chain(k.distal.iter()).collect();
+    let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
+    for p in &pts {
+        lo = (lo.0.min(p.x), lo.1.min(p.y));
+        hi = (hi.0.max(p.x), hi.1.max(p.y));
+    }
+    let scale = ((w as f64 - 40.0) / (hi.0 - lo.0).max(0.1))
+        .min((h as f64 - 80.0) / (hi.1 - lo.1).max(0.1));
+    let px = |x: f64, y: f64| {
+        (
+            (20.0 + (x - lo.0) * scale) as i32,
+            (60.0 + (hi.1 - y) * scale) as i32,
+        )
+    };
+    area.draw(&Text::new(
+        caption.to_string(),
+        (8, 12),
+        ("sans-serif", 12).into_font(),
+    ))
+    .map_err(|e| anyhow::anyhow!("{e}"))?;
+    for link in Link::ALL {
+        let i = link.index();
+        area.draw(&PathElement::new(
+            vec![
+                px(k.proximal[i].x, k.proximal[i].y),
+                px(k.distal[i].x, k.distal[i].y),
+            ],
+            BLACK.stroke_width(4),
+        ))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    area.draw(&Circle::new(px(k.grip.x, k.grip.y), 5, RED.filled()))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(())
+}
