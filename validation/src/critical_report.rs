@@ -202,9 +202,9 @@ fn progress_bar() -> ProgressBar {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(0);
-    if let Ok(style) = ProgressStyle::with_template(
-        "{bar:40} {percent:>3}% of the leg postures, {elapsed} elapsed, {eta} left",
-    ) {
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:30} {percent:>3}%  {elapsed} elapsed, {eta} left")
+    {
         bar.set_style(style);
     }
     bar
