@@ -20,7 +20,7 @@ use sagittal_model::critical::grid::{posture_of, GridKey};
 use sagittal_model::critical::range::height_above_floor;
 use sagittal_model::critical::sweep::band_index;
 use sagittal_model::critical::{
-    sweep, ClearancePairs, Increments, LiftRange, ReferenceHeights, SweepResult, SweepSpec,
+    sweep, ClearancePairs, Extreme, Increments, LiftRange, ReferenceHeights, SweepResult, SweepSpec,
 };
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::{
@@ -187,16 +187,17 @@ fn compare(body: &Body, options: &Options, spec: &SweepSpec) -> SweepResult {
     };
     for (i, (f, s)) in fast.bands.iter().zip(&slow.bands).enumerate() {
         assert_eq!(f.kept, s.kept, "band {i} kept");
-        let pair = |e: Option<sagittal_model::critical::Extreme>| e.map(|e| (e.value, e.key));
-        match (pair(f.worst), s.worst) {
+        let compression = |e: Option<Extreme>| e.map(|e| (e.compression, e.key));
+        let max_load = |e: Option<Extreme>| e.map(|e| (e.max_load, e.key));
+        match (compression(f.worst), s.worst) {
             (Some(a), Some(b)) => {
                 same_extreme("worst", i, a, b, 1e-9, |k| eval(k).l5s1.compression)
             }
             (a, b) => assert_eq!(a.is_some(), b.is_some(), "band {i} worst"),
         }
         for (what, a, b) in [
-            ("best", pair(f.best), s.best),
-            ("safe in every", pair(f.safe_in_every), s.least),
+            ("best", max_load(f.best), s.best),
+            ("safe in every", max_load(f.safe_in_every), s.least),
         ] {
             match (a, b) {
                 (Some(a), Some(b)) => {
@@ -291,15 +292,14 @@ fn reported_postures_reevaluate_to_the_reported_figures() {
     };
     for band in &r.bands {
         let in_band = |h: f64| h >= band.band.low && h <= band.band.high;
-        if let Some(w) = band.worst {
-            let e = check(&w.posture, w.grip_height);
-            assert!(close(e.l5s1.compression, w.value, 1e-9));
-            assert!(in_band(w.grip_height));
-        }
-        for x in [band.best, band.safe_in_every].into_iter().flatten() {
+        for x in [band.worst, band.best, band.safe_in_every]
+            .into_iter()
+            .flatten()
+        {
             let e = check(&x.posture, x.grip_height);
-            assert!(close(encoded_max_load(&e), x.value, 1e-7), "{x:?}");
-            assert!(in_band(x.grip_height));
+            assert!(close(e.l5s1.compression, x.compression, 1e-9), "{x:?}");
+            assert!(close(encoded_max_load(&e), x.max_load, 1e-7), "{x:?}");
+            assert!(in_band(x.grip_height), "{x:?}");
         }
     }
     assert!(!r.critical.is_empty());
@@ -648,6 +648,10 @@ fn cli_critical_postures_reevaluate_through_static() {
             assert_eq!(s["grip_height"], w["grip_height"], "{p}");
             for check in ["within_rom", "balanced", "links_clear", "above_floor"] {
                 assert_eq!(s["posture_checks"][check], true, "{p} {check}");
+            }
+            if let Some(w) = w["max_load"].as_f64() {
+                let m = json(&["max-load", "--posture", &p, "--json"]);
+                assert!(close(m["max_load"].as_f64().unwrap(), w, 1e-7), "{p}");
             }
             checked += 1;
         }

@@ -327,27 +327,36 @@ pub struct BandJson {
     pub grip_low: f64,
     pub grip_high: f64,
     pub kept: u64,
-    pub worst: Option<WorstJson>,
-    pub best: Option<LoadJson>,
-    /// The largest load safe in every kept posture of the band, and the posture limiting it.
-    pub safe_in_every: Option<LoadJson>,
+    /// The highest compression at the load.
+    pub worst: Option<ExtremeJson>,
+    /// The most favourable posture: the largest safe load.
+    pub best: Option<ExtremeJson>,
+    /// The largest load safe in every kept posture of the band (its `max_load`), and the
+    /// posture that limits it.
+    pub safe_in_every: Option<ExtremeJson>,
 }
 
+/// A posture singled out, with both of its figures.
 #[derive(Debug, Serialize)]
-pub struct WorstJson {
+pub struct ExtremeJson {
     pub posture: PostureAngles,
     /// N, at the load.
     pub compression: f64,
-    pub grip_height: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct LoadJson {
-    pub posture: PostureAngles,
-    /// N; null when every load is safe or none is (see `max_load_status`).
+    /// N, the largest safe load in this posture; null when every load is safe or none is
+    /// (see `max_load_status`).
     pub max_load: Option<f64>,
     /// `limited`, `unlimited` or `none`.
     pub max_load_status: &'static str,
+    /// m above the floor.
+    pub grip_height: f64,
+}
+
+/// A critical posture.
+#[derive(Debug, Serialize)]
+pub struct CriticalPostureJson {
+    pub posture: PostureAngles,
+    /// N, at the load.
+    pub compression: f64,
     pub grip_height: f64,
 }
 
@@ -357,13 +366,14 @@ pub struct CriticalJson {
     pub total: u64,
     pub cap: usize,
     /// The highest compression first, at most `cap`.
-    pub postures: Vec<WorstJson>,
+    pub postures: Vec<CriticalPostureJson>,
 }
 
-fn load_json(e: &Extreme) -> LoadJson {
-    let (max_load, status) = load_status(e.value);
-    LoadJson {
+fn extreme_json(e: &Extreme) -> ExtremeJson {
+    let (max_load, status) = load_status(e.max_load);
+    ExtremeJson {
         posture: e.posture.into(),
+        compression: e.compression,
         max_load,
         max_load_status: status,
         grip_height: e.grip_height,
@@ -427,13 +437,9 @@ pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) ->
                 grip_low: b.band.low,
                 grip_high: b.band.high,
                 kept: b.kept,
-                worst: b.worst.map(|w| WorstJson {
-                    posture: w.posture.into(),
-                    compression: w.value,
-                    grip_height: w.grip_height,
-                }),
-                best: b.best.as_ref().map(load_json),
-                safe_in_every: b.safe_in_every.as_ref().map(load_json),
+                worst: b.worst.as_ref().map(extreme_json),
+                best: b.best.as_ref().map(extreme_json),
+                safe_in_every: b.safe_in_every.as_ref().map(extreme_json),
             })
             .collect(),
         critical: CriticalJson {
@@ -442,7 +448,7 @@ pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) ->
             postures: r
                 .critical
                 .iter()
-                .map(|c| WorstJson {
+                .map(|c| CriticalPostureJson {
                     posture: c.posture.into(),
                     compression: c.compression,
                     grip_height: c.grip_height,
@@ -531,14 +537,17 @@ pub fn to_text(
             len.to_user(b.band.high)
         );
         let (wc, wp) = b.worst.map_or(("—".into(), "—".into()), |w| {
-            (format!("{:.0}", force.to_user(w.value)), angles(&w.posture))
+            (
+                format!("{:.0}", force.to_user(w.compression)),
+                angles(&w.posture),
+            )
         });
         let (bl, bp) = b.best.map_or(("—".into(), "—".into()), |w| {
-            (load_text(w.value, units), angles(&w.posture))
+            (load_text(w.max_load, units), angles(&w.posture))
         });
         let every = b
             .safe_in_every
-            .map_or("—".into(), |w| load_text(w.value, units));
+            .map_or("—".into(), |w| load_text(w.max_load, units));
         let _ = writeln!(
             s,
             "{band:>15} {:>10} {wc:>9}  {wp:<28} {bl:>9}  {bp:<28} {every:>9}",
@@ -577,13 +586,16 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) 
     let points: Vec<(f64, f64)> = r
         .bands
         .iter()
-        .filter_map(|b| b.worst.map(|w| (0.5 * (b.band.low + b.band.high), w.value)))
+        .filter_map(|b| {
+            b.worst
+                .map(|w| (0.5 * (b.band.low + b.band.high), w.compression))
+        })
         .collect();
     let worst = r
         .bands
         .iter()
         .filter_map(|b| b.worst)
-        .max_by(|a, b| a.value.total_cmp(&b.value));
+        .max_by(|a, b| a.compression.total_cmp(&b.compression));
     let y_max = points.iter().map(|p| p.1).fold(r.limit, f64::max).max(1.0) * 1.1;
     let y_min = points.iter().map(|p| p.1).fold(0.0, f64::min);
 
@@ -636,7 +648,7 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) 
             &e.kinematics,
             &format!(
                 "worst: {:.0} N at grip {:.2} m; posture {}",
-                w.value,
+                w.compression,
                 w.grip_height,
                 angles(&w.posture)
             ),

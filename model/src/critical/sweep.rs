@@ -99,14 +99,15 @@ pub struct Band {
     pub high: f64,
 }
 
-/// One posture singled out by the sweep, with the figure it was singled out for.
+/// One posture singled out by the sweep, with both of its figures.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Extreme {
     pub key: GridKey,
     pub posture: Posture,
-    /// The compression (N) for a worst posture; the largest safe load (N; `+∞` when every load
-    /// is safe, `−∞` when none is) for a best one or the band's safe-in-every load.
-    pub value: f64,
+    /// L5/S1 compression at the sweep's load, N.
+    pub compression: f64,
+    /// The largest safe load, N: `+∞` when every load is safe, `−∞` when none is.
+    pub max_load: f64,
     /// m above the floor.
     pub grip_height: f64,
 }
@@ -161,28 +162,46 @@ pub struct SweepResult {
     pub critical_total: u64,
 }
 
+/// A posture a worker singled out, before its angles are filled in.
+#[derive(Debug, Clone, Copy)]
+struct Found {
+    key: GridKey,
+    grip_height: f64,
+    compression: f64,
+    max_load: f64,
+}
+
+impl Found {
+    const NONE: Found = Found {
+        key: [0; 6],
+        grip_height: 0.0,
+        compression: 0.0,
+        max_load: 0.0,
+    };
+}
+
 /// Per-band running extremes inside a worker. NaN marks "none yet" for the safe loads, which
 /// may legitimately be ±∞.
 #[derive(Debug, Clone, Copy)]
 struct BandAcc {
     kept: u64,
     worst: f64,
-    worst_at: (GridKey, f64),
+    worst_at: Found,
     best: f64,
-    best_at: (GridKey, f64),
+    best_at: Found,
     least: f64,
-    least_at: (GridKey, f64),
+    least_at: Found,
 }
 
 impl BandAcc {
     const EMPTY: BandAcc = BandAcc {
         kept: 0,
         worst: f64::NEG_INFINITY,
-        worst_at: ([0; 6], 0.0),
+        worst_at: Found::NONE,
         best: f64::NAN,
-        best_at: ([0; 6], 0.0),
+        best_at: Found::NONE,
         least: f64::NAN,
-        least_at: ([0; 6], 0.0),
+        least_at: Found::NONE,
     };
 
     /// Combines two workers' extremes; on a tie the smaller key wins, as it does within a
@@ -190,7 +209,7 @@ impl BandAcc {
     /// splits the work.
     fn merge(mut self, o: &BandAcc) -> BandAcc {
         self.kept += o.kept;
-        if o.worst > self.worst || (o.worst == self.worst && o.worst_at.0 < self.worst_at.0) {
+        if o.worst > self.worst || (o.worst == self.worst && o.worst_at.key < self.worst_at.key) {
             self.worst = o.worst;
             self.worst_at = o.worst_at;
         }
@@ -205,11 +224,17 @@ impl BandAcc {
                 (b > a) == more
             }
         };
-        if better(self.best, &self.best_at.0, o.best, &o.best_at.0, true) {
+        if better(self.best, &self.best_at.key, o.best, &o.best_at.key, true) {
             self.best = o.best;
             self.best_at = o.best_at;
         }
-        if better(self.least, &self.least_at.0, o.least, &o.least_at.0, false) {
+        if better(
+            self.least,
+            &self.least_at.key,
+            o.least,
+            &o.least_at.key,
+            false,
+        ) {
             self.least = o.least;
             self.least_at = o.least_at;
         }
@@ -311,7 +336,7 @@ impl Frame {
 
     #[inline]
     fn band_of(&self, h: f64) -> usize {
-        (((h - self.grip_low) / self.band).floor() as usize).min(self.bands - 1)
+        band_index(h, self.grip_low, self.band, self.bands)
     }
 
     fn pair_clear(&self, i: usize, j: usize, seg: &[(Vec2, Vec2); LINK_COUNT]) -> bool {
@@ -328,6 +353,7 @@ impl Frame {
 
 /// The band that grip height `h` (m above the floor, within the range) falls in, for a range
 /// starting at `low` with bands of `band` m and `count` bands.
+#[inline]
 pub fn band_index(h: f64, low: f64, band: f64, count: usize) -> usize {
     (((h - low) / band).floor() as usize).min(count - 1)
 }
@@ -416,11 +442,12 @@ pub fn sweep(
         )
         .reduce(|| Acc::new(bands, spec.critical_cap), Acc::merge);
 
-    let extreme = |value: f64, (key, h): (GridKey, f64)| Extreme {
-        key,
-        posture: posture_of(&key, &inc),
-        value,
-        grip_height: h,
+    let extreme = |f: Found| Extreme {
+        key: f.key,
+        posture: posture_of(&f.key, &inc),
+        compression: f.compression,
+        max_load: f.max_load,
+        grip_height: f.grip_height,
     };
     let band_results = acc
         .bands
@@ -432,9 +459,9 @@ pub fn sweep(
                 high: (grip_low + (b + 1) as f64 * spec.band).min(grip_high),
             },
             kept: ba.kept,
-            worst: (ba.kept > 0).then(|| extreme(ba.worst, ba.worst_at)),
-            best: (!ba.best.is_nan()).then(|| extreme(ba.best, ba.best_at)),
-            safe_in_every: (!ba.least.is_nan()).then(|| extreme(ba.least, ba.least_at)),
+            worst: (ba.kept > 0).then(|| extreme(ba.worst_at)),
+            best: (!ba.best.is_nan()).then(|| extreme(ba.best_at)),
+            safe_in_every: (!ba.least.is_nan()).then(|| extreme(ba.least_at)),
         })
         .collect();
     let mut critical = acc.critical;
@@ -712,19 +739,25 @@ fn sweep_arm(
                 let b = &mut acc.bands[f.band_of(h)];
                 b.kept += 1;
                 let key = || [key3[0], key3[1], key3[2], k5, k6, k7];
+                let found = || Found {
+                    key: key(),
+                    grip_height: h,
+                    compression,
+                    max_load,
+                };
                 // Keys arrive in increasing order: a strict comparison keeps the first of
                 // equals, the tie-break the merge applies.
                 if compression > b.worst {
                     b.worst = compression;
-                    b.worst_at = (key(), h);
+                    b.worst_at = found();
                 }
                 if max_load > b.best || b.best.is_nan() {
                     b.best = max_load;
-                    b.best_at = (key(), h);
+                    b.best_at = found();
                 }
                 if max_load < b.least || b.least.is_nan() {
                     b.least = max_load;
-                    b.least_at = (key(), h);
+                    b.least_at = found();
                 }
                 if compression >= f.limit {
                     let key = key();
