@@ -151,3 +151,57 @@ pub fn capsules_intersect_fast(p0: Vec2, p1: Vec2, rp: f64, q0: Vec2, q1: Vec2, 
         capsules_intersect(p0, p1, rp, q0, q1, rq)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    #[test]
+    fn segment_distance_of_crossing_parallel_and_end_to_end_segments() {
+        // Crossing: zero.
+        assert_eq!(
+            segment_distance(v(-1.0, 0.0), v(1.0, 0.0), v(0.0, -1.0), v(0.0, 1.0)),
+            0.0
+        );
+        // Parallel, one above the other.
+        let d = segment_distance(v(0.0, 0.0), v(1.0, 0.0), v(0.2, 0.3), v(0.8, 0.3));
+        assert!((d - 0.3).abs() < 1e-15);
+        // End to end along a line.
+        let d = segment_distance(v(0.0, 0.0), v(1.0, 0.0), v(1.5, 0.0), v(2.0, 0.0));
+        assert!((d - 0.5).abs() < 1e-15);
+        // T: an end onto the other's interior.
+        let d = segment_distance(v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.25), v(1.0, 1.0));
+        assert!((d - 0.25).abs() < 1e-15);
+    }
+
+    #[test]
+    fn parry_and_the_cheap_test_agree_either_side_of_touching() {
+        let (p0, p1) = (v(0.0, 0.0), v(1.0, 0.0));
+        for gap in [-1e-3, -1e-5, -2e-6, -1e-7, 0.0, 1e-7, 2e-6, 1e-5, 1e-3] {
+            let y = 0.05 + 0.03 + gap;
+            let (q0, q1) = (v(0.3, y), v(0.6, y));
+            let parry = capsules_intersect(p0, p1, 0.05, q0, q1, 0.03);
+            assert_eq!(parry, gap <= 0.0, "gap {gap}");
+            assert_eq!(capsules_intersect_fast(p0, p1, 0.05, q0, q1, 0.03), parry);
+        }
+    }
+
+    #[test]
+    fn pairs_except_neighbours_and_torso_upper_leg() {
+        for pairs in [ClearancePairs::LateralArms, ClearancePairs::All] {
+            for (i, j) in pairs.pairs() {
+                assert!(j > i + 1, "{i} {j} are neighbours");
+                assert_ne!((i, j), (Link::UpperLeg.index(), Link::Torso.index()));
+            }
+        }
+        let lateral = ClearancePairs::LateralArms;
+        assert!(lateral.tests(Link::Pelvis, Link::LowerLeg));
+        assert!(lateral.tests(Link::Hand, Link::UpperArm));
+        assert!(!lateral.tests(Link::Hand, Link::UpperLeg));
+        assert!(ClearancePairs::All.tests(Link::Hand, Link::UpperLeg));
+    }
+}

@@ -108,3 +108,39 @@ pub fn in_range(j: usize, angle: f64) -> bool {
     let r = &RANGES_OF_MOTION[j];
     angle >= r.min && angle <= r.max
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn index_range_is_exactly_the_multiples_inside() {
+        let inc = Increments::uniform(5.0).unwrap();
+        // θ1 from 45° to 130°: indices 9 to 26.
+        assert_eq!(
+            index_range(&inc, 0, 45.0, 130.0, |t| in_range(0, t)),
+            (9, 26)
+        );
+        let inc = Increments::new([7.0, 5.0, 5.0, 5.0, 5.0, 5.0]).unwrap();
+        // Multiples of 7 from 49 to 126.
+        assert_eq!(
+            index_range(&inc, 0, 45.0, 130.0, |t| in_range(0, t)),
+            (7, 18)
+        );
+        // Nothing inside: empty.
+        let (f, l) = index_range(&inc, 0, 45.0, 130.0, |_| false);
+        assert!(f > l);
+    }
+
+    #[test]
+    fn increments_refuse_zero_negative_and_wider_than_the_range() {
+        assert!(Increments::uniform(0.0).is_err());
+        assert!(Increments::uniform(-5.0).is_err());
+        assert!(Increments::uniform(f64::NAN).is_err());
+        assert!(Increments::uniform(85.0).is_ok());
+        let e = Increments::uniform(86.0).unwrap_err();
+        assert_eq!(e.field, "step.theta1");
+        let e = Increments::new([5.0, 5.0, 5.0, 5.0, 151.0, 5.0]).unwrap_err();
+        assert_eq!(e.field, "step.theta6");
+    }
+}

@@ -302,7 +302,7 @@ impl Acc {
 }
 
 /// Everything about the body the loops need, in the form they need it.
-struct Frame {
+struct LoopConstants {
     length: [f64; LINK_COUNT],
     com_fraction: [f64; LINK_COUNT],
     mass: [f64; LINK_COUNT],
@@ -328,7 +328,7 @@ struct Frame {
     dir: [Vec<Vec2>; 3],
 }
 
-impl Frame {
+impl LoopConstants {
     #[inline]
     fn dir(&self, which: usize, k: i32) -> Vec2 {
         self.dir[which][(k + self.table_offset) as usize]
@@ -397,7 +397,7 @@ pub fn sweep(
     });
     let seg = &body.segments;
     let heel = Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
-    let frame = Frame {
+    let frame = LoopConstants {
         length: std::array::from_fn(|i| seg[i].length),
         com_fraction: std::array::from_fn(|i| seg[i].com_fraction),
         mass: std::array::from_fn(|i| seg[i].mass),
@@ -531,7 +531,7 @@ fn sweep_legs(
     body: &Body,
     options: &Options,
     inc: &Increments,
-    f: &Frame,
+    f: &LoopConstants,
     k1: i32,
     k2: i32,
     acc: &mut Acc,
@@ -612,7 +612,7 @@ fn sweep_legs(
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn sweep_arm(
-    f: &Frame,
+    f: &LoopConstants,
     inc: &Increments,
     t4: f64,
     key3: [i32; 3],
