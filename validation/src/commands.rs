@@ -96,6 +96,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
             "dynamic",
             out,
         ),
+        Command::Critical(args) => crate::critical_report::run(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;
