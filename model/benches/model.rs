@@ -1,12 +1,15 @@
-//! Speed of the analytic model (issue 2): one static evaluation of a posture — posture to
-//! link angles, the range-of-motion check, kinematics, joint loads and L5/S1 — which must be
-//! allocation-free and well under 50 ns.
+//! Speed of the analytic model: one static evaluation of a posture — posture to link angles,
+//! the range-of-motion check, kinematics, joint loads and L5/S1 (issue 2) — and the dynamic
+//! mode, one instant and a whole lift (issue 3). All allocation-free.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
-use sagittal_model::{evaluate_static, Body, Options, Posture, SegmentChoices};
+use sagittal_model::dynamic_mode::summarise;
+use sagittal_model::{
+    evaluate, evaluate_static, Body, Motion, Options, Posture, Sampling, SegmentChoices, Vec2,
+};
 
 fn male50() -> Body {
     let a = Anthropometry::preset(
@@ -39,4 +42,49 @@ fn static_evaluation(c: &mut Criterion) {
 }
 
 criterion_group!(benches, static_evaluation);
-criterion_main!(benches);
+
+/// Issue 3: one dynamic instant (the motion's link states at t, then the evaluation), and a
+/// 3.2 s lift (case study 1 at 25 deg/s) at 1 ms steps, 3,201 instants, reduced to its peak
+/// and safe loads.
+fn dynamic_evaluation(c: &mut Criterion) {
+    let body = male50();
+    let options = Options::default();
+    let stoop = |theta8| Posture {
+        theta8,
+        ..Posture::UPRIGHT
+    };
+    let motion = Motion::with_mean_trunk_velocity(&stoop(0.0), &stoop(80.0), 25.0).expect("motion");
+    let l = body.anthropometry.lengths;
+    c.bench_function("dynamic instant (stoop lift, t = 0.8 s, 300 N)", |b| {
+        b.iter(|| {
+            let m = motion.link_motion(black_box(0.8), options.trunk_split, l.pelvis, l.torso);
+            let e = evaluate(
+                black_box(&body),
+                &m,
+                black_box(300.0),
+                &options,
+                Vec2::zeros(),
+            );
+            black_box(e.l5s1.compression)
+        })
+    });
+    let times = motion.sample_times(Sampling::Step(0.001)).expect("times");
+    assert_eq!(times.len(), 3201);
+    c.bench_function(
+        "3.2 s lift at 1 ms, 3201 instants (peak and safe loads)",
+        |b| {
+            b.iter(|| {
+                black_box(summarise(
+                    black_box(&body),
+                    &motion,
+                    &times,
+                    300.0,
+                    &options,
+                ))
+            })
+        },
+    );
+}
+
+criterion_group!(dynamic, dynamic_evaluation);
+criterion_main!(benches, dynamic);

@@ -37,6 +37,44 @@ impl DynamicAnalysis {
     }
 }
 
+/// The peak and the safe loads of a motion, without keeping each instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionSummary {
+    /// Time and value of the greatest compression, s and N.
+    pub peak_time: f64,
+    pub peak_compression: f64,
+    /// The loads that keep the compression within the limit at every instant.
+    pub safe_loads: SafeLoadInterval,
+}
+
+/// [`analyse`] reduced to its peak and safe loads, streaming over the instants (no
+/// allocation): what the largest dynamic load needs. Postures are not checked against the
+/// ranges of motion here; [`link_motions`] does that where it is wanted.
+pub fn summarise(
+    body: &Body,
+    motion: &Motion,
+    times: &[f64],
+    load: f64,
+    options: &Options,
+) -> MotionSummary {
+    let l = &body.anthropometry.lengths;
+    let mut summary = MotionSummary {
+        peak_time: f64::NAN,
+        peak_compression: f64::NEG_INFINITY,
+        safe_loads: SafeLoadInterval::ALL,
+    };
+    for &t in times {
+        let m = motion.link_motion(t, options.trunk_split, l.pelvis, l.torso);
+        let e = evaluate(body, &m, load, options, Vec2::zeros());
+        if e.l5s1.compression > summary.peak_compression {
+            summary.peak_compression = e.l5s1.compression;
+            summary.peak_time = t;
+        }
+        summary.safe_loads = summary.safe_loads.intersect(e.safe_loads());
+    }
+    summary
+}
+
 /// The link states at `times`, each posture checked against the ranges of motion unless the
 /// options allow any.
 pub fn link_motions(

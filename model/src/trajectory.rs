@@ -33,6 +33,12 @@ impl Cycloid {
     pub fn state(&self, t: f64) -> (f64, f64, f64) {
         let s = ((t - self.start_time) / self.duration).clamp(0.0, 1.0);
         let (sin, cos) = (TAU * s).sin_cos();
+        self.state_at_phase(s, sin, cos)
+    }
+
+    /// (θ, ω, α) at phase `s` ∈ [0, 1], given sin 2πs and cos 2πs.
+    #[inline]
+    pub fn state_at_phase(&self, s: f64, sin: f64, cos: f64) -> (f64, f64, f64) {
         let d = self.displacement;
         let big_t = self.duration;
         (
@@ -326,10 +332,36 @@ impl Motion {
             omega: [0.0; 6],
             alpha: [0.0; 6],
         };
+        // Cycloids on one clock (every from–to motion, every Slote–Stone fit) share their
+        // phase, so its sine and cosine are taken once rather than six times.
+        if let Some(clock) = self.shared_clock() {
+            let phase = ((t - clock.start_time) / clock.duration).clamp(0.0, 1.0);
+            let (sin, cos) = (TAU * phase).sin_cos();
+            for (i, law) in self.laws.iter().enumerate() {
+                if let AngleLaw::Cycloid(c) = law {
+                    (s.angle[i], s.omega[i], s.alpha[i]) = c.state_at_phase(phase, sin, cos);
+                }
+            }
+            return s;
+        }
         for (i, law) in self.laws.iter().enumerate() {
             (s.angle[i], s.omega[i], s.alpha[i]) = law.state(t);
         }
         s
+    }
+
+    /// The timing every law shares, when all six are cycloids on the same clock.
+    fn shared_clock(&self) -> Option<Cycloid> {
+        let AngleLaw::Cycloid(first) = self.laws[0] else {
+            return None;
+        };
+        self.laws
+            .iter()
+            .all(|l| {
+                matches!(l, AngleLaw::Cycloid(c)
+                    if c.start_time == first.start_time && c.duration == first.duration)
+            })
+            .then_some(first)
     }
 
     /// The posture (degrees) at `t`.
