@@ -32,6 +32,12 @@ pub enum Command {
     Dynamic(DynamicArgs),
     /// Reproduce the paper's published results against the project's values.
     Reproduce(ReproduceArgs),
+    /// The regression suite: compare the model with the golden files (exit 1 if a channel
+    /// moved), or rewrite them with --update and print what changed.
+    Golden(GoldenArgs),
+    /// Compare two golden sets, golden files or JSON reports channel by channel; exit 1 if any
+    /// channel moved beyond the tolerance.
+    Diff(DiffArgs),
     /// Menu option 5: sweep every posture of a lifting range for the critical ones, the worst
     /// and the most favourable posture per band of grip height.
     Critical(crate::critical_report::CriticalArgs),
@@ -321,6 +327,32 @@ pub struct OutputArgs {
     /// Print JSON (SI, degrees) instead of the human printout.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct GoldenArgs {
+    /// Rewrite the golden files from the model as it is now.
+    #[arg(long)]
+    pub update: bool,
+    /// The golden directory.
+    #[arg(long, value_name = "DIR", default_value = "tests/golden")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct DiffArgs {
+    /// The earlier file or directory.
+    pub a: PathBuf,
+    /// The later file or directory.
+    pub b: PathBuf,
+    /// Largest change accepted, relative to each channel's largest magnitude (at least 1).
+    #[arg(
+        long,
+        value_name = "REL",
+        default_value = "1e-9",
+        allow_hyphen_values = true
+    )]
+    pub tolerance: String,
 }
 
 #[derive(Debug, Args)]

@@ -10,10 +10,12 @@ use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::{evaluate_static, Formulation, MaxLoad, ModelError};
 
 use crate::cli::{
-    BodyArgs, ChoiceArgs, Cli, Command, FormulationArg, MotionArgs, OutputArgs, ReproduceWhat,
+    BodyArgs, ChoiceArgs, Cli, Command, DiffArgs, FormulationArg, GoldenArgs, MotionArgs,
+    OutputArgs, ReproduceWhat,
 };
 use crate::dynamic_report::DynamicCase;
 use crate::figure::{write_fig5_plot, write_motion_plot, write_stick_figure};
+use crate::golden;
 use crate::inputs;
 use crate::motion_input;
 use crate::reproduce;
@@ -97,6 +99,8 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
             out,
         ),
         Command::Critical(args) => crate::critical_report::run(&args, out),
+        Command::Golden(args) => run_golden(&args, out),
+        Command::Diff(args) => run_diff(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;
@@ -126,6 +130,85 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
             }
         },
     }
+}
+
+/// A run that worked but found a discrepancy beyond tolerance: the binary exits with code 1.
+#[derive(Debug)]
+pub struct Discrepancy(pub String);
+
+impl std::fmt::Display for Discrepancy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Discrepancy {}
+
+fn print_changes(out: &mut dyn Write, what: &str, changes: &[golden::Change]) -> Result<()> {
+    if changes.is_empty() {
+        writeln!(out, "{what}: no channel moved")?;
+    }
+    for c in changes {
+        if c.path == "(new file)" {
+            writeln!(out, "{what}: written (it was not there)")?;
+            continue;
+        }
+        writeln!(
+            out,
+            "{what}: {} moved by {:.3e} ({:.3e} of its scale)",
+            c.path, c.max_abs, c.max_rel
+        )?;
+    }
+    Ok(())
+}
+
+fn run_golden(args: &GoldenArgs, out: &mut dyn Write) -> Result<()> {
+    if args.update {
+        for (name, changes) in golden::update(&args.dir)? {
+            print_changes(out, &name, &changes)?;
+        }
+        return Ok(());
+    }
+    let mut moved = 0;
+    for (name, file) in golden::compute()? {
+        let path = args.dir.join(&name);
+        let old = golden::read_json(&path)?;
+        golden::check_schema(&old, &path)?;
+        let changes = golden::compare(&old, &serde_json::to_value(&file)?, golden::TOLERANCE);
+        print_changes(out, &name, &changes)?;
+        moved += changes.len();
+    }
+    if moved > 0 {
+        return Err(Discrepancy(format!(
+            "{moved} channel(s) moved beyond {:e}; `sagittal golden --update` accepts them",
+            golden::TOLERANCE
+        ))
+        .into());
+    }
+    Ok(())
+}
+
+fn run_diff(args: &DiffArgs, out: &mut dyn Write) -> Result<()> {
+    let tolerance = inputs::parse_number("--tolerance", &args.tolerance)?;
+    if tolerance < 0.0 {
+        return Err(ModelError::new(
+            "--tolerance",
+            tolerance,
+            "a relative tolerance of 0 or more",
+        )
+        .into());
+    }
+    let (a, b) = (golden::read_json(&args.a)?, golden::read_json(&args.b)?);
+    let changes = golden::compare(&a, &b, tolerance);
+    print_changes(out, "diff", &changes)?;
+    if !changes.is_empty() {
+        return Err(Discrepancy(format!(
+            "{} channel(s) moved beyond {tolerance:e}",
+            changes.len()
+        ))
+        .into());
+    }
+    Ok(())
 }
 
 /// Rejects an output path whose directory does not exist, before any work is done.

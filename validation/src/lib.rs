@@ -7,6 +7,7 @@ pub mod commands;
 pub mod critical_report;
 pub mod dynamic_report;
 pub mod figure;
+pub mod golden;
 pub mod inputs;
 pub mod motion_input;
 pub mod reproduce;

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 use clap::error::ErrorKind;
 use clap::Parser;
 use sagittal_validation::cli::Cli;
-use sagittal_validation::commands::run;
+use sagittal_validation::commands::{run, Discrepancy};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -32,6 +32,11 @@ fn main() -> ExitCode {
     let mut stdout = std::io::stdout().lock();
     match run(cli, &mut stdout) {
         Ok(()) => ExitCode::SUCCESS,
+        // A discrepancy is a finding, not bad input.
+        Err(e) if e.downcast_ref::<Discrepancy>().is_some() => {
+            eprintln!("discrepancy: {e}");
+            ExitCode::from(1)
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)

@@ -1,0 +1,166 @@
+//! The regression suite: the model against the committed golden files in `tests/golden/`
+//! (Table 3, case study 1, seeded quasi-random postures and motions), shown to bite with the
+//! seeded faults, and `sagittal golden` / `sagittal diff` end to end.
+//!
+//! Tolerance `golden::TOLERANCE` = 1e-9 of each channel's scale: the model is deterministic f64
+//! arithmetic, so only compiler or libm differences (a few ulps, ~1e-15) may move it; any
+//! change to an equation moves figures by far more.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use sagittal_model::{Fault, Link};
+use sagittal_validation::golden;
+
+fn golden_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/golden")
+}
+
+fn sagittal() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_sagittal"))
+}
+
+#[test]
+fn the_model_matches_the_golden_files() {
+    let mut moved = vec![];
+    for (name, file) in golden::compute().unwrap() {
+        let path = golden_dir().join(&name);
+        let old = golden::read_json(&path).unwrap();
+        golden::check_schema(&old, &path).unwrap();
+        let changes = golden::compare(
+            &old,
+            &serde_json::to_value(&file).unwrap(),
+            golden::TOLERANCE,
+        );
+        moved.extend(
+            changes
+                .into_iter()
+                .map(|c| format!("{name}: {} by {:e}", c.path, c.max_rel)),
+        );
+    }
+    assert!(
+        moved.is_empty(),
+        "golden channels moved (run `sagittal golden --update` if intended):\n{}",
+        moved.join("\n")
+    );
+}
+
+/// Every seeded fault moves some golden channel beyond the tolerance.
+#[test]
+fn every_seeded_fault_moves_the_golden_channels() {
+    let reference = golden::compute().unwrap();
+    let mut faults = Fault::ALL.to_vec();
+    faults.push(Fault::SegmentWeightDropped(Link::Torso));
+    for fault in faults {
+        let broken = golden::compute_with(Some(fault)).unwrap();
+        let moved: usize = reference
+            .iter()
+            .map(|(name, file)| {
+                golden::compare(
+                    &serde_json::to_value(file).unwrap(),
+                    &serde_json::to_value(&broken[name]).unwrap(),
+                    golden::TOLERANCE,
+                )
+                .len()
+            })
+            .sum();
+        assert!(moved > 0, "{} moved no channel", fault.name());
+    }
+}
+
+#[test]
+fn golden_check_passes_and_diff_reports_a_moved_channel() {
+    sagittal()
+        .args(["golden", "--dir"])
+        .arg(golden_dir())
+        .assert()
+        .success();
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("a.json");
+    let b = dir.path().join("b.json");
+    std::fs::write(&a, r#"{"schema":"sagittal/golden/1","cases":{"c":{"ankle.fy":[700.0, 710.0],"l5s1.compression":[3000.0]}}}"#).unwrap();
+    std::fs::write(&b, r#"{"schema":"sagittal/golden/1","cases":{"c":{"ankle.fy":[700.0, 710.5],"l5s1.compression":[3000.0]}}}"#).unwrap();
+    sagittal().arg("diff").arg(&a).arg(&a).assert().success();
+    let out = sagittal()
+        .arg("diff")
+        .arg(&a)
+        .arg(&b)
+        .assert()
+        .code(1)
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    assert!(
+        text.contains("cases.c.ankle.fy") && !text.contains("compression"),
+        "{text}"
+    );
+    // A looser tolerance accepts it: 0.5 N of 710 N is 7e-4.
+    sagittal()
+        .arg("diff")
+        .arg(&a)
+        .arg(&b)
+        .args(["--tolerance", "1e-3"])
+        .assert()
+        .success();
+    // Directories compare file by file.
+    sagittal()
+        .arg("diff")
+        .arg(golden_dir())
+        .arg(golden_dir())
+        .assert()
+        .success();
+}
+
+#[test]
+fn golden_and_diff_reject_bad_files_with_exit_code_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, "{ not json").unwrap();
+    let out = sagittal()
+        .arg("diff")
+        .arg(&bad)
+        .arg(&bad)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let err = String::from_utf8(out).unwrap();
+    assert!(
+        err.contains("bad.json line 1") && err.lines().count() == 1,
+        "{err}"
+    );
+    sagittal()
+        .args(["diff", "/nonexistent.json", "/nonexistent.json"])
+        .assert()
+        .code(2);
+    sagittal()
+        .arg("diff")
+        .arg(&bad)
+        .arg(&bad)
+        .args(["--tolerance", "x"])
+        .assert()
+        .code(2);
+    // A golden set of another schema version is refused, not compared.
+    let other = dir.path().join("golden");
+    std::fs::create_dir(&other).unwrap();
+    for (name, _) in golden::compute().unwrap() {
+        std::fs::write(
+            other.join(name),
+            r#"{"schema":"sagittal/golden/0","cases":{}}"#,
+        )
+        .unwrap();
+    }
+    let out = sagittal()
+        .args(["golden", "--dir"])
+        .arg(&other)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    assert!(String::from_utf8(out)
+        .unwrap()
+        .contains("sagittal/golden/1"));
+}

@@ -1,0 +1,425 @@
+//! The regression suite for changes to the model: golden files in `tests/golden/` hold the
+//! model's outputs for canonical cases — Table 3's postures, case study 1, a seeded set of
+//! quasi-random postures and motions — as named channels of numbers. `cargo test` compares
+//! the model against them; `sagittal golden --update` rewrites them and says what moved;
+//! `sagittal diff A B` compares any two such files, directories or JSON reports.
+//!
+//! Every file is a flat JSON object: `{"schema": …, "cases": {case: {channel: [numbers]}}}`.
+//! Comparison is per channel, relative to the channel's largest magnitude (at least 1), so a
+//! moment near zero is not held to a relative tolerance it cannot meet.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::dynamic_mode::analyse;
+use sagittal_model::posture::RANGES_OF_MOTION;
+use sagittal_model::{
+    evaluate_static, Body, Evaluation, Fault, Gyration, Joint, MassResidual, MaxLoad, ModelError,
+    Motion, Options, Posture, Sampling, SegmentChoices, TrunkSplit,
+};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::reproduce::{fig5, TABLE3};
+
+pub const SCHEMA: &str = "sagittal/golden/1";
+
+/// Channel name → values, in a fixed order.
+pub type Channels = BTreeMap<String, Vec<f64>>;
+
+/// One golden file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GoldenFile {
+    pub schema: String,
+    pub cases: BTreeMap<String, Channels>,
+}
+
+/// The seed of the quasi-random cases.
+pub const SEED: u64 = 1988;
+
+fn male_or_female(sex: Sex, choices: SegmentChoices) -> Result<Body, ModelError> {
+    let a = Anthropometry::preset(
+        sex,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        fractions::PELVIS,
+        None,
+    )?;
+    Body::new(a, choices)
+}
+
+/// The joint loads and L5/S1 figures of evaluations, as channels.
+fn push_evaluation(channels: &mut Channels, e: &Evaluation) {
+    for joint in Joint::ALL {
+        let j = joint.index();
+        let name = joint.name();
+        let mut push = |q: &str, v: f64| channels.entry(format!("{name}.{q}")).or_default().push(v);
+        push("fx", e.loads.force[j].x);
+        push("fy", e.loads.force[j].y);
+        push("moment", e.loads.moment[j]);
+    }
+    let l = &e.l5s1;
+    for (q, v) in [
+        ("compression", l.compression),
+        ("muscle_force", l.muscle_force),
+        ("shear", l.shear),
+    ] {
+        channels.entry(format!("l5s1.{q}")).or_default().push(v);
+    }
+}
+
+fn max_load_value(m: MaxLoad) -> f64 {
+    match m {
+        MaxLoad::Largest(w) => w,
+        // Recorded as sentinels so that a change of kind is a change of number.
+        MaxLoad::Unlimited => -1.0,
+        MaxLoad::NoneSafe => -2.0,
+    }
+}
+
+/// The quasi-random sequence of the seeded cases: a Weyl sequence frac(seed·c0 + k·c_d) with
+/// the fractional parts of square roots of primes as increments — deterministic on every
+/// machine, evenly spread, no random-number crate needed.
+fn quasi_random(k: u64, dimension: usize) -> f64 {
+    const INCREMENTS: [f64; 8] = [
+        0.414_213_562_373_095_1, // √2
+        0.732_050_807_568_877_2, // √3
+        0.236_067_977_499_789_7, // √5
+        0.645_751_311_064_590_6, // √7
+        0.316_624_790_355_399_8, // √11
+        0.605_551_275_463_989_3, // √13
+        0.123_105_625_617_660_5, // √17
+        0.358_898_943_540_673_6, // √19
+    ];
+    let x = (SEED as f64) * 0.618_033_988_749_894_8 + (k as f64 + 1.0) * INCREMENTS[dimension % 8];
+    x - x.floor()
+}
+
+/// A posture inside the ranges of motion, from the quasi-random sequence.
+fn quasi_random_posture(k: u64, offset: usize) -> Posture {
+    let rel: Vec<f64> = RANGES_OF_MOTION
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != 3) // L5/S1 is derived, not an input
+        .map(|(i, r)| {
+            // Keep off the edges so that both trunk splits stay inside the ranges.
+            let u = 0.1 + 0.8 * quasi_random(k, i + offset);
+            r.min + u * (r.max - r.min)
+        })
+        .collect();
+    let (ankle, knee, hip, shoulder, elbow, wrist) =
+        (rel[0], rel[1], rel[2], rel[3], rel[4], rel[5]);
+    let t1 = ankle;
+    let t2 = t1 + knee;
+    let t8 = t2 - hip;
+    let t5 = shoulder + t8 - 180.0;
+    let t6 = t5 + elbow;
+    Posture {
+        theta1: t1,
+        theta2: t2,
+        theta8: t8,
+        theta5: t5,
+        theta6: t6,
+        theta7: t6 + wrist,
+    }
+}
+
+/// Computes every golden file from the model as it is now: file name → contents.
+pub fn compute() -> Result<BTreeMap<String, GoldenFile>, ModelError> {
+    compute_with(None)
+}
+
+/// [`compute`] with a seeded fault in every evaluation (not in case study 1, which
+/// `reproduce` computes at its defaults): how the suite is shown to bite.
+pub fn compute_with(fault: Option<Fault>) -> Result<BTreeMap<String, GoldenFile>, ModelError> {
+    let mut files = BTreeMap::new();
+    let file = |cases| GoldenFile {
+        schema: SCHEMA.into(),
+        cases,
+    };
+
+    // Table 3: each row for both sexes, both trunk splits.
+    let mut cases = BTreeMap::new();
+    for sex in [Sex::Male, Sex::Female] {
+        let body = male_or_female(sex, SegmentChoices::default())?;
+        for split in [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm] {
+            let options = Options {
+                trunk_split: split,
+                allow_any_posture: true,
+                fault,
+                ..Options::default()
+            };
+            let mut channels = Channels::new();
+            for row in &TABLE3 {
+                let p = Posture::from_array(row.posture)?;
+                let e = evaluate_static(&body, &p, 0.0, &options)?;
+                channels
+                    .entry("max_load".into())
+                    .or_default()
+                    .push(max_load_value(e.safe_loads().max_load()));
+                push_evaluation(&mut channels, &e);
+            }
+            cases.insert(format!("{}-{}", sex.name(), split.name()), channels);
+        }
+    }
+    files.insert("table3.json".to_string(), file(cases));
+
+    // Case study 1.
+    let r = fig5::report()?;
+    let mut channels = Channels::new();
+    for p in &r.curve {
+        channels
+            .entry("static".into())
+            .or_default()
+            .push(p.static_compression);
+        for d in &p.dynamic {
+            channels
+                .entry(format!("dynamic_{}", d.mean_velocity))
+                .or_default()
+                .push(d.compression);
+        }
+    }
+    files.insert(
+        "fig5.json".to_string(),
+        file(BTreeMap::from([("stoop-300N".to_string(), channels)])),
+    );
+
+    // Quasi-random postures under every body-parameter choice.
+    let choice_sets = [
+        ("default", SegmentChoices::default()),
+        (
+            "scaled-deleva",
+            SegmentChoices {
+                mass_residual: MassResidual::Scaled,
+                gyration: Gyration::DeLeva,
+                ..SegmentChoices::default()
+            },
+        ),
+    ];
+    let mut cases = BTreeMap::new();
+    for (name, choices) in choice_sets {
+        for sex in [Sex::Male, Sex::Female] {
+            let body = male_or_female(sex, choices)?;
+            let options = Options {
+                fault,
+                ..Options::default()
+            };
+            let mut channels = Channels::new();
+            for k in 0..24 {
+                let p = quasi_random_posture(k, 0);
+                let load = 500.0 * quasi_random(k, 7);
+                let e = evaluate_static(&body, &p, load, &options)?;
+                push_evaluation(&mut channels, &e);
+            }
+            cases.insert(format!("{}-{name}", sex.name()), channels);
+        }
+    }
+    files.insert("random_postures.json".to_string(), file(cases));
+
+    // Quasi-random motions, both formulations.
+    let body = male_or_female(Sex::Male, SegmentChoices::default())?;
+    let mut cases = BTreeMap::new();
+    for k in 0..6u64 {
+        let from = quasi_random_posture(k, 1);
+        let to = quasi_random_posture(k + 100, 2);
+        let duration = 0.5 + 4.5 * quasi_random(k, 5);
+        let motion = Motion::slote_stone(&from, &to, duration)?;
+        let times = motion.sample_times(Sampling::Samples(21))?;
+        for formulation in [
+            sagittal_model::Formulation::NewtonEuler,
+            sagittal_model::Formulation::Literal,
+        ] {
+            let options = Options {
+                formulation,
+                allow_any_posture: true,
+                fault,
+                ..Options::default()
+            };
+            let a = analyse(&body, &motion, &times, 200.0, &options)?;
+            let mut channels = Channels::new();
+            for i in &a.instants {
+                push_evaluation(&mut channels, &i.evaluation);
+            }
+            channels.insert(
+                "max_load".into(),
+                vec![max_load_value(a.safe_loads.max_load())],
+            );
+            cases.insert(format!("motion-{k}-{}", formulation.name()), channels);
+        }
+    }
+    files.insert("random_motions.json".to_string(), file(cases));
+    Ok(files)
+}
+
+/// One channel that moved.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Change {
+    pub path: String,
+    /// Largest |new − old| over the channel.
+    pub max_abs: f64,
+    /// The same relative to the channel's scale (its largest magnitude, at least 1).
+    pub max_rel: f64,
+}
+
+/// Every numeric leaf of a JSON value, by path (`cases.male-rigid.ankle.fx`), arrays kept whole.
+pub fn numeric_channels(value: &Value) -> BTreeMap<String, Vec<f64>> {
+    fn walk(v: &Value, path: &str, out: &mut BTreeMap<String, Vec<f64>>) {
+        match v {
+            Value::Number(n) => out
+                .entry(path.to_string())
+                .or_default()
+                .push(n.as_f64().unwrap_or(f64::NAN)),
+            Value::Array(items) if items.iter().all(Value::is_number) => {
+                out.insert(
+                    path.to_string(),
+                    items.iter().filter_map(Value::as_f64).collect(),
+                );
+            }
+            Value::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    walk(item, &format!("{path}[{i}]"), out);
+                }
+            }
+            Value::Object(map) => {
+                for (k, item) in map {
+                    let p = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    walk(item, &p, out);
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(value, "", &mut out);
+    out
+}
+
+/// The channels of `new` that differ from `old` by more than `tolerance` relative to their
+/// scale, and the channels present in only one of them (reported with infinite change).
+pub fn compare(old: &Value, new: &Value, tolerance: f64) -> Vec<Change> {
+    let (a, b) = (numeric_channels(old), numeric_channels(new));
+    let mut changes = Vec::new();
+    for (path, x) in &a {
+        match b.get(path) {
+            Some(y) if y.len() == x.len() => {
+                let scale = x.iter().chain(y).fold(1.0f64, |m, v| m.max(v.abs()));
+                let max_abs = x
+                    .iter()
+                    .zip(y)
+                    .map(|(p, q)| (p - q).abs())
+                    .fold(0.0, f64::max);
+                let max_rel = max_abs / scale;
+                if max_rel > tolerance || max_abs.is_nan() {
+                    changes.push(Change {
+                        path: path.clone(),
+                        max_abs,
+                        max_rel,
+                    });
+                }
+            }
+            _ => changes.push(Change {
+                path: path.clone(),
+                max_abs: f64::INFINITY,
+                max_rel: f64::INFINITY,
+            }),
+        }
+    }
+    for path in b.keys().filter(|p| !a.contains_key(*p)) {
+        changes.push(Change {
+            path: path.clone(),
+            max_abs: f64::INFINITY,
+            max_rel: f64::INFINITY,
+        });
+    }
+    changes
+}
+
+/// Reads a JSON file, or every `*.json` of a directory as one object keyed by file name.
+pub fn read_json(path: &Path) -> Result<Value> {
+    if path.is_dir() {
+        let mut map = serde_json::Map::new();
+        let mut entries: Vec<_> = std::fs::read_dir(path)
+            .with_context(|| format!("reading {}", path.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "json"))
+            .collect();
+        entries.sort();
+        for p in entries {
+            let name = p
+                .file_name()
+                .map(|n| n.to_string_lossy().to_string())
+                .unwrap_or_default();
+            map.insert(name, read_json(&p)?);
+        }
+        return Ok(Value::Object(map));
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        ModelError::new(
+            "file",
+            path.display(),
+            format!("a readable JSON file ({e})"),
+        )
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        ModelError::new(
+            format!("{} line {} column {}", path.display(), e.line(), e.column()),
+            e,
+            "well-formed JSON",
+        )
+        .into()
+    })
+}
+
+/// Checks that a golden file is of this version's schema.
+pub fn check_schema(value: &Value, path: &Path) -> Result<(), ModelError> {
+    match value.get("schema").and_then(Value::as_str) {
+        Some(SCHEMA) => Ok(()),
+        other => Err(ModelError::new(
+            format!("{} schema", path.display()),
+            other.unwrap_or("none"),
+            SCHEMA,
+        )),
+    }
+}
+
+/// The tolerance of the regression suite: the model is deterministic f64 arithmetic, so the
+/// same source gives the same numbers to the last bit on one machine; across compilers and
+/// libm versions they may move by a few ulps (~1e-15 relative). 1e-9 of each channel's scale
+/// is far above that and far below any change to an equation (which moves figures by 1e-4
+/// and more).
+pub const TOLERANCE: f64 = 1e-9;
+
+/// Writes the golden files into `dir` (each through a temporary name, then renamed) and
+/// returns, per file, what changed beyond [`TOLERANCE`] against what was there.
+pub fn update(dir: &Path) -> Result<Vec<(String, Vec<Change>)>> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut report = Vec::new();
+    for (name, file) in compute()? {
+        let path = dir.join(&name);
+        let new = serde_json::to_value(&file)?;
+        let changes = match std::fs::read_to_string(&path) {
+            Ok(text) => compare(
+                &serde_json::from_str(&text).unwrap_or(Value::Null),
+                &new,
+                TOLERANCE,
+            ),
+            Err(_) => vec![Change {
+                path: "(new file)".into(),
+                max_abs: f64::INFINITY,
+                max_rel: f64::INFINITY,
+            }],
+        };
+        let tmp = dir.join(format!(".{name}.tmp"));
+        std::fs::write(&tmp, serde_json::to_string_pretty(&file)? + "\n")
+            .with_context(|| format!("writing {}", tmp.display()))?;
+        std::fs::rename(&tmp, &path).with_context(|| format!("writing {}", path.display()))?;
+        report.push((name, changes));
+    }
+    Ok(report)
+}
