@@ -34,6 +34,7 @@ impl JointLoads {
     }
 
     /// `self + scale·other`, joint by joint.
+    #[inline]
     pub fn plus_scaled(&self, other: &JointLoads, scale: f64) -> JointLoads {
         JointLoads {
             force: std::array::from_fn(|j| self.force[j] + scale * other.force[j]),
@@ -53,6 +54,7 @@ pub fn segment_joint_loads(
     segment_joint_loads_in::<true>(body, kinematics, Some(motion), fault)
 }
 
+#[inline]
 /// [`segment_joint_loads`] for a body at rest: the same equations with a = 0 and α = 0.
 pub fn segment_joint_loads_at_rest(
     body: &Body,
@@ -115,6 +117,7 @@ fn segment_joint_loads_in<const MOVING: bool>(
 
 /// The joint loads due to one newton of load weight held at the grip: a point mass 1/g moving
 /// with the grip, needing (a_grip − g)/g from the proximal side. Multiply by the load in N.
+#[inline]
 pub fn hand_load_per_newton(kinematics: &Kinematics, fault: Option<Fault>) -> JointLoads {
     let inertial_sign = if fault == Some(Fault::InertialSignFlipped) {
         -1.0

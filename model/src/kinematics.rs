@@ -160,6 +160,7 @@ impl Kinematics {
         Self::compute::<true>(body, motion, ankle, formulation, fault)
     }
 
+    #[inline]
     /// Positions of `body` held still in `motion`'s angles (its rates are not read): the same
     /// equations as [`Kinematics::new`] with ω = α = 0, the zero terms compiled out.
     pub fn at_rest(
