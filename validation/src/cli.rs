@@ -32,6 +32,9 @@ pub enum Command {
     Dynamic(DynamicArgs),
     /// Reproduce the paper's published results against the project's values.
     Reproduce(ReproduceArgs),
+    /// The joint loads measured by a rapier2d probe (inverse, replay or constraint) on the
+    /// same body, posture or motion and load as `static` and `dynamic`, in their output shapes.
+    Simulate(crate::simulate::SimulateArgs),
 }
 
 /// Options of `static` and `max-load`.

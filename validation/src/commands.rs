@@ -96,6 +96,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
             "dynamic",
             out,
         ),
+        Command::Simulate(args) => crate::simulate::run(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;
@@ -129,7 +130,7 @@ pub fn check_writable(option: &str, path: &std::path::Path) -> Result<(), ModelE
 }
 
 /// Adds the way out to a range-of-motion error.
-fn with_posture_hint(e: ModelError) -> ModelError {
+pub(crate) fn with_posture_hint(e: ModelError) -> ModelError {
     if e.field.contains("posture (") {
         ModelError {
             expected: format!("{}; --allow-any-posture accepts it", e.expected),

@@ -1,4 +1,5 @@
-//! The `sagittal` binary: parse, run, and turn every error into one line and exit code 2.
+//! The `sagittal` binary: parse, run, and turn every error into one line: exit code 1 for a
+//! finding, 2 for bad input.
 
 use std::process::ExitCode;
 
@@ -13,8 +14,12 @@ fn main() -> ExitCode {
     match run(cli, &mut stdout) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
+            // A finding (a probe that failed, a discrepancy over tolerance) exits with 1; bad
+            // input with 2.
+            let code = sagittal_validation::finding::exit_code(&e);
+            let kind = if code == 1 { "finding" } else { "error" };
+            eprintln!("{kind}: {e:#}");
+            ExitCode::from(code)
         }
     }
 }
