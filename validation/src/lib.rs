@@ -8,6 +8,7 @@ pub mod dynamic_report;
 pub mod figure;
 pub mod finding;
 pub mod inputs;
+pub mod metrics;
 pub mod motion_input;
 pub mod reproduce;
 pub mod simulate;
