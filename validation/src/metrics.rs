@@ -431,7 +431,7 @@ mod tests {
             model: vec![row(|_| 0.0), row(|_| 0.0)],
             engine: vec![row(|_| 0.0), row(|_| 1e-3)],
         };
-        let s = &channel_stats(&[c.clone()])[0];
+        let s = &channel_stats(std::slice::from_ref(&c))[0];
         assert_eq!(s.nrms, None);
         assert_eq!(s.relative_l2, None);
         assert_eq!(c.relative_errors()[0], f64::INFINITY);
