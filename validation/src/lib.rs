@@ -13,4 +13,5 @@ pub mod motion_input;
 pub mod reproduce;
 pub mod simulate;
 pub mod static_report;
+pub mod strategies;
 pub mod units;
