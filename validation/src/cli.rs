@@ -35,6 +35,9 @@ pub enum Command {
     /// The joint loads measured by a rapier2d probe (inverse, replay or constraint) on the
     /// same body, posture or motion and load as `static` and `dynamic`, in their output shapes.
     Simulate(crate::simulate::SimulateArgs),
+    /// The cross-validation suite: the model against the rapier2d probes on the paper's
+    /// cases and a seeded random sample, written as a report (json, md, html).
+    Validate(crate::validate::ValidateArgs),
 }
 
 /// Options of `static` and `max-load`.

@@ -97,6 +97,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
             out,
         ),
         Command::Simulate(args) => crate::simulate::run(&args, out),
+        Command::Validate(args) => crate::validate::run(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;

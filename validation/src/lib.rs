@@ -4,6 +4,7 @@
 
 pub mod cli;
 pub mod commands;
+pub mod compare;
 pub mod dynamic_report;
 pub mod figure;
 pub mod finding;
@@ -15,3 +16,5 @@ pub mod simulate;
 pub mod static_report;
 pub mod strategies;
 pub mod units;
+pub mod validate;
+pub mod validate_report;

@@ -328,6 +328,21 @@ pub fn motion_cases(samples: usize) -> impl Strategy<Value = CaseSpec> {
     cases(motion_shapes(samples).boxed())
 }
 
+/// Motion cases sampled every `step` seconds or a little less (a whole number of intervals
+/// spans the motion). The integrating probes drive their motors between samples along a
+/// cubic through them, an error of its own that a fine sampling keeps below dt's.
+pub fn motion_cases_every(step: f64) -> impl Strategy<Value = CaseSpec> {
+    let shapes = (postures(), postures(), DURATION_S.0..=DURATION_S.1).prop_map(
+        move |(from, to, duration)| Shape::Motion {
+            from,
+            to,
+            duration,
+            samples: (duration / step).ceil() as usize + 1,
+        },
+    );
+    cases(shapes.boxed())
+}
+
 /// `n` values drawn from `strategy` by a generator seeded with `seed`: the same seed, the same
 /// values, on every machine (ChaCha).
 pub fn sample<S: Strategy>(strategy: S, n: usize, seed: u64) -> Vec<S::Value> {

@@ -1,0 +1,173 @@
+//! The model against the rapier2d engine on generated bodies, postures, loads and motions
+//! (`sagittal_validation::strategies`), through the comparison layer only.
+//!
+//! - inverse probe, static postures and motions: relative error ≤ 1e-6. The inverse probe at
+//!   its default dt (1e-9 s) carries rapier's dt·C Coriolis term, O(dt·|ω|) relative: ≤ 1e-8
+//!   for |ω| ≤ 10 rad/s (measured ≤ 1.1e-8), and zero at rest, where only round-off is left
+//!   (measured ~3e-16). 1e-6 leaves two orders of margin and is still 1000× below the smallest
+//!   seeded fault (`sagittal validate --faults`).
+//! - constraint probe at a fixed dt: its error is first order in dt plus the floor of its
+//!   Gauss–Seidel solver. That floor is heavy-tailed over the generated postures: over 300
+//!   static postures, at the sim's default 1000 iterations up to 1.2e-3 on Table 3's row 2
+//!   alone, at 4000 iterations p99 2.6e-3 and max 1.2e-2, at 16000 iterations p99 6.5e-7 and
+//!   max 1.3e-6. So the cross-check runs 16000 iterations, floor 1e-5. The
+//!   tolerance at dt is derived from the measured first-order term itself: for E(dt) = C·dtᵖ,
+//!   E(dt) / (E(2dt) − E(dt)) = 1 / (2ᵖ − 1), which is 1 at p = 1 and 1.5 at p ≈ 0.74; so
+//!   E(dt) ≤ 1.5·(E(2dt) − E(dt)) + floor. A model error δ adds to E(dt) but cancels in the
+//!   difference, so the check fails once δ exceeds about half the dt term plus the floor.
+//! - the observed order of the constraint probe's discrepancy over dt = 4, 2, 1 ms: at least
+//!   0.8 (measured 1.0 on most cases, up to 2.0 where second-order terms dominate the max over
+//!   instants): a model that differed from the engine's dt → 0 limit would show an order
+//!   near 0 as the discrepancy stalls at the model's error.
+//!
+//! Case counts keep the file well under a minute in `cargo test --release` on two cores (the
+//! constraint probe at 16000 iterations costs about 3 ms per rapier step); `PROPTEST_CASES`
+//! runs more of every property.
+
+use proptest::prelude::*;
+use sagittal_sim::{ProbeKind, ProbeSettings};
+use sagittal_validation::compare::{compare_case, dt_sweep};
+use sagittal_validation::metrics::{fitted_order, CaseSeries};
+use sagittal_validation::strategies::{
+    bodies, limits, loads, motion_cases_every, postures, static_cases, trunk_splits, CaseSpec,
+    Shape,
+};
+
+/// The inverse probe's tolerance, relative (see the file's doc).
+const INVERSE_TOLERANCE: f64 = 1e-6;
+/// Constraint-probe solver iterations for the cross-check.
+const CONSTRAINT_ITERATIONS: usize = 16000;
+/// The constraint probe's solver floor at 16000 iterations, relative: measured ≤ 1.3e-6.
+const CONSTRAINT_FLOOR: f64 = 1e-5;
+/// E(dt) ≤ this × (E(2dt) − E(dt)) + floor: an observed order of at least 0.74.
+const FIRST_ORDER_FACTOR: f64 = 1.5;
+
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+fn inverse() -> ProbeSettings {
+    ProbeSettings::default_for(ProbeKind::Inverse)
+}
+
+fn series(case: &CaseSpec, kind: ProbeKind, settings: &ProbeSettings) -> CaseSeries {
+    let c = compare_case(case, &case.options(), kind, settings).expect("valid inputs");
+    assert!(
+        c.probe.health.is_ok(),
+        "{kind} probe failed: {}",
+        c.probe.health.describe()
+    );
+    c.series.expect("loads")
+}
+
+/// Short motions (0.5–1 s) sampled every 4 ms: fast enough that the dt term dominates the
+/// solver floor, short enough to afford the constraint probe at three dt.
+fn short_motions() -> impl Strategy<Value = CaseSpec> {
+    (
+        bodies(),
+        trunk_splits(),
+        limits(),
+        loads(),
+        postures(),
+        postures(),
+        0.5..=1.0f64,
+    )
+        .prop_map(
+            |(body, trunk_split, limit, load, from, to, duration)| CaseSpec {
+                body,
+                trunk_split,
+                limit,
+                load,
+                shape: Shape::Motion {
+                    from,
+                    to,
+                    duration,
+                    samples: (duration / 0.004).round() as usize + 1,
+                },
+            },
+        )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(200)))]
+
+    #[test]
+    fn model_matches_the_inverse_probe_on_static_postures(case in static_cases()) {
+        let s = series(&case, ProbeKind::Inverse, &inverse());
+        let e = s.worst_relative_error(None);
+        prop_assert!(e <= INVERSE_TOLERANCE, "relative error {e:e}: {}", case.to_json().args);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(16)))]
+
+    #[test]
+    fn model_matches_the_inverse_probe_along_motions(case in motion_cases_every(0.01)) {
+        let s = series(&case, ProbeKind::Inverse, &inverse());
+        let e = s.worst_relative_error(None);
+        prop_assert!(e <= INVERSE_TOLERANCE, "relative error {e:e}: {}", case.to_json().args);
+    }
+}
+
+/// The constraint probe's worst relative error at each dt of `4 ms / refinement`, every run
+/// sampled at its own dt and compared at the 4 ms instants (see [`dt_sweep`]).
+fn constraint_errors(case: &CaseSpec, refinements: &[usize]) -> Vec<f64> {
+    dt_sweep(
+        case,
+        ProbeKind::Constraint,
+        0.004,
+        refinements,
+        CONSTRAINT_ITERATIONS,
+    )
+    .expect("valid inputs")
+    .into_iter()
+    .map(|(dt, s)| match s {
+        Ok(s) => s.worst_relative_error(None),
+        Err(h) => panic!("constraint probe failed at dt {dt}: {}", h.describe()),
+    })
+    .collect()
+}
+
+fn check_constraint_at_fixed_dt(case: &CaseSpec) -> Result<(), TestCaseError> {
+    // dt = 1 ms and 2 ms.
+    let e = constraint_errors(case, &[4, 2]);
+    let (fine, coarse) = (e[0], e[1]);
+    let first_order_term = (coarse - fine).max(0.0);
+    let tolerance = FIRST_ORDER_FACTOR * first_order_term + CONSTRAINT_FLOOR;
+    prop_assert!(
+        fine <= tolerance,
+        "E(dt) {fine:e} over {tolerance:e} (E(2dt) {coarse:e}): {}",
+        case.to_json().args
+    );
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(12)))]
+
+    #[test]
+    fn model_matches_the_constraint_probe_on_static_postures(case in static_cases()) {
+        check_constraint_at_fixed_dt(&case)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(2)))]
+
+    #[test]
+    fn model_matches_the_constraint_probe_along_motions(case in short_motions()) {
+        check_constraint_at_fixed_dt(&case)?;
+    }
+
+    #[test]
+    fn the_constraint_discrepancy_is_first_order_in_dt(case in short_motions()) {
+        let dts = [4e-3, 2e-3, 1e-3];
+        let errors = constraint_errors(&case, &[1, 2, 4]);
+        let p = fitted_order(&dts, &errors).expect("positive errors");
+        prop_assert!(p >= 0.8, "order {p} from {errors:?}: {}", case.to_json().args);
+    }
+}

@@ -1,0 +1,871 @@
+//! `sagittal validate`: the cross-validation suite — the model against the rapier2d probes on
+//! the paper's cases and a seeded random sample — and its report: `report.json` (every
+//! figure and the run's metadata; byte-identical for the same arguments), `report.md`,
+//! `index.html`, and `timing.json` (wall times, the one thing that differs between runs).
+//!
+//! Sections, each with its probe, settings and tolerance (argued in [`tolerances`]):
+//! - `inverse-static`: Table 3's postures and random static cases, inverse probe;
+//! - `inverse-motion`: case study 1's stoop and random motions, inverse probe;
+//! - `constraint-static`: Table 3's male postures and a few random ones, constraint probe;
+//! - `constraint-motion`: the stoop and short random motions, constraint probe at dt = 4, 2
+//!   and 1 ms: the 1 ms figures against a tolerance derived from the measured first-order
+//!   term, and the convergence figures of the sweep.
+//!
+//! With `--faults`, every seeded fault of the model and the `literal` formulation are run
+//! against the inverse sections' engine numbers: each must exceed the inverse tolerance.
+//!
+//! Cases run in parallel (rayon) and are reduced in case order, so the figures do not depend
+//! on scheduling. The report is written to a temporary directory beside `--out` and renamed
+//! into place, so an interrupted run leaves the earlier report intact.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use sagittal_model::anthropometry::{fractions, preset, Percentile, PresetSet};
+use sagittal_model::{
+    CompressionLimit, Fault, Formulation, ModelError, Options, Posture, SegmentChoices, Sex,
+    TrunkSplit,
+};
+use sagittal_sim::{ProbeKind, ProbeSettings};
+use serde::Serialize;
+
+use crate::compare::{dt_sweep, model_values, probe_values};
+use crate::finding::Finding;
+use crate::metrics::{channel_stats, convergence, CaseSeries, ChannelStats, Convergence};
+use crate::reproduce::{self, Table3Report, TABLE3};
+use crate::strategies::{
+    bodies, limits, loads, motion_cases_every, postures, sample, static_cases, trunk_splits,
+    BodySpec, CaseJson, CaseSpec, Shape,
+};
+
+/// The report's schema; bumped when a field changes meaning.
+pub const SCHEMA: &str = "sagittal/validate/1";
+
+/// Options of `validate`.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// Random static cases in the sample (motions: a tenth as many, at least two).
+    #[arg(long, value_name = "N")]
+    pub cases: Option<String>,
+
+    /// Seed of the random sample: the same seed draws the same cases.
+    #[arg(long, value_name = "S")]
+    pub seed: Option<String>,
+
+    /// Directory of the report.
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    pub out: PathBuf,
+
+    /// Five times the random cases, and more constraint-probe motions.
+    #[arg(long)]
+    pub thorough: bool,
+
+    /// Run every seeded fault of the model against the inverse probe and report whether each
+    /// is caught.
+    #[arg(long)]
+    pub faults: bool,
+}
+
+/// The tolerances and why.
+pub mod tolerances {
+    /// Inverse probe, relative: its only error is rapier's dt·C Coriolis term, O(dt·|ω|) at
+    /// dt = 1e-9 s, ≤ 1e-8 for |ω| ≤ 10 rad/s (measured ≤ 1.1e-8 along motions, ~3e-16 at
+    /// rest).
+    pub const INVERSE: f64 = 1e-6;
+    pub const INVERSE_RULE: &str = "relative error <= 1e-6: rapier's dt*C term at dt = 1e-9 s \
+        is O(dt*|omega|) <= 1e-8; measured <= 1.1e-8 moving, ~3e-16 at rest";
+    /// Constraint-probe solver iterations: the Gauss–Seidel floor is heavy-tailed over
+    /// postures (at 4000 iterations max 1.2e-2 over 300 static postures; at 16000 max 1.3e-6).
+    pub const CONSTRAINT_ITERATIONS: usize = 16000;
+    /// The solver floor at 16000 iterations, relative (measured max 1.3e-6).
+    pub const CONSTRAINT_FLOOR: f64 = 1e-5;
+    pub const CONSTRAINT_STATIC_RULE: &str = "relative error <= 1e-5: no dt term at rest; the \
+        solver floor at 16000 iterations measured <= 1.3e-6 over 300 postures";
+    /// E(dt) ≤ this × (E(2dt) − E(dt)) + floor: an observed order of at least 0.74.
+    pub const FIRST_ORDER_FACTOR: f64 = 1.5;
+    pub const CONSTRAINT_MOTION_RULE: &str = "E(dt) <= 1.5*(E(2dt) - E(dt)) + 1e-5 at dt = 1 ms: \
+        the first-order term measured per case (1/(2^p - 1) <= 1.5 for p >= 0.74) plus the \
+        solver floor; a model error adds to E(dt) but cancels in the difference";
+    /// The constraint-motion sweep, s, finest first.
+    pub const SWEEP: [f64; 3] = [1e-3, 2e-3, 4e-3];
+}
+
+/// What to run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SuiteConfig {
+    pub cases: usize,
+    pub seed: u64,
+    pub thorough: bool,
+    pub faults: bool,
+}
+
+pub const DEFAULT_CASES: usize = 200;
+pub const DEFAULT_SEED: u64 = 1988;
+
+impl SuiteConfig {
+    pub fn from_args(args: &ValidateArgs) -> Result<Self, ModelError> {
+        let cases = match &args.cases {
+            None => DEFAULT_CASES,
+            Some(text) => text.trim().parse::<usize>().map_err(|_| {
+                ModelError::new("--cases", format!("'{text}'"), "a whole number of cases")
+            })?,
+        };
+        let seed = match &args.seed {
+            None => DEFAULT_SEED,
+            Some(text) => text.trim().parse::<u64>().map_err(|_| {
+                ModelError::new(
+                    "--seed",
+                    format!("'{text}'"),
+                    "a whole number from 0 to 18446744073709551615",
+                )
+            })?,
+        };
+        Ok(SuiteConfig {
+            cases,
+            seed,
+            thorough: args.thorough,
+            faults: args.faults,
+        })
+    }
+
+    fn static_cases(&self) -> usize {
+        if self.thorough {
+            5 * self.cases
+        } else {
+            self.cases
+        }
+    }
+
+    fn motion_cases(&self) -> usize {
+        (self.static_cases() / 10).max(2)
+    }
+
+    fn constraint_motions(&self) -> usize {
+        if self.thorough {
+            4
+        } else {
+            1
+        }
+    }
+}
+
+/// A case with its label in the report.
+#[derive(Debug, Clone)]
+pub struct Labelled {
+    pub label: String,
+    pub spec: CaseSpec,
+}
+
+fn male50_body() -> BodySpec {
+    body50(Sex::Male)
+}
+
+fn body50(sex: Sex) -> BodySpec {
+    let p = preset(sex, Percentile::P50, PresetSet::NhanesII).expect("a preset");
+    BodySpec {
+        sex,
+        mass: p.mass,
+        stature: p.stature,
+        pelvis_fraction: fractions::PELVIS,
+        lengths: None,
+        choices: SegmentChoices::default(),
+    }
+}
+
+fn posture(a: [f64; 6]) -> Posture {
+    Posture::from_array(a).expect("finite angles")
+}
+
+/// Table 3's postures for the 50th-percentile `sexes`, 300 N in the hands.
+fn table3_cases(sexes: &[Sex]) -> Vec<Labelled> {
+    let mut out = Vec::new();
+    for (r, row) in TABLE3.iter().enumerate() {
+        for &sex in sexes {
+            out.push(Labelled {
+                label: format!("table 3 row {} {}", r + 1, sex.name()),
+                spec: CaseSpec {
+                    body: body50(sex),
+                    trunk_split: TrunkSplit::Rigid,
+                    limit: CompressionLimit::Chaffin,
+                    load: 300.0,
+                    shape: Shape::Static(posture(row.posture)),
+                },
+            });
+        }
+    }
+    out
+}
+
+/// Case study 1: 50th-percentile male, stoop from θ8 = 0° to 80° with legs upright and arms
+/// hanging, 300 N, at a mean trunk velocity (deg/s), sampled every `step` s.
+fn case_study_1(mean_velocity: f64, step: f64) -> Labelled {
+    let duration = 80.0 / mean_velocity;
+    Labelled {
+        label: format!("case study 1 stoop at {mean_velocity} deg/s"),
+        spec: CaseSpec {
+            body: male50_body(),
+            trunk_split: TrunkSplit::Rigid,
+            limit: CompressionLimit::Chaffin,
+            load: 300.0,
+            shape: Shape::Motion {
+                from: posture([90.0, 90.0, 0.0, -90.0, -90.0, -90.0]),
+                to: posture([90.0, 90.0, 80.0, -90.0, -90.0, -90.0]),
+                duration,
+                samples: (duration / step).round() as usize + 1,
+            },
+        },
+    }
+}
+
+fn random(prefix: &str, specs: Vec<CaseSpec>) -> Vec<Labelled> {
+    specs
+        .into_iter()
+        .enumerate()
+        .map(|(i, spec)| Labelled {
+            label: format!("{prefix} {}", i + 1),
+            spec,
+        })
+        .collect()
+}
+
+/// Short motions (0.5–1 s) sampled every 4 ms, for the constraint probe's sweep.
+fn short_motions(n: usize, seed: u64) -> Vec<CaseSpec> {
+    use proptest::prelude::*;
+    let strategy = (
+        bodies(),
+        trunk_splits(),
+        limits(),
+        loads(),
+        postures(),
+        postures(),
+        0.5..=1.0f64,
+    )
+        .prop_map(
+            |(body, trunk_split, limit, load, from, to, duration)| CaseSpec {
+                body,
+                trunk_split,
+                limit,
+                load,
+                shape: Shape::Motion {
+                    from,
+                    to,
+                    duration,
+                    samples: (duration / 0.004).round() as usize + 1,
+                },
+            },
+        );
+    sample(strategy, n, seed)
+}
+
+/// A section's plan: which probe on which cases.
+struct Plan {
+    name: &'static str,
+    kind: ProbeKind,
+    settings: ProbeSettings,
+    rule: &'static str,
+    cases: Vec<Labelled>,
+    /// Run the dt sweep of [`tolerances::SWEEP`] and derive the tolerance from it.
+    sweep: bool,
+}
+
+fn plans(config: &SuiteConfig) -> Vec<Plan> {
+    let inverse = ProbeSettings::default_for(ProbeKind::Inverse);
+    let constraint = ProbeSettings {
+        dt: tolerances::SWEEP[0],
+        iterations: tolerances::CONSTRAINT_ITERATIONS,
+    };
+    let seed = config.seed;
+    let mut inverse_static = table3_cases(&[Sex::Male, Sex::Female]);
+    inverse_static.extend(random(
+        "random static",
+        sample(static_cases(), config.static_cases(), seed),
+    ));
+    let mut inverse_motion = vec![case_study_1(25.0, 0.01), case_study_1(40.0, 0.01)];
+    inverse_motion.extend(random(
+        "random motion",
+        sample(
+            motion_cases_every(0.01),
+            config.motion_cases(),
+            seed.wrapping_add(1),
+        ),
+    ));
+    let mut constraint_static = table3_cases(&[Sex::Male]);
+    constraint_static.extend(random(
+        "random static",
+        sample(static_cases(), 4, seed.wrapping_add(2)),
+    ));
+    let mut constraint_motion = vec![case_study_1(40.0, 0.004)];
+    constraint_motion.extend(random(
+        "random short motion",
+        short_motions(config.constraint_motions(), seed.wrapping_add(3)),
+    ));
+    vec![
+        Plan {
+            name: "inverse-static",
+            kind: ProbeKind::Inverse,
+            settings: inverse,
+            rule: tolerances::INVERSE_RULE,
+            cases: inverse_static,
+            sweep: false,
+        },
+        Plan {
+            name: "inverse-motion",
+            kind: ProbeKind::Inverse,
+            settings: inverse,
+            rule: tolerances::INVERSE_RULE,
+            cases: inverse_motion,
+            sweep: false,
+        },
+        Plan {
+            name: "constraint-static",
+            kind: ProbeKind::Constraint,
+            settings: constraint,
+            rule: tolerances::CONSTRAINT_STATIC_RULE,
+            cases: constraint_static,
+            sweep: false,
+        },
+        Plan {
+            name: "constraint-motion",
+            kind: ProbeKind::Constraint,
+            settings: constraint,
+            rule: tolerances::CONSTRAINT_MOTION_RULE,
+            cases: constraint_motion,
+            sweep: true,
+        },
+    ]
+}
+
+/// One case's result in a section.
+#[derive(Debug, Clone)]
+struct CaseResult {
+    series: Option<CaseSeries>,
+    health: String,
+    relative_error: f64,
+    tolerance: f64,
+    /// The sweep's worst relative errors, finest dt first.
+    sweep_errors: Option<Vec<f64>>,
+    sweep_peak: Option<(Vec<f64>, f64)>,
+}
+
+fn peak_compression(values: &[[f64; crate::metrics::CHANNELS]]) -> f64 {
+    values
+        .iter()
+        .map(|v| v[crate::metrics::CHANNELS - 1])
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+fn failed(health: String) -> CaseResult {
+    CaseResult {
+        series: None,
+        health,
+        relative_error: f64::INFINITY,
+        tolerance: 0.0,
+        sweep_errors: None,
+        sweep_peak: None,
+    }
+}
+
+fn run_case(plan: &Plan, case: &CaseSpec) -> Result<CaseResult> {
+    let body = case.body()?;
+    let options = case.options();
+    if plan.sweep {
+        // dt = 1, 2, 4 ms, each run sampled at its own dt, compared at the 4 ms instants.
+        let runs = dt_sweep(
+            case,
+            plan.kind,
+            tolerances::SWEEP[2],
+            &[4, 2, 1],
+            plan.settings.iterations,
+        )?;
+        let mut series = Vec::new();
+        for (_, r) in runs {
+            match r {
+                Ok(s) => series.push(s),
+                Err(h) => return Ok(failed(h.describe())),
+            }
+        }
+        let errors: Vec<f64> = series
+            .iter()
+            .map(|s| s.worst_relative_error(None))
+            .collect();
+        let peaks: Vec<f64> = series.iter().map(|s| peak_compression(&s.engine)).collect();
+        let model_peak = peak_compression(&series[0].model);
+        let tolerance = tolerances::FIRST_ORDER_FACTOR * (errors[1] - errors[0]).max(0.0)
+            + tolerances::CONSTRAINT_FLOOR;
+        return Ok(CaseResult {
+            relative_error: errors[0],
+            tolerance,
+            series: series.into_iter().next(),
+            health: "ok".into(),
+            sweep_errors: Some(errors),
+            sweep_peak: Some((peaks, model_peak)),
+        });
+    }
+    let states = case.states(&body)?;
+    let model = model_values(&body, &states, case.load, &options)?;
+    let probe = probe_values(
+        plan.kind,
+        &body,
+        &states,
+        case.load,
+        &options,
+        &plan.settings,
+    )?;
+    let Some(engine) = probe.values else {
+        return Ok(failed(probe.health.describe()));
+    };
+    let series = CaseSeries {
+        t: states.iter().map(|s| s.0).collect(),
+        model,
+        engine,
+    };
+    let tolerance = match plan.kind {
+        ProbeKind::Inverse => tolerances::INVERSE,
+        _ => tolerances::CONSTRAINT_FLOOR,
+    };
+    Ok(CaseResult {
+        relative_error: series.worst_relative_error(None),
+        tolerance,
+        series: Some(series),
+        health: "ok".into(),
+        sweep_errors: None,
+        sweep_peak: None,
+    })
+}
+
+#[derive(Debug, Serialize)]
+pub struct CaseErrorJson {
+    pub index: usize,
+    pub label: String,
+    pub health: String,
+    pub relative_error: f64,
+    pub tolerance: f64,
+    pub pass: bool,
+}
+
+#[derive(Debug, Serialize)]
+pub struct WorstCaseJson {
+    pub index: usize,
+    pub label: String,
+    pub relative_error: f64,
+    pub tolerance: f64,
+    pub case: CaseJson,
+}
+
+#[derive(Debug, Serialize)]
+pub struct SectionJson {
+    pub name: &'static str,
+    pub probe: &'static str,
+    /// s (for the sweep, the finest)
+    pub dt: f64,
+    pub iterations: usize,
+    pub tolerance_rule: &'static str,
+    pub cases: usize,
+    pub pass: bool,
+    pub failures: usize,
+    /// The largest relative error over the cases.
+    pub max_relative_error: f64,
+    /// The case closest to (or furthest over) its tolerance.
+    pub worst_case: Option<WorstCaseJson>,
+    pub channels: Vec<ChannelStats>,
+    pub case_errors: Vec<CaseErrorJson>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ConvergenceJson {
+    pub case: String,
+    /// The worst relative error over channels and instants at each dt.
+    pub relative_error: Convergence,
+    /// The engine's peak L5/S1 compression at each dt, against the model's.
+    pub peak_compression: Convergence,
+}
+
+#[derive(Debug, Serialize)]
+pub struct FaultJson {
+    pub name: String,
+    pub detected: bool,
+    /// The largest relative error of the faulty model against the inverse probe.
+    pub error: f64,
+    pub tolerance: f64,
+    /// The case where it shows most.
+    pub worst_case: String,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ProbeSettingJson {
+    pub section: &'static str,
+    pub probe: &'static str,
+    pub dt: f64,
+    pub iterations: usize,
+    pub tolerance_rule: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct MetadataJson {
+    pub seed: u64,
+    pub cases: usize,
+    pub thorough: bool,
+    pub sagittal_version: &'static str,
+    pub rapier_version: &'static str,
+    pub precision: &'static str,
+    pub probes: Vec<ProbeSettingJson>,
+    /// Wall time is kept out of this file so that it is byte-identical for the same
+    /// arguments: see `timing.json`.
+    pub wall_time: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct PaperJson {
+    pub table3: Table3Report,
+    /// Case study 1 (Fig. 5): HOOK for `reproduce fig5`, being written on main; null until
+    /// it lands.
+    pub case_study_1: Option<serde_json::Value>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ValidationReport {
+    pub schema: &'static str,
+    pub pass: bool,
+    pub metadata: MetadataJson,
+    pub sections: Vec<SectionJson>,
+    pub convergence: Vec<ConvergenceJson>,
+    pub paper: PaperJson,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faults: Option<Vec<FaultJson>>,
+}
+
+/// What the HTML plots need beyond the JSON: the worst case's series of each section.
+pub struct PlotData {
+    pub worst_series: Vec<(String, String, CaseSeries)>,
+}
+
+fn progress(total: usize) -> ProgressBar {
+    if std::io::stderr().is_terminal() {
+        let bar = ProgressBar::new(total as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{msg:18} [{bar:40}] {pos}/{len} cases {elapsed}")
+                .expect("a valid template")
+                .progress_chars("=> "),
+        );
+        bar
+    } else {
+        ProgressBar::hidden()
+    }
+}
+
+/// Runs the suite and builds the report. Wall times go to `timing`.
+pub fn run_suite(
+    config: &SuiteConfig,
+    timing: &mut Vec<(String, f64)>,
+) -> Result<(ValidationReport, PlotData)> {
+    let plans = plans(config);
+    let total: usize = plans.iter().map(|p| p.cases.len()).sum();
+    let bar = progress(total);
+    let mut sections = Vec::new();
+    let mut convergence_json = Vec::new();
+    let mut worst_series = Vec::new();
+    // Engine numbers of the inverse sections, for the faults.
+    let mut inverse_cases: Vec<(Labelled, CaseSeries)> = Vec::new();
+    for plan in &plans {
+        bar.set_message(plan.name);
+        let started = Instant::now();
+        let results: Vec<CaseResult> = plan
+            .cases
+            .par_iter()
+            .map(|c| {
+                let r = run_case(plan, &c.spec);
+                bar.inc(1);
+                r
+            })
+            .collect::<Result<_>>()?;
+        timing.push((plan.name.to_string(), started.elapsed().as_secs_f64()));
+
+        let series: Vec<CaseSeries> = results.iter().filter_map(|r| r.series.clone()).collect();
+        let case_errors: Vec<CaseErrorJson> = results
+            .iter()
+            .enumerate()
+            .map(|(i, r)| CaseErrorJson {
+                index: i,
+                label: plan.cases[i].label.clone(),
+                health: r.health.clone(),
+                relative_error: r.relative_error,
+                tolerance: r.tolerance,
+                pass: r.relative_error <= r.tolerance,
+            })
+            .collect();
+        let failures = case_errors.iter().filter(|c| !c.pass).count();
+        // The worst case: the largest error over tolerance.
+        let worst = case_errors
+            .iter()
+            .max_by(|a, b| {
+                (a.relative_error / a.tolerance).total_cmp(&(b.relative_error / b.tolerance))
+            })
+            .map(|c| WorstCaseJson {
+                index: c.index,
+                label: c.label.clone(),
+                relative_error: c.relative_error,
+                tolerance: c.tolerance,
+                case: plan.cases[c.index].spec.to_json(),
+            });
+        if let Some(w) = &worst {
+            if let Some(s) = &results[w.index].series {
+                worst_series.push((plan.name.to_string(), w.label.clone(), s.clone()));
+            }
+        }
+        if plan.kind == ProbeKind::Inverse {
+            for (c, r) in plan.cases.iter().zip(&results) {
+                if let Some(s) = &r.series {
+                    inverse_cases.push((c.clone(), s.clone()));
+                }
+            }
+        }
+        for (c, r) in plan.cases.iter().zip(&results) {
+            if let (Some(errors), Some((peaks, model_peak))) = (&r.sweep_errors, &r.sweep_peak) {
+                convergence_json.push(ConvergenceJson {
+                    case: c.label.clone(),
+                    relative_error: convergence(&tolerances::SWEEP, errors, 0.0),
+                    peak_compression: convergence(&tolerances::SWEEP, peaks, *model_peak),
+                });
+            }
+        }
+        sections.push(SectionJson {
+            name: plan.name,
+            probe: plan.kind.name(),
+            dt: plan.settings.dt,
+            iterations: plan.settings.iterations,
+            tolerance_rule: plan.rule,
+            cases: plan.cases.len(),
+            pass: failures == 0,
+            failures,
+            max_relative_error: case_errors
+                .iter()
+                .map(|c| c.relative_error)
+                .fold(0.0, f64::max),
+            worst_case: worst,
+            channels: channel_stats(&series),
+            case_errors,
+        });
+    }
+    bar.finish_and_clear();
+
+    let faults = if config.faults {
+        let started = Instant::now();
+        let f = fault_checks(&inverse_cases)?;
+        timing.push(("faults".into(), started.elapsed().as_secs_f64()));
+        Some(f)
+    } else {
+        None
+    };
+    let pass = sections.iter().all(|s| s.pass)
+        && faults.as_ref().is_none_or(|f| f.iter().all(|f| f.detected));
+    let report = ValidationReport {
+        schema: SCHEMA,
+        pass,
+        metadata: MetadataJson {
+            seed: config.seed,
+            cases: config.cases,
+            thorough: config.thorough,
+            sagittal_version: env!("CARGO_PKG_VERSION"),
+            rapier_version: sagittal_sim::RAPIER_VERSION,
+            precision: "f64",
+            probes: plans
+                .iter()
+                .map(|p| ProbeSettingJson {
+                    section: p.name,
+                    probe: p.kind.name(),
+                    dt: p.settings.dt,
+                    iterations: p.settings.iterations,
+                    tolerance_rule: p.rule,
+                })
+                .collect(),
+            wall_time: "timing.json",
+        },
+        sections,
+        convergence: convergence_json,
+        paper: PaperJson {
+            table3: reproduce::table3()?,
+            case_study_1: None,
+        },
+        faults,
+    };
+    Ok((report, PlotData { worst_series }))
+}
+
+/// Every seeded fault and the literal formulation, the model's numbers under each against the
+/// inverse probe's on the same cases (static and moving: a fault in an acceleration term is
+/// invisible at rest).
+pub fn fault_variants() -> Vec<(String, Options)> {
+    let mut v: Vec<(String, Options)> = Fault::ALL
+        .iter()
+        .map(|&f| {
+            (
+                f.name(),
+                Options {
+                    fault: Some(f),
+                    ..Options::default()
+                },
+            )
+        })
+        .collect();
+    v.push((
+        "literal-formulation".into(),
+        Options {
+            formulation: Formulation::Literal,
+            ..Options::default()
+        },
+    ));
+    v
+}
+
+/// Each fault against the engine numbers of `cases` (the inverse probe's).
+pub fn fault_checks(cases: &[(Labelled, CaseSeries)]) -> Result<Vec<FaultJson>> {
+    fault_variants()
+        .into_iter()
+        .map(|(name, variant)| {
+            let errors: Vec<f64> = cases
+                .par_iter()
+                .map(|(c, engine)| {
+                    let body = c.spec.body()?;
+                    let states = c.spec.states(&body)?;
+                    let options = Options {
+                        fault: variant.fault,
+                        formulation: variant.formulation,
+                        ..c.spec.options()
+                    };
+                    let model = model_values(&body, &states, c.spec.load, &options)?;
+                    Ok(CaseSeries {
+                        t: engine.t.clone(),
+                        model,
+                        engine: engine.engine.clone(),
+                    }
+                    .worst_relative_error(None))
+                })
+                .collect::<Result<_>>()?;
+            let (worst, error) =
+                errors
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .fold(
+                        (0, 0.0f64),
+                        |acc, (i, e)| if e > acc.1 { (i, e) } else { acc },
+                    );
+            Ok(FaultJson {
+                name,
+                detected: error > tolerances::INVERSE,
+                error,
+                tolerance: tolerances::INVERSE,
+                worst_case: cases
+                    .get(worst)
+                    .map(|c| c.0.label.clone())
+                    .unwrap_or_default(),
+            })
+        })
+        .collect()
+}
+
+/// Checks that `out` can be created: its parent exists and is a directory, and `out` itself
+/// is a directory if it exists.
+fn check_out(out: &Path) -> Result<(), ModelError> {
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if !parent.is_dir() {
+        return Err(ModelError::new(
+            "--out",
+            out.display(),
+            "a directory path whose parent directory exists",
+        ));
+    }
+    if out.exists() && !out.is_dir() {
+        return Err(ModelError::new(
+            "--out",
+            out.display(),
+            "a directory (this is a file)",
+        ));
+    }
+    Ok(())
+}
+
+/// Writes the report files into a fresh temporary directory beside `out`, then swaps it in.
+fn write_report(out: &Path, files: &[(&str, Vec<u8>)]) -> Result<()> {
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "report".into());
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let pid = std::process::id();
+    let tmp = parent.join(format!(".{name}.tmp-{pid}"));
+    let old = parent.join(format!(".{name}.old-{pid}"));
+    let unwritable = |e: std::io::Error| {
+        ModelError::new(
+            "--out",
+            out.display(),
+            format!("a writable directory ({e})"),
+        )
+    };
+    std::fs::create_dir_all(&tmp).map_err(unwritable)?;
+    for (file, bytes) in files {
+        std::fs::write(tmp.join(file), bytes).map_err(unwritable)?;
+    }
+    if out.exists() {
+        std::fs::rename(out, &old).map_err(unwritable)?;
+    }
+    std::fs::rename(&tmp, out).map_err(unwritable)?;
+    if old.exists() {
+        std::fs::remove_dir_all(&old).with_context(|| format!("removing {}", old.display()))?;
+    }
+    Ok(())
+}
+
+/// `sagittal validate`.
+pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
+    let config = SuiteConfig::from_args(args)?;
+    check_out(&args.out)?;
+    let started = Instant::now();
+    let mut timing = Vec::new();
+    let (report, plots) = run_suite(&config, &mut timing)?;
+    let wall = started.elapsed().as_secs_f64();
+    let mut json = serde_json::to_vec_pretty(&report)?;
+    json.push(b'\n');
+    let timing_json = serde_json::to_vec_pretty(&serde_json::json!({
+        "wall_time_s": wall,
+        "sections_s": timing.iter().map(|(n, t)| serde_json::json!({"section": n, "wall_time_s": t})).collect::<Vec<_>>(),
+    }))?;
+    let md = crate::validate_report::markdown(&report);
+    let html = crate::validate_report::html(&report, &plots)?;
+    write_report(
+        &args.out,
+        &[
+            ("report.json", json),
+            ("report.md", md.into_bytes()),
+            ("index.html", html.into_bytes()),
+            ("timing.json", timing_json),
+        ],
+    )?;
+    write!(out, "{}", crate::validate_report::summary(&report))?;
+    writeln!(
+        out,
+        "report: {} ({:.1} s)",
+        args.out.join("report.md").display(),
+        wall
+    )?;
+    if report.pass {
+        Ok(())
+    } else {
+        Err(Finding(format!(
+            "a discrepancy exceeds its tolerance or a fault went undetected: see {}",
+            args.out.join("report.md").display()
+        ))
+        .into())
+    }
+}
