@@ -50,11 +50,11 @@ pub const SCHEMA: &str = "sagittal/validate/1";
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
     /// Random static cases in the sample (motions: a tenth as many, at least two).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub cases: Option<String>,
 
     /// Seed of the random sample: the same seed draws the same cases.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub seed: Option<String>,
 
     /// Directory of the report.
@@ -74,11 +74,11 @@ pub struct ValidateArgs {
 /// The tolerances and why.
 pub mod tolerances {
     /// Inverse probe, relative: its only error is rapier's dt·C Coriolis term, O(dt·|ω|) at
-    /// dt = 1e-9 s, ≤ 1e-8 for |ω| ≤ 10 rad/s (measured ≤ 1.1e-8 along motions, ~3e-16 at
-    /// rest).
+    /// dt = 1e-9 s, about 1e-9 per rad/s of |ω| (measured ≤ 2.1e-8 along the default suite's
+    /// motions, ≤ 6.3e-15 at rest).
     pub const INVERSE: f64 = 1e-6;
     pub const INVERSE_RULE: &str = "relative error <= 1e-6: rapier's dt*C term at dt = 1e-9 s \
-        is O(dt*|omega|) <= 1e-8; measured <= 1.1e-8 moving, ~3e-16 at rest";
+        is O(dt*|omega|), ~1e-9 per rad/s; measured <= 2.1e-8 moving (seed 1988), ~6e-15 at rest";
     /// Constraint-probe solver iterations: the Gauss–Seidel floor is heavy-tailed over
     /// postures (at 4000 iterations max 1.2e-2 over 300 static postures; at 16000 max 1.3e-6).
     pub const CONSTRAINT_ITERATIONS: usize = 16000;

@@ -144,7 +144,7 @@ pub fn markdown(r: &ValidationReport) -> String {
     let _ = writeln!(
         s,
         "| case | relative error at dt = 1, 2, 4 ms | observed order | fitted order | \
-         Richardson at dt → 0 | GCI | peak compression: observed order, extrapolated − model (N) |"
+         Richardson at dt → 0 | peak compression: observed order, extrapolated − model (N), GCI |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     for c in &r.convergence {
@@ -152,7 +152,7 @@ pub fn markdown(r: &ValidationReport) -> String {
         let opt = |v: Option<f64>, p: usize| v.map(|x| format!("{x:.p$e}")).unwrap_or("—".into());
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {}, {} |",
+            "| {} | {} | {} | {} | {} | {}, {}, {} |",
             c.case,
             e.engine
                 .iter()
@@ -162,9 +162,9 @@ pub fn markdown(r: &ValidationReport) -> String {
             opt(e.observed_order, 2),
             opt(e.fitted_order, 2),
             opt(e.extrapolated, 2),
-            opt(e.gci, 1),
             opt(c.peak_compression.observed_order, 2),
-            opt(c.peak_compression.extrapolated_discrepancy, 2)
+            opt(c.peak_compression.extrapolated_discrepancy, 2),
+            opt(c.peak_compression.gci, 1)
         );
     }
     if let Some(faults) = &r.faults {

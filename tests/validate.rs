@@ -1,0 +1,136 @@
+//! `sagittal validate` end to end: the report's files, its reproducibility (the same seed
+//! gives a byte-identical report.json), every seeded fault caught, and bad input (exit 2,
+//! the earlier report left intact).
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::path::Path;
+
+fn sagittal() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_sagittal"))
+}
+
+fn validate(out: &Path, extra: &[&str]) -> std::process::Output {
+    sagittal()
+        .args(["validate", "--cases", "8", "--out"])
+        .arg(out)
+        .args(extra)
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn the_report_is_complete_reproducible_and_catches_every_fault() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b, c) = (
+        dir.path().join("a"),
+        dir.path().join("b"),
+        dir.path().join("c"),
+    );
+    let run_a = validate(&a, &["--seed", "7", "--faults"]);
+    assert_eq!(
+        run_a.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run_a.stderr)
+    );
+    let run_b = validate(&b, &["--seed", "7", "--faults"]);
+    assert_eq!(run_b.status.code(), Some(0));
+    let ja = std::fs::read(a.join("report.json")).unwrap();
+    let jb = std::fs::read(b.join("report.json")).unwrap();
+    assert!(
+        ja == jb,
+        "report.json differs between two runs with one seed"
+    );
+    for f in ["report.md", "index.html", "timing.json"] {
+        assert!(a.join(f).is_file(), "{f} missing");
+    }
+
+    let report: Value = serde_json::from_slice(&ja).unwrap();
+    assert_eq!(report["schema"], "sagittal/validate/1");
+    assert_eq!(report["pass"], true);
+    assert_eq!(report["metadata"]["seed"], 7);
+    assert_eq!(report["metadata"]["precision"], "f64");
+    let sections = report["sections"].as_array().unwrap();
+    assert_eq!(sections.len(), 4);
+    for s in sections {
+        assert_eq!(s["channels"].as_array().unwrap().len(), 22, "{}", s["name"]);
+        assert!(
+            s["worst_case"]["case"]["args"]
+                .as_str()
+                .unwrap()
+                .contains("--posture")
+                || s["worst_case"]["case"]["args"]
+                    .as_str()
+                    .unwrap()
+                    .contains("--from")
+        );
+    }
+    // Every fault: caught, its error above the tolerance it is judged by.
+    let faults = report["faults"].as_array().unwrap();
+    assert_eq!(faults.len(), 7);
+    for f in faults {
+        assert_eq!(f["detected"], true, "{f}");
+        assert!(f["error"].as_f64().unwrap() > f["tolerance"].as_f64().unwrap());
+    }
+    assert!(!report["convergence"].as_array().unwrap().is_empty());
+    assert!(
+        report["paper"]["table3"]["entries"]
+            .as_array()
+            .unwrap()
+            .len()
+            == 10
+    );
+
+    // Self-contained HTML: inline SVG, nothing fetched.
+    let html = std::fs::read_to_string(a.join("index.html")).unwrap();
+    assert!(html.matches("<svg").count() >= 3);
+    for fetch in ["<script", "<link", "src=\"http", "href=\"http", "@import"] {
+        assert!(!html.contains(fetch), "index.html fetches: {fetch}");
+    }
+    let md = std::fs::read_to_string(a.join("report.md")).unwrap();
+    assert!(md.contains("Overall: PASS") && md.contains("Table 3") && md.contains("fig5"));
+
+    // Another seed draws other cases.
+    let run_c = validate(&c, &["--seed", "8"]);
+    assert_eq!(run_c.status.code(), Some(0));
+    assert!(std::fs::read(c.join("report.json")).unwrap() != ja);
+}
+
+#[test]
+fn bad_input_exits_2_and_leaves_the_earlier_report_intact() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("report");
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join("report.json"), "earlier").unwrap();
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    for (args, option) in [
+        (vec!["--seed", "abc"], "--seed"),
+        (vec!["--seed", "-1"], "--seed"),
+        (vec!["--cases", "many"], "--cases"),
+    ] {
+        let o = sagittal()
+            .args(["validate", "--out"])
+            .arg(&out)
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8(o.stderr).unwrap();
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+        assert!(
+            stderr.contains(option) && !stderr.contains("panicked"),
+            "{stderr}"
+        );
+    }
+    for bad_out in [dir.path().join("missing/deeper/report"), file] {
+        let o = validate(&bad_out, &[]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(String::from_utf8(o.stderr).unwrap().contains("--out"));
+    }
+    assert_eq!(
+        std::fs::read_to_string(out.join("report.json")).unwrap(),
+        "earlier"
+    );
+}
