@@ -134,3 +134,41 @@ fn bad_input_exits_2_and_leaves_the_earlier_report_intact() {
         "earlier"
     );
 }
+
+#[test]
+fn a_fault_in_the_model_fails_the_report_with_exit_code_1() {
+    // Inertia left out: invisible at rest, so the static sections pass and the motion
+    // sections fail.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = validate(&out, &["--inject-fault", "inertia-omitted"]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(stderr.starts_with("finding:"), "{stderr}");
+    let report: Value =
+        serde_json::from_slice(&std::fs::read(out.join("report.json")).unwrap()).unwrap();
+    assert_eq!(report["pass"], false);
+    assert_eq!(report["metadata"]["injected_fault"], "inertia-omitted");
+    let pass = |name: &str| {
+        report["sections"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["name"] == name)
+            .unwrap()["pass"]
+            .clone()
+    };
+    assert_eq!(pass("inverse-static"), true);
+    assert_eq!(pass("inverse-motion"), false);
+    assert_eq!(pass("constraint-motion"), false);
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("Overall: FAIL"));
+    // An unknown fault is bad input.
+    let o = validate(&out, &["--inject-fault", "gremlins"]);
+    assert_eq!(o.status.code(), Some(2));
+}

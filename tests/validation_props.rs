@@ -118,6 +118,7 @@ proptest! {
 fn constraint_errors(case: &CaseSpec, refinements: &[usize]) -> Vec<f64> {
     dt_sweep(
         case,
+        &case.options(),
         ProbeKind::Constraint,
         0.004,
         refinements,

@@ -129,9 +129,11 @@ pub fn replay_deviation(
 /// step, so that every step lands on a sample (no motor target interpolated between samples,
 /// whose error does not shrink with dt); each run is then compared at the coarsest run's
 /// instants only, which all runs share. A static case is run once per refinement at
-/// `base_step / r`. Returns (dt, series) per refinement, in the order given.
+/// `base_step / r`. The model runs under `model_options` (the case's, or with a fault).
+/// Returns (dt, series) per refinement, in the order given.
 pub fn dt_sweep(
     spec: &CaseSpec,
+    model_options: &Options,
     kind: ProbeKind,
     base_step: f64,
     refinements: &[usize],
@@ -162,7 +164,7 @@ pub fn dt_sweep(
             };
             let states = refined.states(&body)?;
             let settings = ProbeSettings { dt, iterations };
-            let model = model_values(&body, &states, spec.load, &options)?;
+            let model = model_values(&body, &states, spec.load, model_options)?;
             let probe = probe_values(kind, &body, &states, spec.load, &options, &settings)?;
             let series = match probe.values {
                 None => Err(probe.health),

@@ -69,6 +69,12 @@ pub struct ValidateArgs {
     /// is caught.
     #[arg(long)]
     pub faults: bool,
+
+    /// Run the whole suite with one seeded fault switched on in the model (a name from
+    /// --faults' list, or literal-formulation): the report must fail, which shows end to end
+    /// that it can.
+    #[arg(long, value_name = "FAULT")]
+    pub inject_fault: Option<String>,
 }
 
 /// The tolerances and why.
@@ -102,6 +108,8 @@ pub struct SuiteConfig {
     pub seed: u64,
     pub thorough: bool,
     pub faults: bool,
+    /// The model's fault and formulation for every section (`Options::default()` for none).
+    pub model: Options,
 }
 
 pub const DEFAULT_CASES: usize = 200;
@@ -125,11 +133,27 @@ impl SuiteConfig {
                 )
             })?,
         };
+        let model = match &args.inject_fault {
+            None => Options::default(),
+            Some(name) => fault_variants()
+                .into_iter()
+                .find(|(n, _)| n == name.trim())
+                .map(|(_, o)| o)
+                .ok_or_else(|| {
+                    let names: Vec<String> = fault_variants().into_iter().map(|v| v.0).collect();
+                    ModelError::new(
+                        "--inject-fault",
+                        format!("'{name}'"),
+                        format!("one of {}", names.join(", ")),
+                    )
+                })?,
+        };
         Ok(SuiteConfig {
             cases,
             seed,
             thorough: args.thorough,
             faults: args.faults,
+            model,
         })
     }
 
@@ -370,13 +394,20 @@ fn failed(health: String) -> CaseResult {
     }
 }
 
-fn run_case(plan: &Plan, case: &CaseSpec) -> Result<CaseResult> {
+fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<CaseResult> {
     let body = case.body()?;
     let options = case.options();
+    // The model's options: the case's, with the injected fault if any.
+    let faulty = Options {
+        fault: model_options.fault,
+        formulation: model_options.formulation,
+        ..options
+    };
     if plan.sweep {
         // dt = 1, 2, 4 ms, each run sampled at its own dt, compared at the 4 ms instants.
         let runs = dt_sweep(
             case,
+            &faulty,
             plan.kind,
             tolerances::SWEEP[2],
             &[4, 2, 1],
@@ -407,7 +438,7 @@ fn run_case(plan: &Plan, case: &CaseSpec) -> Result<CaseResult> {
         });
     }
     let states = case.states(&body)?;
-    let model = model_values(&body, &states, case.load, &options)?;
+    let model = model_values(&body, &states, case.load, &faulty)?;
     let probe = probe_values(
         plan.kind,
         &body,
@@ -507,6 +538,8 @@ pub struct ProbeSettingJson {
 
 #[derive(Debug, Serialize)]
 pub struct MetadataJson {
+    /// The fault switched on in the model for the whole run (`--inject-fault`), if any.
+    pub injected_fault: Option<String>,
     pub seed: u64,
     pub cases: usize,
     pub thorough: bool,
@@ -578,7 +611,7 @@ pub fn run_suite(
             .cases
             .par_iter()
             .map(|c| {
-                let r = run_case(plan, &c.spec);
+                let r = run_case(plan, &c.spec, &config.model);
                 bar.inc(1);
                 r
             })
@@ -667,6 +700,10 @@ pub fn run_suite(
         schema: SCHEMA,
         pass,
         metadata: MetadataJson {
+            injected_fault: fault_variants()
+                .into_iter()
+                .find(|(_, o)| *o == config.model && config.model != Options::default())
+                .map(|v| v.0),
             seed: config.seed,
             cases: config.cases,
             thorough: config.thorough,
