@@ -3,9 +3,10 @@
 //!
 //! - inverse probe, static postures and motions: relative error ≤ 1e-6. The inverse probe at
 //!   its default dt (1e-9 s) carries rapier's dt·C Coriolis term, O(dt·|ω|) relative, about
-//!   1e-9 per rad/s (measured ≤ 2.1e-8 over the default validate suite's motions), and zero at
-//!   rest, where only round-off is left (measured ≤ 6.3e-15). 1e-6 leaves a factor 50 and is
-//!   still 1e4 below the smallest seeded fault (1.3e-2, `sagittal validate --faults`).
+//!   1e-9 per rad/s (measured ≤ 1.5e-7 over 2002 random motions, `sagittal validate --cases
+//!   20000`), and zero at rest, where only round-off is left (measured ≤ 1.9e-12 over 20010
+//!   postures). 1e-6 leaves a factor 6 and is still 1e4 below the smallest seeded fault
+//!   (1.3e-2, `sagittal validate --faults`).
 //! - constraint probe at a fixed dt: its error is first order in dt plus the floor of its
 //!   Gauss–Seidel solver. That floor is heavy-tailed over the generated postures: over 300
 //!   static postures, at the sim's default 1000 iterations up to 1.2e-3 on Table 3's row 2

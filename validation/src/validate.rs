@@ -80,11 +80,11 @@ pub struct ValidateArgs {
 /// The tolerances and why.
 pub mod tolerances {
     /// Inverse probe, relative: its only error is rapier's dt·C Coriolis term, O(dt·|ω|) at
-    /// dt = 1e-9 s, about 1e-9 per rad/s of |ω| (measured ≤ 2.1e-8 along the default suite's
-    /// motions, ≤ 6.3e-15 at rest).
+    /// dt = 1e-9 s, about 1e-9 per rad/s of |ω| (measured ≤ 1.5e-7 over 2002 random motions and
+    /// ≤ 1.9e-12 over 20010 static postures, `validate --cases 20000`).
     pub const INVERSE: f64 = 1e-6;
     pub const INVERSE_RULE: &str = "relative error <= 1e-6: rapier's dt*C term at dt = 1e-9 s \
-        is O(dt*|omega|), ~1e-9 per rad/s; measured <= 2.1e-8 moving (seed 1988), ~6e-15 at rest";
+        is O(dt*|omega|), ~1e-9 per rad/s; measured <= 1.5e-7 over 2002 random motions, <= 1.9e-12 at rest";
     /// Constraint-probe solver iterations: the Gauss–Seidel floor is heavy-tailed over
     /// postures (at 4000 iterations max 1.2e-2 over 300 static postures; at 16000 max 1.3e-6).
     pub const CONSTRAINT_ITERATIONS: usize = 16000;
