@@ -38,6 +38,11 @@ pub enum Command {
     /// The cross-validation suite: the model against the rapier2d probes on the paper's
     /// cases and a seeded random sample, written as a report (json, md, html).
     Validate(crate::validate::ValidateArgs),
+    /// Compare the model's outputs with the golden files (tests/golden), or rewrite them
+    /// with --update, printing what changed per channel.
+    Golden(crate::golden::GoldenArgs),
+    /// Compare two golden sets or two validation reports; list every channel that moved.
+    Diff(crate::golden::DiffArgs),
 }
 
 /// Options of `static` and `max-load`.

@@ -98,6 +98,8 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
         ),
         Command::Simulate(args) => crate::simulate::run(&args, out),
         Command::Validate(args) => crate::validate::run(&args, out),
+        Command::Golden(args) => crate::golden::run_golden(&args, out),
+        Command::Diff(args) => crate::golden::run_diff(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;

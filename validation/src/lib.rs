@@ -8,6 +8,7 @@ pub mod compare;
 pub mod dynamic_report;
 pub mod figure;
 pub mod finding;
+pub mod golden;
 pub mod inputs;
 pub mod metrics;
 pub mod motion_input;

@@ -229,6 +229,12 @@ fn table3_cases(sexes: &[Sex]) -> Vec<Labelled> {
 /// hanging, 300 N, at a mean trunk velocity (deg/s), sampled every `step` s.
 fn case_study_1(mean_velocity: f64, step: f64) -> Labelled {
     let duration = 80.0 / mean_velocity;
+    case_study_1_at(mean_velocity, (duration / step).round() as usize + 1)
+}
+
+/// Case study 1 at `samples` instants.
+fn case_study_1_at(mean_velocity: f64, samples: usize) -> Labelled {
+    let duration = 80.0 / mean_velocity;
     Labelled {
         label: format!("case study 1 stoop at {mean_velocity} deg/s"),
         spec: CaseSpec {
@@ -240,10 +246,19 @@ fn case_study_1(mean_velocity: f64, step: f64) -> Labelled {
                 from: posture([90.0, 90.0, 0.0, -90.0, -90.0, -90.0]),
                 to: posture([90.0, 90.0, 80.0, -90.0, -90.0, -90.0]),
                 duration,
-                samples: (duration / step).round() as usize + 1,
+                samples,
             },
         },
     }
+}
+
+/// The paper's cases: Table 3's postures for both sexes and case study 1 at 25 and 40 deg/s,
+/// at `samples` instants.
+pub fn canonical_cases(samples: usize) -> Vec<Labelled> {
+    let mut cases = table3_cases(&[Sex::Male, Sex::Female]);
+    cases.push(case_study_1_at(25.0, samples));
+    cases.push(case_study_1_at(40.0, samples));
+    cases
 }
 
 fn random(prefix: &str, specs: Vec<CaseSpec>) -> Vec<Labelled> {

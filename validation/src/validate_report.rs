@@ -240,7 +240,7 @@ fn channel_plot(r: &ValidationReport) -> Result<String> {
     svg((900, 420), |root| {
         let mut chart = ChartBuilder::on(root)
             .caption(
-                "largest relative error per channel (log10), by section",
+                "largest relative error per channel (log10): Fx, Fy, M at each joint, then the compression",
                 ("sans-serif", 16),
             )
             .margin(12)
@@ -248,7 +248,17 @@ fn channel_plot(r: &ValidationReport) -> Result<String> {
             .y_label_area_size(50)
             .build_cartesian_2d(-0.5..(CHANNELS as f64 - 0.5), -17.0..0.0)
             .map_err(err)?;
-        let names: Vec<String> = Channel::all().iter().map(|c| c.name()).collect();
+        // One label per joint, under its middle (Fy) point, and the compression's: 22 full
+        // channel names do not fit.
+        let names: Vec<String> = Channel::all()
+            .iter()
+            .enumerate()
+            .map(|(i, c)| match i {
+                i if i == CHANNELS - 1 => "compr.".to_string(),
+                i if i % 3 == 1 => c.joint.name().to_string(),
+                _ => String::new(),
+            })
+            .collect();
         chart
             .configure_mesh()
             .x_labels(CHANNELS)
