@@ -61,7 +61,8 @@ pub struct ValidateArgs {
     #[arg(long, value_name = "DIR", default_value = "report")]
     pub out: PathBuf,
 
-    /// Five times the random cases, and more constraint-probe motions.
+    /// Five times the random cases, 300 random postures and four random motions for the
+    /// constraint probe.
     #[arg(long)]
     pub thorough: bool,
 
@@ -167,6 +168,16 @@ impl SuiteConfig {
 
     fn motion_cases(&self) -> usize {
         (self.static_cases() / 10).max(2)
+    }
+
+    /// Random static postures for the constraint probe: a few by default; with --thorough
+    /// the 300 that measure its solver floor (the tolerance's argument).
+    fn constraint_statics(&self) -> usize {
+        if self.thorough {
+            300
+        } else {
+            4
+        }
     }
 
     fn constraint_motions(&self) -> usize {
@@ -336,7 +347,11 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
     let mut constraint_static = table3_cases(&[Sex::Male]);
     constraint_static.extend(random(
         "random static",
-        sample(static_cases(), 4, seed.wrapping_add(2)),
+        sample(
+            static_cases(),
+            config.constraint_statics(),
+            seed.wrapping_add(2),
+        ),
     ));
     let mut constraint_motion = vec![case_study_1(40.0, 0.004)];
     constraint_motion.extend(random(
