@@ -11,7 +11,8 @@
 //!   Gauss–Seidel solver. That floor is heavy-tailed over the generated postures: over 300
 //!   static postures, at the sim's default 1000 iterations up to 1.2e-3 on Table 3's row 2
 //!   alone, at 4000 iterations p99 2.6e-3 and max 1.2e-2, at 16000 iterations p99 6.5e-7 and
-//!   max 1.3e-6. So the cross-check runs 16000 iterations, floor 1e-5. The
+//!   max 1.3e-6 (4.3e-6 over the 305 of `validate --thorough`). So the cross-check runs 16000
+//!   iterations, floor 1e-5. The
 //!   tolerance at dt is derived from the measured first-order term itself: for E(dt) = C·dtᵖ,
 //!   E(dt) / (E(2dt) − E(dt)) = 1 / (2ᵖ − 1), which is 1 at p = 1 and 1.5 at p ≈ 0.74; so
 //!   E(dt) ≤ 1.5·(E(2dt) − E(dt)) + floor. A model error δ adds to E(dt) but cancels in the
@@ -38,7 +39,8 @@ use sagittal_validation::strategies::{
 const INVERSE_TOLERANCE: f64 = 1e-6;
 /// Constraint-probe solver iterations for the cross-check.
 const CONSTRAINT_ITERATIONS: usize = 16000;
-/// The constraint probe's solver floor at 16000 iterations, relative: measured ≤ 1.3e-6.
+/// The constraint probe's solver floor at 16000 iterations, relative: measured ≤ 4.3e-6
+/// (`sagittal validate --thorough`, 305 postures).
 const CONSTRAINT_FLOOR: f64 = 1e-5;
 /// E(dt) ≤ this × (E(2dt) − E(dt)) + floor: an observed order of at least 0.74.
 const FIRST_ORDER_FACTOR: f64 = 1.5;

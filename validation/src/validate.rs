@@ -89,10 +89,11 @@ pub mod tolerances {
     /// Constraint-probe solver iterations: the Gauss–Seidel floor is heavy-tailed over
     /// postures (at 4000 iterations max 1.2e-2 over 300 static postures; at 16000 max 1.3e-6).
     pub const CONSTRAINT_ITERATIONS: usize = 16000;
-    /// The solver floor at 16000 iterations, relative (measured max 1.3e-6).
+    /// The solver floor at 16000 iterations, relative (measured max 4.3e-6 over the 305 postures
+    /// of `validate --thorough`, 1.3e-6 over another 300).
     pub const CONSTRAINT_FLOOR: f64 = 1e-5;
     pub const CONSTRAINT_STATIC_RULE: &str = "relative error <= 1e-5: no dt term at rest; the \
-        solver floor at 16000 iterations measured <= 1.3e-6 over 300 postures";
+        solver floor at 16000 iterations measured <= 4.3e-6 over 305 postures (validate --thorough)";
     /// E(dt) ≤ this × (E(2dt) − E(dt)) + floor: an observed order of at least 0.74.
     pub const FIRST_ORDER_FACTOR: f64 = 1.5;
     pub const CONSTRAINT_MOTION_RULE: &str = "E(dt) <= 1.5*(E(2dt) - E(dt)) + 1e-5 at dt = 1 ms: \
