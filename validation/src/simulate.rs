@@ -45,6 +45,12 @@ use crate::motion_input;
 use crate::static_report::{StaticCase, StaticReport};
 use crate::units::Units;
 
+/// Where a `simulate` document's numbers come from.
+pub const SOURCES: &str =
+    "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads through \
+    the model's muscle rule; positions and link table: the model's geometry of the posture \
+    (the probes report loads only); link states: the motion (the model's inputs)";
+
 /// The JSON schema of a probe run that produced no loads.
 pub const FAILURE_SCHEMA: &str = "sagittal/simulate-failure/1";
 
@@ -307,6 +313,8 @@ pub struct ProbeJson {
     #[serde(flatten)]
     pub metadata: MetadataJson,
     pub health: HealthJson,
+    /// Where the document's numbers come from.
+    pub sources: &'static str,
     /// The replay's torques: the inverse probe that produced them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub torques_from: Option<MetadataJson>,
@@ -319,6 +327,7 @@ impl ProbeJson {
         ProbeJson {
             metadata: MetadataJson::from(&run.metadata),
             health: HealthJson::from(&run.health),
+            sources: SOURCES,
             torques_from: run.torques_from.as_ref().map(MetadataJson::from),
             followed: run.followed.as_ref().map(|f| {
                 f.samples
@@ -354,6 +363,7 @@ impl ProbeJson {
             self.health.message
         );
         let _ = writeln!(s, "Probe sampling: {}", m.sampling);
+        let _ = writeln!(s, "Sources: {}", self.sources);
         if let Some(t) = &self.torques_from {
             let _ = writeln!(
                 s,
