@@ -15,6 +15,7 @@ use crate::cli::{
 };
 use crate::dynamic_report::DynamicCase;
 use crate::figure::{write_fig5_plot, write_motion_plot, write_stick_figure};
+use crate::finding::Finding;
 use crate::golden;
 use crate::inputs;
 use crate::motion_input;
@@ -101,6 +102,8 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
         Command::Critical(args) => crate::critical_report::run(&args, out),
         Command::Golden(args) => run_golden(&args, out),
         Command::Diff(args) => run_diff(&args, out),
+        Command::Simulate(args) => crate::simulate::run(&args, out),
+        Command::Validate(args) => crate::validate::run(&args, out),
         Command::Reproduce(args) => match args.what {
             ReproduceWhat::Table3 { json } => {
                 let report = reproduce::table3()?;
@@ -131,18 +134,6 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
         },
     }
 }
-
-/// A run that worked but found a discrepancy beyond tolerance: the binary exits with code 1.
-#[derive(Debug)]
-pub struct Discrepancy(pub String);
-
-impl std::fmt::Display for Discrepancy {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for Discrepancy {}
 
 fn print_changes(out: &mut dyn Write, what: &str, changes: &[golden::Change]) -> Result<()> {
     if changes.is_empty() {
@@ -179,7 +170,7 @@ fn run_golden(args: &GoldenArgs, out: &mut dyn Write) -> Result<()> {
         moved += changes.len();
     }
     if moved > 0 {
-        return Err(Discrepancy(format!(
+        return Err(Finding(format!(
             "{moved} channel(s) moved beyond {:e}; `sagittal golden --update` accepts them",
             golden::TOLERANCE
         ))
@@ -202,7 +193,7 @@ fn run_diff(args: &DiffArgs, out: &mut dyn Write) -> Result<()> {
     let changes = golden::compare(&a, &b, tolerance);
     print_changes(out, "diff", &changes)?;
     if !changes.is_empty() {
-        return Err(Discrepancy(format!(
+        return Err(Finding(format!(
             "{} channel(s) moved beyond {tolerance:e}",
             changes.len()
         ))
@@ -229,7 +220,7 @@ pub fn check_writable(option: &str, path: &std::path::Path) -> Result<(), ModelE
 }
 
 /// Adds the way out to a range-of-motion error.
-fn with_posture_hint(e: ModelError) -> ModelError {
+pub(crate) fn with_posture_hint(e: ModelError) -> ModelError {
     if e.field.contains("posture (") {
         ModelError {
             expected: format!("{}; --allow-any-posture accepts it", e.expected),

@@ -1,11 +1,12 @@
-//! The `sagittal` binary: parse, run, and turn every error into one line and exit code 2.
+//! The `sagittal` binary: parse, run, and turn every error into one line: exit code 1 for a
+//! finding, 2 for bad input.
 
 use std::process::ExitCode;
 
 use clap::error::ErrorKind;
 use clap::Parser;
 use sagittal_validation::cli::Cli;
-use sagittal_validation::commands::{run, Discrepancy};
+use sagittal_validation::commands::run;
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -32,14 +33,13 @@ fn main() -> ExitCode {
     let mut stdout = std::io::stdout().lock();
     match run(cli, &mut stdout) {
         Ok(()) => ExitCode::SUCCESS,
-        // A discrepancy is a finding, not bad input.
-        Err(e) if e.downcast_ref::<Discrepancy>().is_some() => {
-            eprintln!("discrepancy: {e}");
-            ExitCode::from(1)
-        }
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
+            // A finding (a probe that failed, a discrepancy over tolerance) exits with 1; bad
+            // input with 2.
+            let code = sagittal_validation::finding::exit_code(&e);
+            let kind = if code == 1 { "finding" } else { "error" };
+            eprintln!("{kind}: {e:#}");
+            ExitCode::from(code)
         }
     }
 }
