@@ -586,9 +586,8 @@ pub struct MetadataJson {
 #[derive(Debug, Serialize)]
 pub struct PaperJson {
     pub table3: Table3Report,
-    /// Case study 1 (Fig. 5): HOOK for `reproduce fig5`, being written on main; null until
-    /// it lands.
-    pub case_study_1: Option<serde_json::Value>,
+    /// Case study 1 (Fig. 5), as `sagittal reproduce fig5 --json` gives it.
+    pub case_study_1: reproduce::fig5::Fig5Report,
 }
 
 #[derive(Debug, Serialize)]
@@ -757,7 +756,7 @@ pub fn run_suite(
         convergence: convergence_json,
         paper: PaperJson {
             table3: reproduce::table3()?,
-            case_study_1: None,
+            case_study_1: reproduce::fig5::report()?,
         },
         faults,
     };

@@ -192,12 +192,12 @@ pub fn markdown(r: &ValidationReport) -> String {
     s.push_str(&crate::reproduce::table3_text(&r.paper.table3));
     let _ = writeln!(s, "```\n");
     let _ = writeln!(s, "### Case study 1, Fig. 5\n");
-    // HOOK(fig5): `reproduce fig5` is being written on main; when it lands, fill
-    // `paper.case_study_1` in `validate::run_suite` and print it here.
+    let _ = writeln!(s, "```");
+    s.push_str(&crate::reproduce::fig5::text(&r.paper.case_study_1));
+    let _ = writeln!(s, "```\n");
     let _ = writeln!(
         s,
-        "Not yet in this report: `sagittal reproduce fig5` is being written on main \
-         (hook: `paper.case_study_1` in report.json). The stoop of case study 1 is in the \
+        "The stoop of case study 1 is also checked against the engine in the \
          `inverse-motion` and `constraint-motion` sections above."
     );
     s
@@ -492,11 +492,11 @@ pub fn html(r: &ValidationReport, plots: &PlotData) -> Result<String> {
         "<h2>Table 3</h2><pre>{}</pre>",
         escape(&crate::reproduce::table3_text(&r.paper.table3))
     );
-    // HOOK(fig5): the Fig. 5 plot goes here once `reproduce fig5` lands on main.
     let _ = writeln!(
         s,
-        "<h2>Fig. 5 (case study 1)</h2><p>Pending <code>sagittal reproduce fig5</code>, \
-         being written on main.</p></body></html>"
+        "<h2>Fig. 5 (case study 1)</h2><pre>{}</pre>{}</body></html>",
+        escape(&crate::reproduce::fig5::text(&r.paper.case_study_1)),
+        crate::figure::fig5_svg(&r.paper.case_study_1)?
     );
     Ok(s)
 }
