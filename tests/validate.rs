@@ -89,7 +89,10 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
         assert!(!html.contains(fetch), "index.html fetches: {fetch}");
     }
     let md = std::fs::read_to_string(a.join("report.md")).unwrap();
-    assert!(md.contains("Overall: PASS") && md.contains("Table 3") && md.contains("fig5"));
+    assert!(md.contains("Overall: PASS") && md.contains("Table 3"));
+    // Case study 1 beside the project's values, in the summary and on the page.
+    assert!(md.contains("Case study 1, Fig. 5") && md.contains("dynamic 40 deg/s"));
+    assert!(html.contains("Fig. 5 (case study 1)") && html.matches("<svg").count() >= 5);
 
     // Another seed draws other cases.
     let run_c = validate(&c, &["--seed", "8"]);

@@ -255,7 +255,7 @@ fn draw_fig5(
         })
         .fold(report.limit, f64::max)
         * 1.05;
-    let mut chart = ChartBuilder::on(&root)
+    let mut chart = ChartBuilder::on(root)
         .caption(
             format!(
                 "Case study 1: stoop lift, {} N (Khalil & Ramadan 1988, Fig. 5)",
