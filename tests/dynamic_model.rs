@@ -122,7 +122,10 @@ fn lift_strategy() -> impl Strategy<Value = (Motion, bool)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    // 64 cases by default (each a few µs); PROPTEST_CASES runs more.
+    #![proptest_config(ProptestConfig::with_cases(
+        std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(64)
+    ))]
 
     #[test]
     fn omega_and_alpha_match_finite_differences_of_the_angles((motion, pelvic) in lift_strategy(), phase in 0.05..0.95f64) {
