@@ -36,7 +36,8 @@ fn static_evaluation(c: &mut Criterion) {
                 &options,
             )
             .expect("valid");
-            black_box(e.l5s1.compression)
+            // The whole result is kept: nothing the evaluation computes can be dropped.
+            black_box(&e);
         })
     });
 }
@@ -65,7 +66,7 @@ fn dynamic_evaluation(c: &mut Criterion) {
                 &options,
                 Vec2::zeros(),
             );
-            black_box(e.l5s1.compression)
+            black_box(&e);
         })
     });
     let times = motion.sample_times(Sampling::Step(0.001)).expect("times");

@@ -58,6 +58,7 @@ impl Evaluation {
 
 /// Evaluates `body` in `motion` with `load` newtons in the hands, the ankle at `ankle`.
 /// Inputs are taken as valid: [`evaluate_static`] and the motion builders check them.
+#[inline]
 pub fn evaluate(
     body: &Body,
     motion: &LinkMotion,
