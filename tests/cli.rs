@@ -2,35 +2,9 @@
 //! units round trip, and every class of bad input — one line on stderr naming the option, the
 //! value and what was expected, exit code 2, no panic.
 
-use assert_cmd::Command;
-use serde_json::Value;
+mod support;
 
-fn sagittal() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = sagittal()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).expect("valid JSON")
-}
-
-/// Runs a command that must be rejected; returns its stderr.
-fn rejected(args: &[&str]) -> String {
-    let out = sagittal().args(args).assert().code(2).get_output().clone();
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(!stderr.contains("panicked"), "panic on {args:?}: {stderr}");
-    assert!(
-        out.stdout.is_empty(),
-        "output despite the error on {args:?}"
-    );
-    stderr
-}
+use support::{json, rejected, sagittal};
 
 const TABLE3_ROW1: &str = "80,145,55,-100,-60,-60";
 

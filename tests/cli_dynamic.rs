@@ -5,31 +5,9 @@
 
 use std::io::Write as _;
 
-use assert_cmd::Command;
-use serde_json::Value;
+mod support;
 
-fn sagittal() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = sagittal()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).expect("valid JSON")
-}
-
-fn rejected(args: &[&str]) -> String {
-    let out = sagittal().args(args).assert().code(2).get_output().clone();
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(!stderr.contains("panicked"), "panic on {args:?}: {stderr}");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    stderr
-}
+use support::{json, rejected, sagittal};
 
 const STOOP: [&str; 6] = [
     "--from",

@@ -24,13 +24,18 @@ use sagittal_model::critical::{
 };
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::{
-    evaluate_static, Anthropometry, Body, Kinematics, Link, Options, Percentile, Posture,
-    PresetSet, SegmentChoices, Sex, TrunkSplit, Vec2,
+    evaluate_static, Body, Kinematics, Link, Options, Percentile, Posture, PresetSet,
+    SegmentChoices, Sex, TrunkSplit, Vec2,
 };
 
 fn body(sex: Sex) -> Body {
-    let a = Anthropometry::preset(sex, Percentile::P50, PresetSet::NhanesII, 0.05, None).unwrap();
-    Body::new(a, SegmentChoices::default()).unwrap()
+    Body::preset(
+        sex,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        SegmentChoices::default(),
+    )
+    .unwrap()
 }
 
 fn kinematics(body: &Body, posture: &Posture, options: &Options) -> Kinematics {

@@ -4,7 +4,7 @@
 //! these checks must catch.
 
 use proptest::prelude::*;
-use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::dynamic_mode::analyse;
 use sagittal_model::trajectory::{cycloid_phase, Cycloid};
 use sagittal_model::units::GRAVITY;
@@ -15,15 +15,13 @@ use sagittal_model::{
 use sagittal_validation::reproduce::fig5;
 
 fn male50() -> Body {
-    let a = Anthropometry::preset(
+    Body::preset(
         Sex::Male,
         Percentile::P50,
         PresetSet::NhanesII,
-        fractions::PELVIS,
-        None,
+        SegmentChoices::default(),
     )
-    .unwrap();
-    Body::new(a, SegmentChoices::default()).unwrap()
+    .unwrap()
 }
 
 fn posture(a: [f64; 6]) -> Posture {

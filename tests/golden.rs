@@ -8,16 +8,14 @@
 
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
+mod support;
+
 use sagittal_model::{Fault, Link};
 use sagittal_validation::golden;
+use support::sagittal;
 
 fn golden_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/golden")
-}
-
-fn sagittal() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
 }
 
 #[test]

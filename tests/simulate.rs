@@ -2,36 +2,16 @@
 //! `static` and `dynamic`, the model and the inverse probe side by side through the CLI, the
 //! replay's round trip and its divergence (exit code 1), and bad probe settings (exit code 2).
 
-use assert_cmd::Command;
+mod support;
+
 use serde_json::Value;
+use support::{rejected, sagittal};
 
-fn sagittal() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
-}
-
+/// The JSON output of a command (`--json` appended).
 fn json(args: &[&str]) -> Value {
     let mut all = args.to_vec();
     all.push("--json");
-    let out = sagittal()
-        .args(&all)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).expect("valid JSON")
-}
-
-/// Runs a command that must be rejected as bad input; returns its stderr.
-fn rejected(args: &[&str]) -> String {
-    let out = sagittal().args(args).assert().code(2).get_output().clone();
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(!stderr.contains("panicked"), "panic on {args:?}: {stderr}");
-    assert!(
-        out.stdout.is_empty(),
-        "output despite the error on {args:?}"
-    );
-    stderr
+    support::json(&all)
 }
 
 fn num(v: &Value) -> f64 {

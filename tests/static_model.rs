@@ -10,7 +10,7 @@
 //! modelling error (a wrong centre of mass moves a moment by percent, not by 1e-9).
 
 use proptest::prelude::*;
-use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::anthropometry::{Anthropometry, Percentile, PresetSet, Sex};
 use sagittal_model::posture::{pelvic_rhythm, RANGES_OF_MOTION};
 use sagittal_model::units::{GRAVITY, KG_PER_LB};
 use sagittal_model::{
@@ -21,15 +21,13 @@ use sagittal_model::{
 const REL: f64 = 1e-9;
 
 fn male50() -> Body {
-    let a = Anthropometry::preset(
+    Body::preset(
         Sex::Male,
         Percentile::P50,
         PresetSet::NhanesII,
-        fractions::PELVIS,
-        None,
+        SegmentChoices::default(),
     )
-    .unwrap();
-    Body::new(a, SegmentChoices::default()).unwrap()
+    .unwrap()
 }
 
 fn with_fault(fault: Option<Fault>) -> Options {

@@ -2,13 +2,11 @@
 //! gives a byte-identical report.json), every seeded fault caught, and bad input (exit 2,
 //! the earlier report left intact).
 
-use assert_cmd::Command;
+mod support;
+
 use serde_json::Value;
 use std::path::Path;
-
-fn sagittal() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
-}
+use support::sagittal;
 
 fn validate(out: &Path, extra: &[&str]) -> std::process::Output {
     sagittal()

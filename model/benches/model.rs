@@ -5,22 +5,20 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::dynamic_mode::summarise;
 use sagittal_model::{
     evaluate, evaluate_static, Body, Motion, Options, Posture, Sampling, SegmentChoices, Vec2,
 };
 
 fn male50() -> Body {
-    let a = Anthropometry::preset(
+    Body::preset(
         Sex::Male,
         Percentile::P50,
         PresetSet::NhanesII,
-        fractions::PELVIS,
-        None,
+        SegmentChoices::default(),
     )
-    .expect("preset");
-    Body::new(a, SegmentChoices::default()).expect("body")
+    .expect("body")
 }
 
 fn static_evaluation(c: &mut Criterion) {

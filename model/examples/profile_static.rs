@@ -1,18 +1,16 @@
 //! Runs the static evaluation in a loop, for instruction-level profiling
 //! (`valgrind --tool=callgrind target/release/examples/profile_static`).
-use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::{evaluate_static, Body, Options, Posture, SegmentChoices};
 
 fn main() {
-    let a = Anthropometry::preset(
+    let body = Body::preset(
         Sex::Male,
         Percentile::P50,
         PresetSet::NhanesII,
-        fractions::PELVIS,
-        None,
+        SegmentChoices::default(),
     )
     .unwrap();
-    let body = Body::new(a, SegmentChoices::default()).unwrap();
     let posture = Posture::from_array([80.0, 145.0, 55.0, -100.0, -60.0, -60.0]).unwrap();
     let mut sum = 0.0;
     for i in 0..100_000 {

@@ -1,7 +1,7 @@
 //! The body the mechanics works on: the person's anthropometry with every link's segment
 //! parameters derived from it under the chosen readings of Tables 1 and 2.
 
-use crate::anthropometry::Anthropometry;
+use crate::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
 use crate::error::ModelError;
 use crate::links::{Link, LINK_COUNT};
 use crate::segments::{segments, Segment, SegmentChoices};
@@ -22,6 +22,19 @@ impl Body {
             choices,
             segments: segments(&anthropometry, choices)?,
         })
+    }
+
+    /// A percentile preset with MODEL.md's default pelvis length (0.050 H), lengths from
+    /// stature, and the given segment choices: the body of the paper's case studies and of
+    /// most tests and benchmarks.
+    pub fn preset(
+        sex: Sex,
+        percentile: Percentile,
+        set: PresetSet,
+        choices: SegmentChoices,
+    ) -> Result<Self, ModelError> {
+        let a = Anthropometry::preset(sex, percentile, set, fractions::PELVIS, None)?;
+        Body::new(a, choices)
     }
 
     pub fn segment(&self, link: Link) -> &Segment {

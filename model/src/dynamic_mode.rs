@@ -37,6 +37,23 @@ impl DynamicAnalysis {
     }
 }
 
+/// The index of the instant of greatest compression (the first of equals; 0 if empty).
+pub fn peak_index(instants: &[Instant]) -> usize {
+    instants
+        .iter()
+        .enumerate()
+        .max_by(|a, b| {
+            a.1.evaluation
+                .l5s1
+                .compression
+                .total_cmp(&b.1.evaluation.l5s1.compression)
+                // On a tie the earlier instant wins.
+                .then(b.0.cmp(&a.0))
+        })
+        .map(|(i, _)| i)
+        .unwrap_or(0)
+}
+
 /// The peak and the safe loads of a motion, without keeping each instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionSummary {
@@ -133,17 +150,7 @@ pub fn analyse_states(
             evaluation: evaluate(body, &motion, load, options, Vec2::zeros()),
         })
         .collect();
-    let peak = instants
-        .iter()
-        .enumerate()
-        .max_by(|a, b| {
-            a.1.evaluation
-                .l5s1
-                .compression
-                .total_cmp(&b.1.evaluation.l5s1.compression)
-        })
-        .map(|(i, _)| i)
-        .unwrap_or(0);
+    let peak = peak_index(&instants);
     let safe_loads = instants.iter().fold(SafeLoadInterval::ALL, |acc, i| {
         acc.intersect(i.evaluation.safe_loads())
     });

@@ -2,8 +2,7 @@
 //! through it (3201 instants, target ≤ 100 ms), and the constraint probe's cost per step.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use sagittal_model::anthropometry::fractions;
-use sagittal_model::{Anthropometry, Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
+use sagittal_model::{Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
 use sagittal_sim::inverse::InverseProbe;
 use sagittal_sim::motion::ChainSample;
 use sagittal_sim::{constraint, probe_body, Chain, ProbeKind, ProbeSettings};
@@ -11,15 +10,13 @@ use std::f64::consts::TAU;
 use std::hint::black_box;
 
 fn body() -> Body {
-    let a = Anthropometry::preset(
+    Body::preset(
         Sex::Male,
         Percentile::P50,
         PresetSet::default(),
-        fractions::PELVIS,
-        None,
+        SegmentChoices::default(),
     )
-    .unwrap();
-    Body::new(a, SegmentChoices::default()).unwrap()
+    .unwrap()
 }
 
 /// A cycloidal stoop over `period` s at `step` s.

@@ -4,12 +4,16 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use sagittal_model::critical::{sweep, ClearancePairs, Increments, LiftRange, SweepSpec};
-use sagittal_model::{Anthropometry, Body, Options, Percentile, PresetSet, SegmentChoices, Sex};
+use sagittal_model::{Body, Options, Percentile, PresetSet, SegmentChoices, Sex};
 
 fn body() -> Body {
-    let a = Anthropometry::preset(Sex::Male, Percentile::P50, PresetSet::NhanesII, 0.05, None)
-        .expect("preset");
-    Body::new(a, SegmentChoices::default()).expect("body")
+    Body::preset(
+        Sex::Male,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        SegmentChoices::default(),
+    )
+    .expect("body")
 }
 
 fn spec(range: LiftRange, step: f64) -> SweepSpec {

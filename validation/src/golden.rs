@@ -12,7 +12,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::dynamic_mode::analyse;
 use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::{
@@ -40,14 +40,7 @@ pub struct GoldenFile {
 pub const SEED: u64 = 1988;
 
 fn male_or_female(sex: Sex, choices: SegmentChoices) -> Result<Body, ModelError> {
-    let a = Anthropometry::preset(
-        sex,
-        Percentile::P50,
-        PresetSet::NhanesII,
-        fractions::PELVIS,
-        None,
-    )?;
-    Body::new(a, choices)
+    Body::preset(sex, Percentile::P50, PresetSet::NhanesII, choices)
 }
 
 /// The joint loads and L5/S1 figures of evaluations, as channels.

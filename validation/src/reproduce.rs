@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::posture::range_of_motion_violation;
 use sagittal_model::{
@@ -99,8 +99,7 @@ const SPLITS: [TrunkSplit; 2] = [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm];
 const SETS: [PresetSet; 2] = [PresetSet::NhanesII, PresetSet::Nhanes2016];
 
 fn body(sex: Sex, set: PresetSet) -> Result<Body, ModelError> {
-    let a = Anthropometry::preset(sex, Percentile::P50, set, fractions::PELVIS, None)?;
-    Body::new(a, SegmentChoices::default())
+    Body::preset(sex, Percentile::P50, set, SegmentChoices::default())
 }
 
 /// Table 3 under every reading.
@@ -265,7 +264,7 @@ pub fn table3_text(report: &Table3Report) -> String {
 /// statically and dynamically at trunk mean velocities of 25 and 40 deg/s, against the trunk
 /// angle. The five discrete angles of the paper are 0, 20, 40, 60 and 80°.
 pub mod fig5 {
-    use sagittal_model::anthropometry::{fractions, Anthropometry, Percentile, PresetSet, Sex};
+    use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
     use sagittal_model::dynamic_mode::analyse;
     use sagittal_model::trajectory::cycloid_phase;
     use sagittal_model::{
@@ -333,14 +332,12 @@ pub mod fig5 {
     }
 
     pub fn body() -> Result<Body, ModelError> {
-        let a = Anthropometry::preset(
+        Body::preset(
             Sex::Male,
             Percentile::P50,
             PresetSet::NhanesII,
-            fractions::PELVIS,
-            None,
-        )?;
-        Body::new(a, SegmentChoices::default())
+            SegmentChoices::default(),
+        )
     }
 
     /// The points at the given trunk angles.

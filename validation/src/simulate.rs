@@ -559,17 +559,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
             evaluation: probe_evaluation(&body, &m, &l.loads, load, &options, true),
         })
         .collect();
-    let peak = instants
-        .iter()
-        .enumerate()
-        .max_by(|a, b| {
-            a.1.evaluation
-                .l5s1
-                .compression
-                .total_cmp(&b.1.evaluation.l5s1.compression)
-        })
-        .map(|(i, _)| i)
-        .unwrap_or(0);
+    let peak = sagittal_model::dynamic_mode::peak_index(&instants);
     let analysis = DynamicAnalysis {
         instants,
         peak,

@@ -2,21 +2,18 @@
 //! the sim's tests depend on no trajectory module.
 #![allow(dead_code)]
 
-use sagittal_model::anthropometry::fractions;
-use sagittal_model::{Anthropometry, Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
+use sagittal_model::{Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
 use std::f64::consts::TAU;
 
 /// The 50th-percentile male under MODEL.md's defaults.
 pub fn male50() -> Body {
-    let a = Anthropometry::preset(
+    Body::preset(
         Sex::Male,
         Percentile::P50,
         PresetSet::default(),
-        fractions::PELVIS,
-        None,
+        SegmentChoices::default(),
     )
-    .unwrap();
-    Body::new(a, SegmentChoices::default()).unwrap()
+    .unwrap()
 }
 
 /// θ(t), ω(t), α(t) of the cycloidal law from θ0 through D in T.

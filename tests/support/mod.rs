@@ -1,0 +1,42 @@
+//! What the end-to-end tests share: the `sagittal` binary as a process, its JSON, and the
+//! contract for rejected input (exit code 2, one line on stderr, nothing on stdout, no panic).
+// Each test file is its own crate and uses a different subset of these.
+#![allow(dead_code)]
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+/// The binary under test.
+pub fn sagittal() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_sagittal"))
+}
+
+/// Runs a command that must succeed and parses its standard output as JSON.
+pub fn json(args: &[&str]) -> Value {
+    let out = sagittal()
+        .args(args)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).expect("valid JSON")
+}
+
+/// Runs a command that must be rejected as bad input and returns its stderr: exit code 2,
+/// one line, no panic, no output.
+pub fn rejected(args: &[&str]) -> String {
+    let out = sagittal().args(args).assert().code(2).get_output().clone();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(!stderr.contains("panicked"), "panic on {args:?}: {stderr}");
+    assert!(
+        out.stdout.is_empty(),
+        "output despite the error on {args:?}"
+    );
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {stderr}"
+    );
+    stderr
+}
