@@ -140,6 +140,24 @@ fn golden_and_diff_reject_bad_files_with_exit_code_2() {
         .args(["--tolerance", "x"])
         .assert()
         .code(2);
+    // Documents of different schema versions are refused, not compared.
+    let old = dir.path().join("old.json");
+    std::fs::write(&old, r#"{"schema":"sagittal/golden/0","cases":{}}"#).unwrap();
+    let good = golden_dir().join("fig5.json");
+    let out = sagittal()
+        .arg("diff")
+        .arg(&old)
+        .arg(&good)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let err = String::from_utf8(out).unwrap();
+    assert!(
+        err.contains("schema") && err.contains("sagittal/golden/0"),
+        "{err}"
+    );
     // A golden set of another schema version is refused, not compared.
     let other = dir.path().join("golden");
     std::fs::create_dir(&other).unwrap();

@@ -190,6 +190,7 @@ fn run_diff(args: &DiffArgs, out: &mut dyn Write) -> Result<()> {
         .into());
     }
     let (a, b) = (golden::read_json(&args.a)?, golden::read_json(&args.b)?);
+    golden::check_same_schema(&a, &b, "")?;
     let changes = golden::compare(&a, &b, tolerance);
     print_changes(out, "diff", &changes)?;
     if !changes.is_empty() {

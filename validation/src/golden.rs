@@ -333,6 +333,34 @@ pub fn compare(old: &Value, new: &Value, tolerance: f64) -> Vec<Change> {
     changes
 }
 
+/// Refuses to compare documents of different schemas: at the top and in every file of a
+/// directory, where both sides name a `schema`, the two must be equal.
+pub fn check_same_schema(a: &Value, b: &Value, where_: &str) -> Result<(), ModelError> {
+    if let (Some(x), Some(y)) = (
+        a.get("schema").and_then(Value::as_str),
+        b.get("schema").and_then(Value::as_str),
+    ) {
+        if x != y {
+            return Err(ModelError::new(
+                format!("{where_}schema"),
+                format!("{y} against {x}"),
+                "two documents of the same schema version",
+            ));
+        }
+        return Ok(());
+    }
+    if let (Value::Object(ma), Value::Object(mb)) = (a, b) {
+        for (k, va) in ma {
+            if let Some(vb) = mb.get(k) {
+                if va.get("schema").is_some() {
+                    check_same_schema(va, vb, &format!("{where_}{k} "))?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Reads a JSON file, or every `*.json` of a directory as one object keyed by file name.
 pub fn read_json(path: &Path) -> Result<Value> {
     if path.is_dir() {
