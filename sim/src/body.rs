@@ -4,7 +4,7 @@
 
 use crate::chain::Chain;
 use crate::error::SimError;
-use crate::motion::ChainSample;
+use crate::motion::{Between, ChainSample};
 use crate::replay::Followed;
 use crate::report::ProbeReport;
 use crate::settings::{ProbeKind, ProbeSettings};
@@ -45,7 +45,9 @@ fn to_body(instants: Vec<InstantLoads>) -> Vec<BodyLoads> {
 }
 
 /// Runs the inverse or the constraint probe on `body` with `load` newtons in the hands along
-/// `motion`. The replay probe needs torques: [`replay_body`].
+/// the samples `motion` alone: the constraint probe's motor targets between samples then come
+/// from the Hermite curve through them, the fallback for measured samples. A caller that has
+/// the trajectory uses [`probe_body_along`]. The replay probe needs torques: [`replay_body`].
 pub fn probe_body(
     kind: ProbeKind,
     body: &Body,
@@ -53,14 +55,35 @@ pub fn probe_body(
     motion: &[(f64, LinkMotion)],
     settings: &ProbeSettings,
 ) -> Result<ProbeReport<Vec<BodyLoads>>, SimError> {
+    probe_body_along(kind, body, load, motion, None, settings)
+}
+
+/// [`probe_body`] reporting at the instants of `motion`, with the body's state at any time
+/// from `trajectory` (the trajectory the samples were taken from, e.g.
+/// `|t| motion.link_motion(t, split, pelvis, torso)`) when given: the constraint probe's motor
+/// targets at every internal step are then exact. The inverse probe reads the samples only.
+pub fn probe_body_along(
+    kind: ProbeKind,
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<Vec<BodyLoads>>, SimError> {
     settings.validate()?;
     let chain = Chain::from_body(body, load)?;
     let samples = chain_motion(motion);
+    let exact = trajectory.map(|f| move |t: f64| ChainSample::from_link_motion(t, &f(t)));
+    let between = match &exact {
+        Some(f) => Between::Exact(f),
+        None => Between::Hermite,
+    };
     match kind {
         ProbeKind::Inverse => Ok(inverse::probe(&chain, &samples, settings)?.map(to_body)),
-        ProbeKind::Constraint => {
-            Ok(constraint::probe(&chain, &samples, settings)?.map(|run| to_body(run.loads)))
-        }
+        ProbeKind::Constraint => Ok(
+            constraint::probe_along(&chain, &samples, between, settings)?
+                .map(|run| to_body(run.loads)),
+        ),
         ProbeKind::Replay => Err(SimError::invalid(
             "probe",
             "replay",

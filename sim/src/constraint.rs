@@ -17,13 +17,20 @@
 //! so the impulses belong to one step; the PGS iteration count is the probe's `iterations`.
 //! A pre-roll of [`PRE_ROLL_STEPS`] steps along the motion's initial state (held still for a
 //! motion that starts at rest) lets the chain's velocities settle before the first reading.
-//! Steps end on every sample instant (dt shortened to divide the sampling interval); motor
-//! targets between samples come from the cubic Hermite curve through them. The error is first
-//! order in dt: the velocity terms are those of the previous step's end.
+//! Steps end on every sample instant (dt shortened to divide the sampling interval), so the
+//! loads are read at the samples themselves, never interpolated. Motor targets at the steps
+//! between samples come from the motion's own trajectory when the caller has one
+//! ([`Between::Exact`], [`probe_along`]) — then the probe's error is its own, first order in dt
+//! (the velocity terms are those of the previous step's end) — or, for measured samples only,
+//! from the cubic Hermite curve through them ([`Between::Hermite`], [`probe`]), whose error
+//! does not shrink with dt. Before the first and after the last sample (the pre-roll and the
+//! one step that reads the last sample's loads) the targets follow the end sample's
+//! second-order Taylor expansion: an O(dt³) angle error per step, a first-order one in the
+//! loads, within the probe's own order.
 
 use crate::chain::Chain;
 use crate::error::SimError;
-use crate::motion::{check_motion, extrapolate, hermite, ChainSample};
+use crate::motion::{check_motion, extrapolate, Between, ChainSample};
 use crate::report::{Health, ProbeMetadata, ProbeReport};
 use crate::settings::{steps_per_interval, ProbeKind, ProbeSettings};
 use crate::world::ChainWorld;
@@ -214,14 +221,28 @@ impl ImpulseChain {
     }
 }
 
-/// Runs the constraint probe along `motion`.
+/// Runs the constraint probe along the samples `motion` alone, the motor targets between them
+/// from the Hermite curve through them: the fallback for measured samples. A caller with the
+/// trajectory itself uses [`probe_along`].
 pub fn probe(
     chain: &Chain,
     motion: &[ChainSample],
     settings: &ProbeSettings,
 ) -> Result<ProbeReport<ConstraintRun>, SimError> {
+    probe_along(chain, motion, Between::Hermite, settings)
+}
+
+/// Runs the constraint probe reporting at the instants of `motion`, with the motor targets at
+/// every internal step from `between`.
+pub fn probe_along(
+    chain: &Chain,
+    motion: &[ChainSample],
+    between: Between<'_>,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<ConstraintRun>, SimError> {
     let settings = settings.validate()?;
     check_motion(motion, chain.len())?;
+    between.check(motion, chain.len())?;
     let started = Instant::now();
     let first = &motion[0];
     // The pre-roll steps at the first interval's step.
@@ -288,7 +309,7 @@ pub fn probe(
             for step in 0..m {
                 let t_end = s.t + (step + 1) as f64 * dt;
                 let target = if k + 1 < motion.len() {
-                    hermite(s, &motion[k + 1], t_end).0
+                    between.state(s, &motion[k + 1], t_end).0
                 } else {
                     extrapolate(s, dt).0
                 };
@@ -321,7 +342,10 @@ pub fn probe(
         dt: largest_dt,
         iterations: settings.iterations,
         steps,
-        sampling: "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample",
+        sampling: match between {
+            Between::Exact(_) => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets from the trajectory itself at every step",
+            Between::Hermite => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets between samples from the cubic Hermite curve through them (measured samples only: its error does not shrink with dt)",
+        },
         wall_time: started.elapsed(),
     };
     let ok = health.is_ok();

@@ -24,10 +24,10 @@ pub mod report;
 pub mod settings;
 mod world;
 
-pub use body::{l5s1_from_loads, probe_body, replay_body, BodyLoads, BodyReplay};
+pub use body::{l5s1_from_loads, probe_body, probe_body_along, replay_body, BodyLoads, BodyReplay};
 pub use chain::{BaseShape, Chain, LinkSpec};
 pub use error::SimError;
-pub use motion::ChainSample;
+pub use motion::{Between, ChainSample};
 pub use report::{Health, ProbeMetadata, ProbeReport};
 pub use settings::{ProbeKind, ProbeSettings};
 

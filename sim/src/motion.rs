@@ -1,9 +1,11 @@
 //! The motion a probe follows: a sequence of instants, each with every moving link's world
 //! angle (rad, from +x, CCW), angular velocity and acceleration. It comes from any trajectory —
-//! a posture held still, a cycloidal lift, measured data — as samples; between two samples a
-//! probe that steps more finely takes the cubic Hermite curve through the two samples' angles
-//! and velocities, whose error (O(h⁴) in angle over a sampling step h) stays far below the
-//! probes' own first-order error.
+//! a posture held still, a cycloidal lift, measured data — as samples: the instants at which a
+//! probe reports. A probe that steps more finely than the samples also needs the states at its
+//! internal steps; [`Between`] says where they come from: the trajectory itself when the caller
+//! has one (exact, so the probe's error is its own), or — the fallback for measured samples
+//! only — the cubic Hermite curve through two samples' angles and velocities, whose angle error
+//! over a sampling step h, of order h⁴, does not shrink with the probe's dt.
 
 use crate::error::SimError;
 use sagittal_model::LinkMotion;
@@ -45,6 +47,81 @@ impl ChainSample {
         (0..values.len())
             .map(|i| values[i] - if i == 0 { 0.0 } else { values[i - 1] })
             .collect()
+    }
+}
+
+/// Where a probe that steps more finely than the sampling takes the link states between two
+/// samples.
+#[derive(Clone, Copy)]
+pub enum Between<'a> {
+    /// The trajectory itself, a function of time giving every moving link's state (chain order,
+    /// as [`ChainSample`]): every internal step's target is exact.
+    Exact(&'a dyn Fn(f64) -> ChainSample),
+    /// The cubic Hermite curve through the neighbouring samples ([`hermite`]): for measured
+    /// samples with no trajectory behind them. Its angle error h⁴·θ''''/384 for a sampling step
+    /// h is independent of dt, and a rigid motor turns it into an acceleration error of order
+    /// h²·θ'''' — so with coarse sampling it, not dt, sets the probe's error.
+    Hermite,
+}
+
+impl std::fmt::Debug for Between<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Between::Exact(_) => "Exact",
+            Between::Hermite => "Hermite",
+        })
+    }
+}
+
+/// An exact source and a sample of one instant agree to this, rad or rad/s: both evaluate one
+/// trajectory at one time, so they differ by round-off at most; anything more is a source that
+/// is not the samples' trajectory.
+pub const SOURCE_AGREEMENT: f64 = 1e-9;
+
+impl Between<'_> {
+    /// Link angles and velocities at `t` within `[a.t, b.t]`.
+    pub fn state(&self, a: &ChainSample, b: &ChainSample, t: f64) -> (Vec<f64>, Vec<f64>) {
+        match self {
+            Between::Exact(f) => {
+                let s = f(t);
+                (s.angle, s.omega)
+            }
+            Between::Hermite => hermite(a, b, t),
+        }
+    }
+
+    /// Checks that an exact source gives `links` finite states and agrees with the samples at
+    /// their own instants: the samples are the report's instants, the source fills the gaps
+    /// between them, and the two must be one motion.
+    pub fn check(&self, samples: &[ChainSample], links: usize) -> Result<(), SimError> {
+        let Between::Exact(f) = self else {
+            return Ok(());
+        };
+        for (k, s) in samples.iter().enumerate() {
+            let e = ChainSample { t: s.t, ..f(s.t) };
+            check_motion(std::slice::from_ref(&e), links).map_err(|err| {
+                SimError::invalid(
+                    format!("motion source at t = {} s", s.t),
+                    err,
+                    "finite states, one per moving link",
+                )
+            })?;
+            let worst = e
+                .angle
+                .iter()
+                .zip(&s.angle)
+                .chain(e.omega.iter().zip(&s.omega))
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            if worst > SOURCE_AGREEMENT {
+                return Err(SimError::invalid(
+                    format!("motion source at t = {} s (sample {k})", s.t),
+                    format!("{worst:e} rad or rad/s from the sample"),
+                    "the samples' own trajectory",
+                ));
+            }
+        }
+        Ok(())
     }
 }
 

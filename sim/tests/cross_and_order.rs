@@ -205,3 +205,68 @@ fn replay_error_is_first_order_in_dt() {
     );
     assert!((0.8..=1.2).contains(&order), "order {order}");
 }
+
+/// The constraint probe on the coarse samples `motion`, at each of [`DTS`], against the exact
+/// loads at the same samples: (the dt actually used, the worse of the force and moment
+/// relative errors) per run.
+fn constraint_sweep(
+    motion: &[(f64, sagittal_model::LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> sagittal_model::LinkMotion>,
+) -> (Vec<f64>, Vec<f64>) {
+    let exact = exact(motion);
+    DTS.iter()
+        .map(|&dt| {
+            let c = probe_body_along(
+                ProbeKind::Constraint,
+                &male50(),
+                LOAD,
+                motion,
+                trajectory,
+                &ProbeSettings {
+                    dt,
+                    iterations: 1000,
+                },
+            )
+            .unwrap();
+            assert!(c.health.is_ok(), "{}", c.health.describe());
+            let used = c.metadata.dt;
+            let (ef, em) = relative_error(&c.output.unwrap(), &exact);
+            (used, ef.max(em))
+        })
+        .unzip()
+}
+
+#[test]
+fn with_coarse_samples_the_exact_trajectory_keeps_the_constraint_probe_first_order() {
+    // Five samples over the lift, h = 0.25 s: the probe reports at those five instants only,
+    // whatever its dt (1/250 s is shortened to 0.25/63 s so that steps land on the samples).
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, 0.25);
+    let trajectory = |t| cycloidal_state(STOOP_FROM, STOOP_TO, PERIOD, t);
+    let fmt = |e: &[f64]| e.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>();
+
+    // Motor targets from the trajectory itself: only the probe's own first-order error is
+    // left, so halving dt halves it, and at each dt it stays within the |ω|·dt scale of the
+    // finely sampled test above.
+    let (dts, errors) = constraint_sweep(&motion, Some(&trajectory));
+    let order = observed_order(&dts, &errors);
+    eprintln!(
+        "constraint, exact trajectory, 5 samples: errors {:?}, order {order:.3}",
+        fmt(&errors)
+    );
+    assert!((0.8..=1.2).contains(&order), "order {order}");
+    for (dt, e) in dts.iter().zip(&errors) {
+        assert!(*e < PEAK_OMEGA * dt, "error {e:.2e} at dt = {dt}");
+    }
+
+    // The Hermite fallback on the same samples: its h⁴ angle error, which a rigid motor turns
+    // into an O(h²·θ'''') acceleration error, does not shrink with dt and swamps the probe's own
+    // — the error stalls instead of halving, so the observed order falls well short of one.
+    let (dts, hermite) = constraint_sweep(&motion, None);
+    let order = observed_order(&dts, &hermite);
+    eprintln!(
+        "constraint, Hermite between samples, 5 samples: errors {:?}, order {order:.3}",
+        fmt(&hermite)
+    );
+    assert!(order < 0.8, "order {order}");
+    assert!(hermite[3] > 10.0 * errors[3]);
+}

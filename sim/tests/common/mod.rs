@@ -29,8 +29,26 @@ pub fn cycloid(theta0: f64, d: f64, period: f64, t: f64) -> (f64, f64, f64) {
     )
 }
 
-/// Every link from `from` to `to` (link angles, degrees, chain order) along the cycloidal law
-/// in `period` s, sampled every `step` s, the end included.
+/// Every link's state at `t` on the way from `from` to `to` (link angles, degrees, chain
+/// order) along the cycloidal law in `period` s: the trajectory itself, at any time.
+pub fn cycloidal_state(from: [f64; 8], to: [f64; 8], period: f64, t: f64) -> LinkMotion {
+    let mut m = LinkMotion::at_rest([0.0; 8]);
+    for i in 1..8 {
+        let (a, w, al) = cycloid(
+            from[i].to_radians(),
+            (to[i] - from[i]).to_radians(),
+            period,
+            t,
+        );
+        m.angle[i] = a;
+        m.omega[i] = w;
+        m.alpha[i] = al;
+    }
+    m
+}
+
+/// Every link from `from` to `to` along the cycloidal law in `period` s, sampled every `step`
+/// s, the end included.
 pub fn cycloidal_motion(
     from: [f64; 8],
     to: [f64; 8],
@@ -41,19 +59,7 @@ pub fn cycloidal_motion(
     (0..=n)
         .map(|k| {
             let t = k as f64 * step;
-            let mut m = LinkMotion::at_rest([0.0; 8]);
-            for i in 1..8 {
-                let (a, w, al) = cycloid(
-                    from[i].to_radians(),
-                    (to[i] - from[i]).to_radians(),
-                    period,
-                    t,
-                );
-                m.angle[i] = a;
-                m.omega[i] = w;
-                m.alpha[i] = al;
-            }
-            (t, m)
+            (t, cycloidal_state(from, to, period, t))
         })
         .collect()
 }
