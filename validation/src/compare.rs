@@ -6,7 +6,7 @@
 use sagittal_model::dynamic_mode::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
-    l5s1_from_loads, probe_body, replay_body, Health, ProbeKind, ProbeMetadata, ProbeSettings,
+    l5s1_from_loads, probe_body_along, replay_body, Health, ProbeKind, ProbeMetadata, ProbeSettings,
 };
 
 use crate::metrics::{channel_values, CaseSeries, ChannelValues};
@@ -36,17 +36,20 @@ pub struct ProbeOutcome {
     pub values: Option<Vec<ChannelValues>>,
 }
 
-/// The inverse or constraint probe's channel values at each state.
+/// The inverse or constraint probe's channel values at each state, the states sampled from
+/// `trajectory` when given (the constraint probe's motor targets between samples then come
+/// from it, not from interpolation).
 pub fn probe_values(
     kind: ProbeKind,
     body: &Body,
     states: &[(f64, LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
     load: f64,
     options: &Options,
     settings: &ProbeSettings,
 ) -> anyhow::Result<ProbeOutcome> {
     let limit = options.limit.newtons(body.anthropometry.sex);
-    let report = probe_body(kind, body, load, states, settings)?;
+    let report = probe_body_along(kind, body, load, states, trajectory, settings)?;
     let values = report.output.map(|loads| {
         loads
             .iter()
@@ -83,7 +86,16 @@ pub fn compare_case(
     let body = spec.body()?;
     let states = spec.states(&body)?;
     let model = model_values(&body, &states, spec.load, options)?;
-    let probe = probe_values(kind, &body, &states, spec.load, &spec.options(), settings)?;
+    let trajectory = spec.trajectory(&body)?;
+    let probe = probe_values(
+        kind,
+        &body,
+        &states,
+        trajectory.as_deref(),
+        spec.load,
+        &spec.options(),
+        settings,
+    )?;
     let series = probe.values.clone().map(|engine| CaseSeries {
         t: states.iter().map(|s| s.0).collect(),
         model,
@@ -165,7 +177,16 @@ pub fn dt_sweep(
             let states = refined.states(&body)?;
             let settings = ProbeSettings { dt, iterations };
             let model = model_values(&body, &states, spec.load, model_options)?;
-            let probe = probe_values(kind, &body, &states, spec.load, &options, &settings)?;
+            let trajectory = refined.trajectory(&body)?;
+            let probe = probe_values(
+                kind,
+                &body,
+                &states,
+                trajectory.as_deref(),
+                spec.load,
+                &options,
+                &settings,
+            )?;
             let series = match probe.values {
                 None => Err(probe.health),
                 Some(engine) => {

@@ -31,8 +31,8 @@ use sagittal_model::{
     SafeLoadInterval, Vec2,
 };
 use sagittal_sim::{
-    probe_body, replay_body, BodyLoads, BodyReplay, Health, ProbeKind, ProbeMetadata, ProbeReport,
-    ProbeSettings, SimError,
+    probe_body, probe_body_along, replay_body, BodyLoads, BodyReplay, Health, ProbeKind,
+    ProbeMetadata, ProbeReport, ProbeSettings, SimError,
 };
 use serde::Serialize;
 
@@ -162,14 +162,16 @@ pub struct ProbeRun {
     pub followed: Option<BodyReplay>,
 }
 
-/// Runs `kind` on `body` with `load` newtons along `states`. For the replay, the torques are
-/// the inverse probe's joint moments on the same states, at the inverse probe's default
-/// (exact) dt; the replay itself runs at `settings`.
+/// Runs `kind` on `body` with `load` newtons along `states`, sampled from `trajectory` when
+/// given (the constraint probe then takes its motor targets between samples from it). For the
+/// replay, the torques are the inverse probe's joint moments on the same states, at the
+/// inverse probe's default (exact) dt; the replay itself runs at `settings`.
 pub fn run_probe(
     kind: ProbeKind,
     body: &Body,
     load: f64,
     states: &[(f64, LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
     settings: &ProbeSettings,
 ) -> Result<ProbeRun, SimError> {
     let from_report = |r: ProbeReport<Vec<BodyLoads>>| ProbeRun {
@@ -180,9 +182,9 @@ pub fn run_probe(
         followed: None,
     };
     match kind {
-        ProbeKind::Inverse | ProbeKind::Constraint => {
-            Ok(from_report(probe_body(kind, body, load, states, settings)?))
-        }
+        ProbeKind::Inverse | ProbeKind::Constraint => Ok(from_report(probe_body_along(
+            kind, body, load, states, trajectory, settings,
+        )?)),
         ProbeKind::Replay => {
             let inverse = probe_body(
                 ProbeKind::Inverse,
@@ -499,7 +501,8 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         let posture = inputs::posture(text)?;
         let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
         let states = [(0.0, LinkMotion::at_rest(link_angles))];
-        let run = run_probe(kind, &body, load, &states, &settings).map_err(option_error)?;
+        // A posture is one instant: nothing between samples.
+        let run = run_probe(kind, &body, load, &states, None, &settings).map_err(option_error)?;
         let Some(loads) = &run.loads else {
             return report_failure(&run, args.output.json, out);
         };
@@ -546,7 +549,15 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let motion = motion_input::motion(m)?;
     let states =
         link_motions(&body, &motion.motion, &motion.times, &options).map_err(with_posture_hint)?;
-    let run = run_probe(kind, &body, load, &states, &settings).map_err(option_error)?;
+    // The samples' own trajectory, so the constraint probe's targets between samples are exact.
+    let lengths = &body.anthropometry.lengths;
+    let trajectory = |t| {
+        motion
+            .motion
+            .link_motion(t, options.trunk_split, lengths.pelvis, lengths.torso)
+    };
+    let run = run_probe(kind, &body, load, &states, Some(&trajectory), &settings)
+        .map_err(option_error)?;
     let Some(loads) = &run.loads else {
         return report_failure(&run, args.output.json, out);
     };

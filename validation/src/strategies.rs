@@ -120,6 +120,9 @@ pub struct CaseJson {
     pub args: String,
 }
 
+/// The body's state at any time along a case's motion.
+pub type Trajectory = Box<dyn Fn(f64) -> LinkMotion>;
+
 impl CaseSpec {
     pub fn body(&self) -> Result<Body, ModelError> {
         self.body.body()
@@ -157,6 +160,26 @@ impl CaseSpec {
                 link_motions(body, &motion, &times, &options)
             }
         }
+    }
+
+    /// The trajectory [`CaseSpec::states`] samples, as the body's state at any time: `None`
+    /// for a static case, which has one instant and nothing between.
+    pub fn trajectory(&self, body: &Body) -> Result<Option<Trajectory>, ModelError> {
+        let Shape::Motion {
+            from, to, duration, ..
+        } = &self.shape
+        else {
+            return Ok(None);
+        };
+        let motion = Motion::slote_stone(from, to, *duration)?;
+        let split = self.options().trunk_split;
+        let (pelvis, torso) = (
+            body.anthropometry.lengths.pelvis,
+            body.anthropometry.lengths.torso,
+        );
+        Ok(Some(Box::new(move |t| {
+            motion.link_motion(t, split, pelvis, torso)
+        })))
     }
 
     pub fn is_static(&self) -> bool {

@@ -469,11 +469,13 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         });
     }
     let states = case.states(&body)?;
+    let trajectory = case.trajectory(&body)?;
     let model = model_values(&body, &states, case.load, &faulty)?;
     let probe = probe_values(
         plan.kind,
         &body,
         &states,
+        trajectory.as_deref(),
         case.load,
         &options,
         &plan.settings,
