@@ -5,7 +5,7 @@
 use crate::chain::Chain;
 use crate::error::SimError;
 use crate::motion::{Between, ChainSample};
-use crate::replay::Followed;
+use crate::replay::{Followed, Torques};
 use crate::report::ProbeReport;
 use crate::settings::{ProbeKind, ProbeSettings};
 use crate::{constraint, inverse, replay, InstantLoads};
@@ -105,6 +105,27 @@ pub fn replay_body(
     let chain = Chain::from_body(body, load)?;
     let rows: Vec<Vec<f64>> = torques.iter().map(|r| r.to_vec()).collect();
     replay::probe(&chain, &chain_motion(motion), &rows, settings)
+}
+
+/// [`replay_body`] with the joint moments at any time from `torques` (N·m, ankle to wrist):
+/// every step gets its own torque, so coarse sampling adds no interpolation error; the
+/// replay still reports at the instants of `motion`.
+pub fn replay_body_along(
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    torques: &dyn Fn(f64) -> [f64; JOINT_COUNT],
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<BodyReplay>, SimError> {
+    settings.validate()?;
+    let chain = Chain::from_body(body, load)?;
+    let row = |t: f64| torques(t).to_vec();
+    replay::probe_along(
+        &chain,
+        &chain_motion(motion),
+        Torques::Exact(&row),
+        settings,
+    )
 }
 
 /// The L5/S1 compression from a probe's loads with the report's muscle rule

@@ -24,7 +24,10 @@ pub mod report;
 pub mod settings;
 mod world;
 
-pub use body::{l5s1_from_loads, probe_body, probe_body_along, replay_body, BodyLoads, BodyReplay};
+pub use body::{
+    l5s1_from_loads, probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads,
+    BodyReplay,
+};
 pub use chain::{BaseShape, Chain, LinkSpec};
 pub use error::SimError;
 pub use motion::{Between, ChainSample};

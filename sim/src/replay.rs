@@ -6,10 +6,12 @@
 //! deviation from the prescribed motion.
 //!
 //! Steps: each sampling interval is split into a whole number of steps no longer than the
-//! requested dt, so the probe lands on every sample instant; within an interval the torque is
-//! interpolated linearly between its samples — an O(h²) error in the torque for a sampling
-//! step h, independent of dt, below the integrator's first-order error at the sampling steps
-//! used here. rapier's semi-implicit Euler is first order in dt.
+//! requested dt, so the probe lands on every sample instant and reports there, never
+//! interpolated. Each step is driven by the torque at its start, from the torques as a
+//! function of time when the caller has them ([`Torques::Exact`], [`probe_along`]) — then the
+//! error is rapier's own: semi-implicit Euler, first order in dt — or else ([`Torques::Sampled`],
+//! [`probe`]) linear between the torque samples, an O(h²·τ'') torque error for a sampling step
+//! h that does not shrink with dt and, with coarse sampling, sets the replay's error.
 
 use crate::chain::Chain;
 use crate::error::SimError;
@@ -40,40 +42,80 @@ impl Followed {
     }
 }
 
-// Parallel per-joint arrays (angles, torques, bodies) are indexed by the joint number.
-#[allow(clippy::needless_range_loop)]
-/// Replays `motion` driven by `torques` (one row per sample, N·m, the joint moments of
-/// MODEL.md's convention).
+/// The joint torques driving a replay, N·m, the joint moments of MODEL.md's convention.
+#[derive(Clone, Copy)]
+pub enum Torques<'a> {
+    /// One row per motion sample, linear between samples: for torques known at the samples
+    /// only.
+    Sampled(&'a [Vec<f64>]),
+    /// The torques at any time, one per joint: each step gets its own.
+    Exact(&'a dyn Fn(f64) -> Vec<f64>),
+}
+
+/// Replays `motion` driven by `torques` (one row per sample, linear between samples).
 pub fn probe(
     chain: &Chain,
     motion: &[ChainSample],
     torques: &[Vec<f64>],
     settings: &ProbeSettings,
 ) -> Result<ProbeReport<Followed>, SimError> {
-    let settings = settings.validate()?;
-    check_motion(motion, chain.len())?;
-    if torques.len() != motion.len() {
+    probe_along(chain, motion, Torques::Sampled(torques), settings)
+}
+
+/// Checks one row of torques at `field`: one finite value per joint.
+fn check_row(field: String, row: &[f64], joints: usize) -> Result<(), SimError> {
+    if row.len() != joints {
         return Err(SimError::invalid(
-            "torques",
-            format!("{} rows", torques.len()),
-            format!("{} rows, one per motion sample", motion.len()),
+            field,
+            format!("{} values", row.len()),
+            format!("{joints} values, one per joint"),
         ));
     }
-    for (k, row) in torques.iter().enumerate() {
-        if row.len() != chain.len() {
-            return Err(SimError::invalid(
-                format!("torques[{k}]"),
-                format!("{} values", row.len()),
-                format!("{} values, one per joint", chain.len()),
-            ));
-        }
-        if let Some(i) = row.iter().position(|x| !x.is_finite()) {
-            return Err(SimError::invalid(
-                format!("torques[{k}][{i}]"),
-                row[i],
-                "a finite torque in N·m",
-            ));
-        }
+    if let Some(i) = row.iter().position(|x| !x.is_finite()) {
+        return Err(SimError::invalid(
+            format!("{field}[{i}]"),
+            row[i],
+            "a finite torque in N·m",
+        ));
+    }
+    Ok(())
+}
+
+/// Checks sampled torques: one row per motion sample, each a valid row.
+fn check_sampled(rows: &[Vec<f64>], samples: usize, joints: usize) -> Result<(), SimError> {
+    if rows.len() != samples {
+        return Err(SimError::invalid(
+            "torques",
+            format!("{} rows", rows.len()),
+            format!("{samples} rows, one per motion sample"),
+        ));
+    }
+    for (k, row) in rows.iter().enumerate() {
+        check_row(format!("torques[{k}]"), row, joints)?;
+    }
+    Ok(())
+}
+
+// Parallel per-joint arrays (angles, torques, bodies) are indexed by the joint number.
+#[allow(clippy::needless_range_loop)]
+/// Replays `motion` driven by `torques`, reporting at the motion's sample instants.
+pub fn probe_along(
+    chain: &Chain,
+    motion: &[ChainSample],
+    torques: Torques<'_>,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<Followed>, SimError> {
+    let settings = settings.validate()?;
+    check_motion(motion, chain.len())?;
+    match torques {
+        Torques::Sampled(rows) => check_sampled(rows, motion.len(), chain.len())?,
+        // The source is checked where the replay starts; a non-finite torque later on is a
+        // health failure at its instant.
+        Torques::Exact(f) => check_row(
+            format!("torques at t = {} s", motion[0].t),
+            &f(motion[0].t),
+            chain.len(),
+        )?,
     }
     let started = Instant::now();
     let mut mb = MultibodyChain::new(
@@ -154,9 +196,29 @@ pub fn probe(
         largest_dt = largest_dt.max(dt);
         mb.cw.world.integration_parameters.dt = dt;
         for step in 0..m {
-            let w = step as f64 / m as f64;
+            // The torque at the step's start: the explicit end of rapier's semi-implicit Euler.
+            let row = match torques {
+                Torques::Sampled(rows) => {
+                    let w = step as f64 / m as f64;
+                    (0..n)
+                        .map(|j| (1.0 - w) * rows[k][j] + w * rows[k + 1][j])
+                        .collect()
+                }
+                Torques::Exact(f) => {
+                    let t = s.t + step as f64 * dt;
+                    let row = f(t);
+                    if row.len() != n || row.iter().any(|x| !x.is_finite()) {
+                        health = Health::NonFinite {
+                            t,
+                            quantity: "joint torques from the source".into(),
+                        };
+                        break 'run;
+                    }
+                    row
+                }
+            };
             for j in 0..n {
-                let tau = (1.0 - w) * torques[k][j] + w * torques[k + 1][j];
+                let tau = row[j];
                 let child = mb.cw.links[j];
                 let parent = if j == 0 {
                     None
@@ -190,7 +252,10 @@ pub fn probe(
         dt: largest_dt,
         iterations: settings.iterations,
         steps,
-        sampling: "a whole number of steps per sampling interval (dt shortened to divide it); torque linear between samples",
+        sampling: match torques {
+            Torques::Sampled(_) => "a whole number of steps per sampling interval (dt shortened to divide it); torque linear between samples (torques known at the samples only: its error does not shrink with dt)",
+            Torques::Exact(_) => "a whole number of steps per sampling interval (dt shortened to divide it); each step's torque from the torque source at the step's start",
+        },
         wall_time: started.elapsed(),
     };
     let ok = health.is_ok();

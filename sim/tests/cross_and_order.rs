@@ -270,3 +270,56 @@ fn with_coarse_samples_the_exact_trajectory_keeps_the_constraint_probe_first_ord
     assert!(order < 0.8, "order {order}");
     assert!(hermite[3] > 10.0 * errors[3]);
 }
+
+#[test]
+fn with_coarse_samples_exact_torques_keep_the_replay_first_order() {
+    // The first 0.3 s (the unstable chain's linear regime, as above) sampled every 0.1 s: the
+    // replay reports at four instants whatever its dt. The torques at any step come from the
+    // inverse probe on the finest grid, 1/2000 s, on which every step of every dt starts.
+    let fine = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, DTS[3]);
+    let fine = &fine[..=600];
+    let moments: Vec<[f64; 7]> = exact(fine).iter().map(|l| l.loads.moment).collect();
+    let at = |t: f64| {
+        let k = (t / DTS[3]).round();
+        assert!((t / DTS[3] - k).abs() < 1e-6, "t = {t} off the fine grid");
+        moments[k as usize]
+    };
+    let coarse: Vec<_> = fine.iter().step_by(200).cloned().collect();
+    assert_eq!(coarse.len(), 4);
+    let sampled: Vec<[f64; 7]> = moments.iter().step_by(200).cloned().collect();
+    let fmt = |e: &[f64]| e.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>();
+    let sweep = |exact: bool| -> Vec<f64> {
+        DTS.iter()
+            .map(|&dt| {
+                let settings = ProbeSettings { dt, iterations: 1 };
+                let r = if exact {
+                    replay_body_along(&male50(), LOAD, &coarse, &at, &settings)
+                } else {
+                    replay_body(&male50(), LOAD, &coarse, &sampled, &settings)
+                }
+                .unwrap();
+                assert!(r.health.is_ok(), "{}", r.health.describe());
+                r.output.unwrap().max_angle_deviation()
+            })
+            .collect()
+    };
+
+    // Each step driven by its own torque: rapier's first-order error alone.
+    let errors = sweep(true);
+    let order = observed_order(&DTS, &errors);
+    eprintln!(
+        "replay, exact torques, 4 samples: errors {:?}, order {order:.3}",
+        fmt(&errors)
+    );
+    assert!((0.8..=1.2).contains(&order), "order {order}");
+
+    // Torques linear between samples 0.1 s apart: an O(h²·τ'') torque error independent of dt
+    // that the deviation keeps however small dt gets.
+    let linear = sweep(false);
+    let order = observed_order(&DTS, &linear);
+    eprintln!(
+        "replay, torques linear between samples, 4 samples: errors {:?}, order {order:.3}",
+        fmt(&linear)
+    );
+    assert!(order < 0.8, "order {order}");
+}
