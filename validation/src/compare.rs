@@ -6,7 +6,8 @@
 use sagittal_model::dynamic_mode::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
-    l5s1_from_loads, probe_body_along, replay_body, Health, ProbeKind, ProbeMetadata, ProbeSettings,
+    l5s1_from_loads, probe_body_along, replay_body, replay_body_along, Health, ProbeKind,
+    ProbeMetadata, ProbeSettings,
 };
 
 use crate::metrics::{channel_values, CaseSeries, ChannelValues};
@@ -123,13 +124,26 @@ pub fn replay_deviation(
 ) -> anyhow::Result<Result<f64, Health>> {
     let body = spec.body()?;
     let states = spec.states(&body)?;
-    let analysis = analyse_states(&body, &states, spec.load, options)?;
-    let torques: Vec<[f64; 7]> = analysis
-        .instants
-        .iter()
-        .map(|i| i.evaluation.loads.moment)
-        .collect();
-    let r = replay_body(&body, spec.load, &states, &torques, settings)?;
+    let r = match spec.trajectory(&body)? {
+        // The model's moments at every replay step, so no torque is interpolated between
+        // samples; a model error there is a NaN row, which the replay reports as its health.
+        Some(f) => {
+            let at = |t: f64| {
+                analyse_states(&body, &[(t, f(t))], spec.load, options)
+                    .map_or([f64::NAN; 7], |a| a.instants[0].evaluation.loads.moment)
+            };
+            replay_body_along(&body, spec.load, &states, &at, settings)?
+        }
+        None => {
+            let analysis = analyse_states(&body, &states, spec.load, options)?;
+            let torques: Vec<[f64; 7]> = analysis
+                .instants
+                .iter()
+                .map(|i| i.evaluation.loads.moment)
+                .collect();
+            replay_body(&body, spec.load, &states, &torques, settings)?
+        }
+    };
     Ok(match r.output {
         Some(f) => Ok(f.max_angle_deviation()),
         None => Err(r.health),
@@ -138,8 +152,8 @@ pub fn replay_deviation(
 
 /// A dt sweep of an integrating probe on a motion: for each refinement r the motion is
 /// sampled r times as finely as `base_step` and the probe run at dt equal to that sampling
-/// step, so that every step lands on a sample (no motor target interpolated between samples,
-/// whose error does not shrink with dt); each run is then compared at the coarsest run's
+/// step, so that every step lands on a sample (the motor targets between samples come from the
+/// case's trajectory anyway, never interpolated); each run is then compared at the coarsest run's
 /// instants only, which all runs share. A static case is run once per refinement at
 /// `base_step / r`. The model runs under `model_options` (the case's, or with a fault).
 /// Returns (dt, series) per refinement, in the order given.

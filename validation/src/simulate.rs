@@ -31,8 +31,8 @@ use sagittal_model::{
     SafeLoadInterval, Vec2,
 };
 use sagittal_sim::{
-    probe_body, probe_body_along, replay_body, BodyLoads, BodyReplay, Health, ProbeKind,
-    ProbeMetadata, ProbeReport, ProbeSettings, SimError,
+    probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay, Health,
+    ProbeKind, ProbeMetadata, ProbeReport, ProbeSettings, SimError,
 };
 use serde::Serialize;
 
@@ -164,8 +164,9 @@ pub struct ProbeRun {
 
 /// Runs `kind` on `body` with `load` newtons along `states`, sampled from `trajectory` when
 /// given (the constraint probe then takes its motor targets between samples from it). For the
-/// replay, the torques are the inverse probe's joint moments on the same states, at the
-/// inverse probe's default (exact) dt; the replay itself runs at `settings`.
+/// replay, the torques are the inverse probe's joint moments, at the inverse probe's default
+/// (exact) dt, on the trajectory at every replay step when given, else on the states (linear
+/// between them); the replay itself runs at `settings`.
 pub fn run_probe(
     kind: ProbeKind,
     body: &Body,
@@ -201,8 +202,32 @@ pub fn run_probe(
                     output: None,
                 }));
             };
-            let torques: Vec<[f64; JOINT_COUNT]> = loads.iter().map(|l| l.loads.moment).collect();
-            let replay = replay_body(body, load, states, &torques, settings)?;
+            let replay = match trajectory {
+                // Each replay step driven by the inverse probe's moments at its own instant:
+                // no torque interpolation between samples. A failure there is a NaN row, which
+                // the replay reports as its health.
+                Some(f) => {
+                    let at = |t: f64| {
+                        probe_body(
+                            ProbeKind::Inverse,
+                            body,
+                            load,
+                            &[(t, f(t))],
+                            &ProbeSettings::default_for(ProbeKind::Inverse),
+                        )
+                        .ok()
+                        .and_then(|r| r.output)
+                        .map_or([f64::NAN; JOINT_COUNT], |l| l[0].loads.moment)
+                    };
+                    replay_body_along(body, load, states, &at, settings)?
+                }
+                // Torques at the samples only: linear between them.
+                None => {
+                    let torques: Vec<[f64; JOINT_COUNT]> =
+                        loads.iter().map(|l| l.loads.moment).collect();
+                    replay_body(body, load, states, &torques, settings)?
+                }
+            };
             let ok = replay.health.is_ok();
             Ok(ProbeRun {
                 metadata: replay.metadata,

@@ -352,8 +352,9 @@ pub fn motion_cases(samples: usize) -> impl Strategy<Value = CaseSpec> {
 }
 
 /// Motion cases sampled every `step` seconds or a little less (a whole number of intervals
-/// spans the motion). The integrating probes drive their motors between samples along a
-/// cubic through them, an error of its own that a fine sampling keeps below dt's.
+/// spans the motion). The integrating probes take the states between samples from the case's
+/// trajectory ([`CaseSpec::trajectory`]), so the step sets which instants are compared, not
+/// the probes' error.
 pub fn motion_cases_every(step: f64) -> impl Strategy<Value = CaseSpec> {
     let shapes = (postures(), postures(), DURATION_S.0..=DURATION_S.1).prop_map(
         move |(from, to, duration)| Shape::Motion {
