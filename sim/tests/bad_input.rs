@@ -63,3 +63,40 @@ fn bad_settings_are_named() {
         "motion[0].omega[2]"
     );
 }
+
+#[test]
+fn a_trajectory_that_is_not_the_samples_own_is_refused_and_a_failing_torque_source_reported() {
+    let body = male50();
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, 1.0, 0.5);
+    let settings = ProbeSettings {
+        dt: 1e-2,
+        iterations: 10,
+    };
+    // The samples are the report's instants and the trajectory fills the gaps: a trajectory
+    // 1° off at the first sample describes another motion.
+    let other = |t| {
+        let mut m = cycloidal_state(STOOP_FROM, STOOP_TO, 1.0, t);
+        m.angle[4] += 1f64.to_radians();
+        m
+    };
+    let e = probe_body_along(
+        ProbeKind::Constraint,
+        &body,
+        0.0,
+        &motion,
+        Some(&other),
+        &settings,
+    )
+    .unwrap_err();
+    assert_eq!(field(e), "motion source at t = 0 s (sample 0)");
+
+    // A torque source that fails between samples: the replay says where, with no output.
+    let torques = |t: f64| if t < 0.25 { [0.0; 7] } else { [f64::NAN; 7] };
+    let r = replay_body_along(&body, 0.0, &motion, &torques, &settings).unwrap();
+    assert!(
+        matches!(r.health, Health::NonFinite { t, .. } if (0.25..0.26).contains(&t)),
+        "{:?}",
+        r.health
+    );
+    assert!(r.output.is_none());
+}
