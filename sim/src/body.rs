@@ -4,8 +4,8 @@
 
 use crate::chain::Chain;
 use crate::error::SimError;
-use crate::motion::ChainSample;
-use crate::replay::Followed;
+use crate::motion::{Between, ChainSample};
+use crate::replay::{Followed, Torques};
 use crate::report::ProbeReport;
 use crate::settings::{ProbeKind, ProbeSettings};
 use crate::{constraint, inverse, replay, InstantLoads};
@@ -45,7 +45,9 @@ fn to_body(instants: Vec<InstantLoads>) -> Vec<BodyLoads> {
 }
 
 /// Runs the inverse or the constraint probe on `body` with `load` newtons in the hands along
-/// `motion`. The replay probe needs torques: [`replay_body`].
+/// the samples `motion` alone: the constraint probe's motor targets between samples then come
+/// from the Hermite curve through them, the fallback for measured samples. A caller that has
+/// the trajectory uses [`probe_body_along`]. The replay probe needs torques: [`replay_body`].
 pub fn probe_body(
     kind: ProbeKind,
     body: &Body,
@@ -53,14 +55,35 @@ pub fn probe_body(
     motion: &[(f64, LinkMotion)],
     settings: &ProbeSettings,
 ) -> Result<ProbeReport<Vec<BodyLoads>>, SimError> {
+    probe_body_along(kind, body, load, motion, None, settings)
+}
+
+/// [`probe_body`] reporting at the instants of `motion`, with the body's state at any time
+/// from `trajectory` (the trajectory the samples were taken from, e.g.
+/// `|t| motion.link_motion(t, split, pelvis, torso)`) when given: the constraint probe's motor
+/// targets at every internal step are then exact. The inverse probe reads the samples only.
+pub fn probe_body_along(
+    kind: ProbeKind,
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<Vec<BodyLoads>>, SimError> {
     settings.validate()?;
     let chain = Chain::from_body(body, load)?;
     let samples = chain_motion(motion);
+    let exact = trajectory.map(|f| move |t: f64| ChainSample::from_link_motion(t, &f(t)));
+    let between = match &exact {
+        Some(f) => Between::Exact(f),
+        None => Between::Hermite,
+    };
     match kind {
         ProbeKind::Inverse => Ok(inverse::probe(&chain, &samples, settings)?.map(to_body)),
-        ProbeKind::Constraint => {
-            Ok(constraint::probe(&chain, &samples, settings)?.map(|run| to_body(run.loads)))
-        }
+        ProbeKind::Constraint => Ok(
+            constraint::probe_along(&chain, &samples, between, settings)?
+                .map(|run| to_body(run.loads)),
+        ),
         ProbeKind::Replay => Err(SimError::invalid(
             "probe",
             "replay",
@@ -82,6 +105,27 @@ pub fn replay_body(
     let chain = Chain::from_body(body, load)?;
     let rows: Vec<Vec<f64>> = torques.iter().map(|r| r.to_vec()).collect();
     replay::probe(&chain, &chain_motion(motion), &rows, settings)
+}
+
+/// [`replay_body`] with the joint moments at any time from `torques` (N·m, ankle to wrist):
+/// every step gets its own torque, so coarse sampling adds no interpolation error; the
+/// replay still reports at the instants of `motion`.
+pub fn replay_body_along(
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    torques: &dyn Fn(f64) -> [f64; JOINT_COUNT],
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<BodyReplay>, SimError> {
+    settings.validate()?;
+    let chain = Chain::from_body(body, load)?;
+    let row = |t: f64| torques(t).to_vec();
+    replay::probe_along(
+        &chain,
+        &chain_motion(motion),
+        Torques::Exact(&row),
+        settings,
+    )
 }
 
 /// The L5/S1 compression from a probe's loads with the report's muscle rule

@@ -205,3 +205,121 @@ fn replay_error_is_first_order_in_dt() {
     );
     assert!((0.8..=1.2).contains(&order), "order {order}");
 }
+
+/// The constraint probe on the coarse samples `motion`, at each of [`DTS`], against the exact
+/// loads at the same samples: (the dt actually used, the worse of the force and moment
+/// relative errors) per run.
+fn constraint_sweep(
+    motion: &[(f64, sagittal_model::LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> sagittal_model::LinkMotion>,
+) -> (Vec<f64>, Vec<f64>) {
+    let exact = exact(motion);
+    DTS.iter()
+        .map(|&dt| {
+            let c = probe_body_along(
+                ProbeKind::Constraint,
+                &male50(),
+                LOAD,
+                motion,
+                trajectory,
+                &ProbeSettings {
+                    dt,
+                    iterations: 1000,
+                },
+            )
+            .unwrap();
+            assert!(c.health.is_ok(), "{}", c.health.describe());
+            let used = c.metadata.dt;
+            let (ef, em) = relative_error(&c.output.unwrap(), &exact);
+            (used, ef.max(em))
+        })
+        .unzip()
+}
+
+#[test]
+fn with_coarse_samples_the_exact_trajectory_keeps_the_constraint_probe_first_order() {
+    // Five samples over the lift, h = 0.25 s: the probe reports at those five instants only,
+    // whatever its dt (1/250 s is shortened to 0.25/63 s so that steps land on the samples).
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, 0.25);
+    let trajectory = |t| cycloidal_state(STOOP_FROM, STOOP_TO, PERIOD, t);
+    let fmt = |e: &[f64]| e.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>();
+
+    // Motor targets from the trajectory itself: only the probe's own first-order error is
+    // left, so halving dt halves it, and at each dt it stays within the |ω|·dt scale of the
+    // finely sampled test above.
+    let (dts, errors) = constraint_sweep(&motion, Some(&trajectory));
+    let order = observed_order(&dts, &errors);
+    eprintln!(
+        "constraint, exact trajectory, 5 samples: errors {:?}, order {order:.3}",
+        fmt(&errors)
+    );
+    assert!((0.8..=1.2).contains(&order), "order {order}");
+    for (dt, e) in dts.iter().zip(&errors) {
+        assert!(*e < PEAK_OMEGA * dt, "error {e:.2e} at dt = {dt}");
+    }
+
+    // The Hermite fallback on the same samples: its h⁴ angle error, which a rigid motor turns
+    // into an O(h²·θ'''') acceleration error, does not shrink with dt and swamps the probe's own
+    // — the error stalls instead of halving, so the observed order falls well short of one.
+    let (dts, hermite) = constraint_sweep(&motion, None);
+    let order = observed_order(&dts, &hermite);
+    eprintln!(
+        "constraint, Hermite between samples, 5 samples: errors {:?}, order {order:.3}",
+        fmt(&hermite)
+    );
+    assert!(order < 0.8, "order {order}");
+    assert!(hermite[3] > 10.0 * errors[3]);
+}
+
+#[test]
+fn with_coarse_samples_exact_torques_keep_the_replay_first_order() {
+    // The first 0.3 s (the unstable chain's linear regime, as above) sampled every 0.1 s: the
+    // replay reports at four instants whatever its dt. The torques at any step come from the
+    // inverse probe on the finest grid, 1/2000 s, on which every step of every dt starts.
+    let fine = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, DTS[3]);
+    let fine = &fine[..=600];
+    let moments: Vec<[f64; 7]> = exact(fine).iter().map(|l| l.loads.moment).collect();
+    let at = |t: f64| {
+        let k = (t / DTS[3]).round();
+        assert!((t / DTS[3] - k).abs() < 1e-6, "t = {t} off the fine grid");
+        moments[k as usize]
+    };
+    let coarse: Vec<_> = fine.iter().step_by(200).cloned().collect();
+    assert_eq!(coarse.len(), 4);
+    let sampled: Vec<[f64; 7]> = moments.iter().step_by(200).cloned().collect();
+    let fmt = |e: &[f64]| e.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>();
+    let sweep = |exact: bool| -> Vec<f64> {
+        DTS.iter()
+            .map(|&dt| {
+                let settings = ProbeSettings { dt, iterations: 1 };
+                let r = if exact {
+                    replay_body_along(&male50(), LOAD, &coarse, &at, &settings)
+                } else {
+                    replay_body(&male50(), LOAD, &coarse, &sampled, &settings)
+                }
+                .unwrap();
+                assert!(r.health.is_ok(), "{}", r.health.describe());
+                r.output.unwrap().max_angle_deviation()
+            })
+            .collect()
+    };
+
+    // Each step driven by its own torque: rapier's first-order error alone.
+    let errors = sweep(true);
+    let order = observed_order(&DTS, &errors);
+    eprintln!(
+        "replay, exact torques, 4 samples: errors {:?}, order {order:.3}",
+        fmt(&errors)
+    );
+    assert!((0.8..=1.2).contains(&order), "order {order}");
+
+    // Torques linear between samples 0.1 s apart: an O(h²·τ'') torque error independent of dt
+    // that the deviation keeps however small dt gets.
+    let linear = sweep(false);
+    let order = observed_order(&DTS, &linear);
+    eprintln!(
+        "replay, torques linear between samples, 4 samples: errors {:?}, order {order:.3}",
+        fmt(&linear)
+    );
+    assert!(order < 0.8, "order {order}");
+}

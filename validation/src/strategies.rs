@@ -120,6 +120,9 @@ pub struct CaseJson {
     pub args: String,
 }
 
+/// The body's state at any time along a case's motion.
+pub type Trajectory = Box<dyn Fn(f64) -> LinkMotion>;
+
 impl CaseSpec {
     pub fn body(&self) -> Result<Body, ModelError> {
         self.body.body()
@@ -157,6 +160,26 @@ impl CaseSpec {
                 link_motions(body, &motion, &times, &options)
             }
         }
+    }
+
+    /// The trajectory [`CaseSpec::states`] samples, as the body's state at any time: `None`
+    /// for a static case, which has one instant and nothing between.
+    pub fn trajectory(&self, body: &Body) -> Result<Option<Trajectory>, ModelError> {
+        let Shape::Motion {
+            from, to, duration, ..
+        } = &self.shape
+        else {
+            return Ok(None);
+        };
+        let motion = Motion::slote_stone(from, to, *duration)?;
+        let split = self.options().trunk_split;
+        let (pelvis, torso) = (
+            body.anthropometry.lengths.pelvis,
+            body.anthropometry.lengths.torso,
+        );
+        Ok(Some(Box::new(move |t| {
+            motion.link_motion(t, split, pelvis, torso)
+        })))
     }
 
     pub fn is_static(&self) -> bool {
@@ -329,8 +352,9 @@ pub fn motion_cases(samples: usize) -> impl Strategy<Value = CaseSpec> {
 }
 
 /// Motion cases sampled every `step` seconds or a little less (a whole number of intervals
-/// spans the motion). The integrating probes drive their motors between samples along a
-/// cubic through them, an error of its own that a fine sampling keeps below dt's.
+/// spans the motion). The integrating probes take the states between samples from the case's
+/// trajectory ([`CaseSpec::trajectory`]), so the step sets which instants are compared, not
+/// the probes' error.
 pub fn motion_cases_every(step: f64) -> impl Strategy<Value = CaseSpec> {
     let shapes = (postures(), postures(), DURATION_S.0..=DURATION_S.1).prop_map(
         move |(from, to, duration)| Shape::Motion {
