@@ -30,10 +30,7 @@ use proptest::prelude::*;
 use sagittal_sim::{ProbeKind, ProbeSettings};
 use sagittal_validation::compare::{compare_case, dt_sweep};
 use sagittal_validation::metrics::{fitted_order, CaseSeries};
-use sagittal_validation::strategies::{
-    bodies, limits, loads, motion_cases_every, postures, static_cases, trunk_splits, CaseSpec,
-    Shape,
-};
+use sagittal_validation::strategies::{motion_cases_every, short_motions, static_cases, CaseSpec};
 
 /// The inverse probe's tolerance, relative (see the file's doc).
 const INVERSE_TOLERANCE: f64 = 1e-6;
@@ -64,34 +61,6 @@ fn series(case: &CaseSpec, kind: ProbeKind, settings: &ProbeSettings) -> CaseSer
         c.probe.health.describe()
     );
     c.series.expect("loads")
-}
-
-/// Short motions (0.5–1 s) sampled every 4 ms: fast enough that the dt term dominates the
-/// solver floor, short enough to afford the constraint probe at three dt.
-fn short_motions() -> impl Strategy<Value = CaseSpec> {
-    (
-        bodies(),
-        trunk_splits(),
-        limits(),
-        loads(),
-        postures(),
-        postures(),
-        0.5..=1.0f64,
-    )
-        .prop_map(
-            |(body, trunk_split, limit, load, from, to, duration)| CaseSpec {
-                body,
-                trunk_split,
-                limit,
-                load,
-                shape: Shape::Motion {
-                    from,
-                    to,
-                    duration,
-                    samples: (duration / 0.004).round() as usize + 1,
-                },
-            },
-        )
 }
 
 proptest! {

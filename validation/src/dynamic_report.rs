@@ -107,6 +107,23 @@ impl DynamicCase<'_> {
         &self.analysis.instants
     }
 
+    /// The first instant as a static case: the body, choices and segment table the dynamic
+    /// report shares with the static one (its posture field is not read).
+    fn first_instant(&self) -> crate::static_report::StaticCase<'_> {
+        let first = &self.instants()[0];
+        crate::static_report::StaticCase {
+            command: self.command,
+            body: self.body,
+            options: self.options,
+            pelvis_fraction: self.pelvis_fraction,
+            posture: Posture::UPRIGHT,
+            link_angles: first.motion.angle.map(f64::to_degrees),
+            evaluation: first.evaluation,
+            max_load: None,
+            min_safe_load: None,
+        }
+    }
+
     pub fn messages(&self, units: Units) -> Vec<String> {
         let f = units.force();
         let mut out = Vec::new();
@@ -161,19 +178,7 @@ impl DynamicCase<'_> {
     }
 
     pub fn to_json(&self) -> DynamicReport {
-        let first = &self.instants()[0];
-        let static_like = crate::static_report::StaticCase {
-            command: self.command,
-            body: self.body,
-            options: self.options,
-            pelvis_fraction: self.pelvis_fraction,
-            posture: Posture::UPRIGHT,
-            link_angles: first.motion.angle.map(f64::to_degrees),
-            evaluation: first.evaluation,
-            max_load: None,
-            min_safe_load: None,
-        }
-        .to_json();
+        let static_like = self.first_instant().to_json();
         let peak = self.analysis.peak_instant();
         DynamicReport {
             schema: SCHEMA,
@@ -242,17 +247,7 @@ impl DynamicCase<'_> {
         };
         let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
         let first = &self.instants()[0];
-        let head = crate::static_report::StaticCase {
-            command: self.command,
-            body: self.body,
-            options: self.options,
-            pelvis_fraction: self.pelvis_fraction,
-            posture: Posture::UPRIGHT,
-            link_angles: first.motion.angle.map(f64::to_degrees),
-            evaluation: first.evaluation,
-            max_load: None,
-            min_safe_load: None,
-        };
+        let head = self.first_instant();
         s.push_str(&head.header_lines(units));
         let _ = writeln!(
             s,

@@ -369,6 +369,34 @@ pub fn motion_cases_every(step: f64) -> impl Strategy<Value = CaseSpec> {
 
 /// `n` values drawn from `strategy` by a generator seeded with `seed`: the same seed, the same
 /// values, on every machine (ChaCha).
+/// Short motions (0.5–1 s) sampled every 4 ms: fast enough that the constraint probe's dt
+/// term dominates its solver floor, short enough to afford that probe at three dt.
+pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
+    (
+        bodies(),
+        trunk_splits(),
+        limits(),
+        loads(),
+        postures(),
+        postures(),
+        0.5..=1.0f64,
+    )
+        .prop_map(
+            |(body, trunk_split, limit, load, from, to, duration)| CaseSpec {
+                body,
+                trunk_split,
+                limit,
+                load,
+                shape: Shape::Motion {
+                    from,
+                    to,
+                    duration,
+                    samples: (duration / 0.004).round() as usize + 1,
+                },
+            },
+        )
+}
+
 pub fn sample<S: Strategy>(strategy: S, n: usize, seed: u64) -> Vec<S::Value> {
     let mut bytes = [0u8; 32];
     bytes[..8].copy_from_slice(&seed.to_le_bytes());

@@ -39,8 +39,7 @@ use crate::finding::Finding;
 use crate::metrics::{channel_stats, convergence, CaseSeries, ChannelStats, Convergence};
 use crate::reproduce::{self, Table3Report, TABLE3};
 use crate::strategies::{
-    bodies, limits, loads, motion_cases_every, postures, sample, static_cases, trunk_splits,
-    BodySpec, CaseJson, CaseSpec, Shape,
+    motion_cases_every, sample, short_motions, static_cases, BodySpec, CaseJson, CaseSpec, Shape,
 };
 
 /// The report's schema; bumped when a field changes meaning.
@@ -284,35 +283,6 @@ fn random(prefix: &str, specs: Vec<CaseSpec>) -> Vec<Labelled> {
         .collect()
 }
 
-/// Short motions (0.5–1 s) sampled every 4 ms, for the constraint probe's sweep.
-fn short_motions(n: usize, seed: u64) -> Vec<CaseSpec> {
-    use proptest::prelude::*;
-    let strategy = (
-        bodies(),
-        trunk_splits(),
-        limits(),
-        loads(),
-        postures(),
-        postures(),
-        0.5..=1.0f64,
-    )
-        .prop_map(
-            |(body, trunk_split, limit, load, from, to, duration)| CaseSpec {
-                body,
-                trunk_split,
-                limit,
-                load,
-                shape: Shape::Motion {
-                    from,
-                    to,
-                    duration,
-                    samples: (duration / 0.004).round() as usize + 1,
-                },
-            },
-        );
-    sample(strategy, n, seed)
-}
-
 /// A section's plan: which probe on which cases.
 struct Plan {
     name: &'static str,
@@ -357,7 +327,11 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
     let mut constraint_motion = vec![case_study_1(40.0, 0.004)];
     constraint_motion.extend(random(
         "random short motion",
-        short_motions(config.constraint_motions(), seed.wrapping_add(3)),
+        sample(
+            short_motions(),
+            config.constraint_motions(),
+            seed.wrapping_add(3),
+        ),
     ));
     vec![
         Plan {
