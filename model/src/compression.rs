@@ -70,6 +70,19 @@ pub struct L5S1 {
     pub flexor_moment: bool,
 }
 
+impl L5S1 {
+    /// Every number zero: a blank to be written over.
+    pub const ZERO: L5S1 = L5S1 {
+        moment: 0.0,
+        muscle_force: 0.0,
+        compression: 0.0,
+        shear: 0.0,
+        limit: 0.0,
+        within_limit: true,
+        flexor_moment: false,
+    };
+}
+
 /// The stress at L5/S1 from the joint force `force` on the torso, the moment `moment` and the
 /// torso's unit direction `torso` (L5/S1 → shoulder).
 pub fn l5s1(force: Vec2, moment: f64, torso: Vec2, limit: f64) -> L5S1 {

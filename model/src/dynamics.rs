@@ -4,13 +4,13 @@
 //!
 //! The static mode (§2.2) is the same recursion with zero velocities and accelerations: one
 //! code path. The load in the hands is a point mass W/g at the grip; its share of every joint
-//! load is linear in W, so it is kept apart ([`hand_load_per_newton`]) and the largest safe
-//! load can be solved exactly.
+//! load is linear in W, so L5/S1's is kept apart ([`L5S1Shares`]) and the largest safe load
+//! can be solved exactly.
 
 use crate::body::Body;
 use crate::fault::Fault;
 use crate::kinematics::{cross, Kinematics, LinkMotion, Vec2};
-use crate::links::{Link, JOINT_COUNT, LINK_COUNT};
+use crate::links::{Joint, Link, JOINT_COUNT, LINK_COUNT};
 use crate::units::GRAVITY;
 
 /// Gravity as a vector, m/s².
@@ -26,51 +26,83 @@ pub struct JointLoads {
 }
 
 impl JointLoads {
+    pub const ZERO: JointLoads = JointLoads {
+        force: [Vec2::new(0.0, 0.0); JOINT_COUNT],
+        moment: [0.0; JOINT_COUNT],
+    };
+
     pub fn zero() -> Self {
-        JointLoads {
-            force: [Vec2::zeros(); JOINT_COUNT],
-            moment: [0.0; JOINT_COUNT],
-        }
-    }
-
-    /// `self + scale·other`, joint by joint.
-    #[inline]
-    pub fn plus_scaled(&self, other: &JointLoads, scale: f64) -> JointLoads {
-        JointLoads {
-            force: std::array::from_fn(|j| self.force[j] + scale * other.force[j]),
-            moment: std::array::from_fn(|j| self.moment[j] + scale * other.moment[j]),
-        }
+        Self::ZERO
     }
 }
 
-/// The joint loads due to the body's own segments — weights, inertial forces m·a and inertial
-/// moments I·α — without any load in the hands.
-pub fn segment_joint_loads(
-    body: &Body,
-    kinematics: &Kinematics,
-    motion: &LinkMotion,
-    fault: Option<Fault>,
-) -> JointLoads {
-    segment_joint_loads_in::<true>(body, kinematics, Some(motion), fault)
+/// The L5/S1 joint load split into the share of the body's own segments and the share per
+/// newton of load in the hands: every joint load is affine in the load, and the largest safe
+/// load is solved exactly from these two parts ([`crate::SafeLoadInterval::at_l5s1`]). Only
+/// L5/S1's split is kept: it is the only joint a limit is checked at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct L5S1Shares {
+    /// Force and moment from the body's own segments.
+    pub body_force: Vec2,
+    pub body_moment: f64,
+    /// Force and moment per newton of load.
+    pub per_newton_force: Vec2,
+    pub per_newton_moment: f64,
 }
 
-#[inline]
-/// [`segment_joint_loads`] for a body at rest: the same equations with a = 0 and α = 0.
-pub fn segment_joint_loads_at_rest(
-    body: &Body,
-    kinematics: &Kinematics,
-    fault: Option<Fault>,
-) -> JointLoads {
-    segment_joint_loads_in::<false>(body, kinematics, None, fault)
+impl L5S1Shares {
+    pub const ZERO: L5S1Shares = L5S1Shares {
+        body_force: Vec2::new(0.0, 0.0),
+        body_moment: 0.0,
+        per_newton_force: Vec2::new(0.0, 0.0),
+        per_newton_moment: 0.0,
+    };
+
+    /// The shares of an evaluation whose loads come from elsewhere (a simulation), which does
+    /// not split them: NaN, so that any use of them shows.
+    pub const NOT_SPLIT: L5S1Shares = L5S1Shares {
+        body_force: Vec2::new(f64::NAN, f64::NAN),
+        body_moment: f64::NAN,
+        per_newton_force: Vec2::new(f64::NAN, f64::NAN),
+        per_newton_moment: f64::NAN,
+    };
 }
 
-#[inline(always)]
-fn segment_joint_loads_in<const MOVING: bool>(
+/// The joint loads of `body` in `kinematics` with `load` newtons in the hands (`motion`'s
+/// angular accelerations give the inertial moments; `None` is at rest), and the split of
+/// L5/S1's load by source.
+pub fn joint_loads(
     body: &Body,
     kinematics: &Kinematics,
     motion: Option<&LinkMotion>,
+    load: f64,
     fault: Option<Fault>,
-) -> JointLoads {
+) -> (JointLoads, L5S1Shares) {
+    let mut loads = JointLoads::ZERO;
+    let shares = match motion {
+        Some(m) => joint_loads_into::<true>(&mut loads, body, kinematics, m, load, fault),
+        None => {
+            let rest = LinkMotion::at_rest([0.0; LINK_COUNT]);
+            joint_loads_into::<false>(&mut loads, body, kinematics, &rest, load, fault)
+        }
+    };
+    (loads, shares)
+}
+
+/// The recursion from the hand down, written into `loads`. At each joint the body's share
+/// (weights, inertial forces m·a, inertial moments I·α) is carried down link by link, the
+/// load's share per newton is the point mass 1/g at the grip needing (a_grip − g)/g, and the
+/// total is body + load × per-newton, the affine form the largest safe load is solved in.
+/// `MOVING = false` is the static mode: a = α = 0, those terms compiled out.
+#[inline(always)]
+pub(crate) fn joint_loads_into<const MOVING: bool>(
+    loads: &mut JointLoads,
+    body: &Body,
+    kinematics: &Kinematics,
+    motion: &LinkMotion,
+    load: f64,
+    fault: Option<Fault>,
+) -> L5S1Shares {
     let g = gravity();
     // Faults decoded once, outside the loop.
     let inertial_sign = if fault == Some(Fault::InertialSignFlipped) {
@@ -83,9 +115,16 @@ fn segment_joint_loads_in<const MOVING: bool>(
         Some(Fault::SegmentWeightDropped(link)) => link.index(),
         _ => usize::MAX,
     };
-    let mut loads = JointLoads::zero();
-    // Force and moment carried across the distal end of the current link (nothing beyond the
-    // hand), and where that end is.
+    let grip_acceleration = if MOVING {
+        kinematics.grip_acceleration
+    } else {
+        Vec2::zeros()
+    };
+    let per_newton_force = (inertial_sign * grip_acceleration - g) / GRAVITY;
+    let l5s1 = Joint::L5S1.index();
+    let mut shares = L5S1Shares::ZERO;
+    // The body's force and moment carried across the distal end of the current link (nothing
+    // beyond the hand), and where that end is.
     let mut force = Vec2::zeros();
     let mut moment = 0.0;
     let mut distal_joint = kinematics.distal[Link::Hand.index()];
@@ -100,33 +139,28 @@ fn segment_joint_loads_in<const MOVING: bool>(
         };
         // What the proximal side must supply for this segment alone: m·(a − g).
         let segment_force = seg.mass * (inertial_sign * acceleration - effective_gravity);
-        let spin = match motion {
-            Some(m) if with_inertia => inertial_sign * seg.inertia * m.alpha[i],
-            _ => 0.0,
+        let spin = if with_inertia {
+            inertial_sign * seg.inertia * motion.alpha[i]
+        } else {
+            0.0
         };
         moment += cross(distal_joint - joint, force)
             + cross(kinematics.com[i] - joint, segment_force)
             + spin;
         force += segment_force;
-        loads.force[i - 1] = force;
-        loads.moment[i - 1] = moment;
+        let per_newton_moment = cross(kinematics.grip - joint, per_newton_force);
+        let j = i - 1;
+        loads.force[j] = force + load * per_newton_force;
+        loads.moment[j] = moment + load * per_newton_moment;
+        if j == l5s1 {
+            shares = L5S1Shares {
+                body_force: force,
+                body_moment: moment,
+                per_newton_force,
+                per_newton_moment,
+            };
+        }
         distal_joint = joint;
     }
-    loads
-}
-
-/// The joint loads due to one newton of load weight held at the grip: a point mass 1/g moving
-/// with the grip, needing (a_grip − g)/g from the proximal side. Multiply by the load in N.
-#[inline]
-pub fn hand_load_per_newton(kinematics: &Kinematics, fault: Option<Fault>) -> JointLoads {
-    let inertial_sign = if fault == Some(Fault::InertialSignFlipped) {
-        -1.0
-    } else {
-        1.0
-    };
-    let force = (inertial_sign * kinematics.grip_acceleration - gravity()) / GRAVITY;
-    JointLoads {
-        force: [force; JOINT_COUNT],
-        moment: std::array::from_fn(|j| cross(kinematics.grip - kinematics.joint(j), force)),
-    }
+    shares
 }

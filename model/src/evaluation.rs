@@ -4,15 +4,13 @@
 
 use crate::body::Body;
 use crate::compression::{l5s1, CompressionLimit, L5S1};
-use crate::dynamics::{
-    hand_load_per_newton, segment_joint_loads, segment_joint_loads_at_rest, JointLoads,
-};
+use crate::dynamics::{joint_loads_into, JointLoads, L5S1Shares};
 use crate::error::ModelError;
 use crate::fault::Fault;
 use crate::kinematics::{Formulation, Kinematics, LinkMotion, Vec2};
 use crate::links::{Joint, Link};
 use crate::max_load::SafeLoadInterval;
-use crate::posture::{check_range_of_motion, Posture, TrunkSplit};
+use crate::posture::{check_range_of_motion, within_ranges_of_motion, Posture, TrunkSplit};
 
 /// The readings and switches an evaluation runs under. `Default` is MODEL.md's defaults.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -30,26 +28,33 @@ pub struct Options {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
     pub kinematics: Kinematics,
-    /// Joint loads from the body's own segments.
-    pub segment_loads: JointLoads,
-    /// Joint loads per newton of load in the hands.
-    pub load_per_newton: JointLoads,
     /// The load in the hands, N (its weight).
     pub load: f64,
-    /// Total joint loads: segments plus load.
+    /// Total joint loads: the body's own segments plus the load.
     pub loads: JointLoads,
     pub l5s1: L5S1,
+    /// The L5/S1 joint load split by its source, for the largest safe load.
+    pub l5s1_shares: L5S1Shares,
 }
 
 impl Evaluation {
+    /// Every field zero: the blank an evaluation is written into.
+    pub const ZERO: Evaluation = Evaluation {
+        kinematics: Kinematics::ZERO,
+        load: 0.0,
+        loads: JointLoads::ZERO,
+        l5s1: L5S1::ZERO,
+        l5s1_shares: L5S1Shares::ZERO,
+    };
+
     /// The loads that keep the compression within the limit at this instant (exact).
     pub fn safe_loads(&self) -> SafeLoadInterval {
-        let j = Joint::L5S1.index();
+        let s = &self.l5s1_shares;
         SafeLoadInterval::at_l5s1(
-            self.segment_loads.force[j],
-            self.segment_loads.moment[j],
-            self.load_per_newton.force[j],
-            self.load_per_newton.moment[j],
+            s.body_force,
+            s.body_moment,
+            s.per_newton_force,
+            s.per_newton_moment,
             self.kinematics.direction[Link::Torso.index()],
             self.l5s1.limit,
         )
@@ -66,7 +71,9 @@ pub fn evaluate(
     options: &Options,
     ankle: Vec2,
 ) -> Evaluation {
-    evaluate_in::<true>(body, motion, load, options, ankle)
+    let mut e = Evaluation::ZERO;
+    evaluate_into::<true>(&mut e, body, motion, load, options, ankle);
+    e
 }
 
 /// [`evaluate`] at rest: the same equations, velocities and accelerations zero.
@@ -77,39 +84,53 @@ pub fn evaluate_at_rest(
     options: &Options,
     ankle: Vec2,
 ) -> Evaluation {
-    evaluate_in::<false>(body, motion, load, options, ankle)
+    let mut e = Evaluation::ZERO;
+    evaluate_into::<false>(&mut e, body, motion, load, options, ankle);
+    e
 }
 
+/// Writes the evaluation into `e`, a blank ([`Evaluation::ZERO`]), choosing the fault-free
+/// instance when no fault is seeded.
 #[inline(always)]
-fn evaluate_in<const MOVING: bool>(
+fn evaluate_into<const MOVING: bool>(
+    e: &mut Evaluation,
     body: &Body,
     motion: &LinkMotion,
     load: f64,
     options: &Options,
     ankle: Vec2,
-) -> Evaluation {
-    let (kinematics, segment_loads) = if MOVING {
-        let k = Kinematics::new(body, motion, ankle, options.formulation, options.fault);
-        let loads = segment_joint_loads(body, &k, motion, options.fault);
-        (k, loads)
+) {
+    if options.fault.is_none() {
+        evaluate_in::<MOVING, false>(e, body, motion, load, options, ankle)
     } else {
-        let k = Kinematics::at_rest(body, motion, ankle, options.formulation, options.fault);
-        let loads = segment_joint_loads_at_rest(body, &k, options.fault);
-        (k, loads)
-    };
-    let load_per_newton = hand_load_per_newton(&kinematics, options.fault);
-    let loads = segment_loads.plus_scaled(&load_per_newton, load);
-    let j = Joint::L5S1.index();
-    let torso = kinematics.direction[Link::Torso.index()];
-    let limit = options.limit.newtons(body.anthropometry.sex);
-    Evaluation {
-        kinematics,
-        segment_loads,
-        load_per_newton,
-        load,
-        loads,
-        l5s1: l5s1(loads.force[j], loads.moment[j], torso, limit),
+        evaluate_in::<MOVING, true>(e, body, motion, load, options, ankle)
     }
+}
+
+/// `MOVING = false` is the static mode (the zero rate terms compiled out); `FAULTY = false`
+/// compiles out the checks for seeded faults, which every real evaluation runs without: the
+/// same source either way.
+#[inline(always)]
+fn evaluate_in<const MOVING: bool, const FAULTY: bool>(
+    e: &mut Evaluation,
+    body: &Body,
+    motion: &LinkMotion,
+    load: f64,
+    options: &Options,
+    ankle: Vec2,
+) {
+    let fault = if FAULTY { options.fault } else { None };
+    // Written in place (see `Kinematics::compute_into`): each field once, where the caller
+    // will read it.
+    e.kinematics
+        .compute_into::<MOVING>(body, motion, ankle, options.formulation, fault);
+    e.l5s1_shares =
+        joint_loads_into::<MOVING>(&mut e.loads, body, &e.kinematics, motion, load, fault);
+    let j = Joint::L5S1.index();
+    let torso = e.kinematics.direction[Link::Torso.index()];
+    let limit = options.limit.newtons(body.anthropometry.sex);
+    e.load = load;
+    e.l5s1 = l5s1(e.loads.force[j], e.loads.moment[j], torso, limit);
 }
 
 /// Checks a hand load: finite and not negative (0 N is the body alone).
@@ -133,12 +154,17 @@ pub fn resolve_posture(
     posture: &Posture,
     options: &Options,
 ) -> Result<[f64; 8], ModelError> {
-    // The fields are public, so a caller may have built a posture with a NaN in it.
-    if posture.to_array().iter().any(|v| !v.is_finite()) {
-        Posture::from_array(posture.to_array())?;
-    }
     let lengths = &body.anthropometry.lengths;
     let angles = posture.link_angles(options.trunk_split, lengths.pelvis, lengths.torso);
+    // One branch-free screen on the happy path; the checks below then say what is wrong.
+    let finite = posture.to_array().iter().all(|v| v.is_finite());
+    if finite && (options.allow_any_posture || within_ranges_of_motion(&angles, posture.theta8)) {
+        return Ok(angles);
+    }
+    // The fields are public, so a caller may have built a posture with a NaN in it.
+    if !finite {
+        Posture::from_array(posture.to_array())?;
+    }
     if !options.allow_any_posture {
         check_range_of_motion(&angles, posture.theta8)?;
     }
@@ -155,11 +181,12 @@ pub fn evaluate_static(
 ) -> Result<Evaluation, ModelError> {
     let load = check_load(load)?;
     let angles = resolve_posture(body, posture, options)?;
-    Ok(evaluate_at_rest(
-        body,
-        &LinkMotion::at_rest(angles),
-        load,
-        options,
-        Vec2::zeros(),
-    ))
+    let motion = LinkMotion::at_rest(angles);
+    // The blank is placed in the result before it is written, so the evaluation is built
+    // where the caller receives it rather than built and then moved (a third of the time).
+    let mut result = Ok(Evaluation::ZERO);
+    if let Ok(e) = &mut result {
+        evaluate_into::<false>(e, body, &motion, load, options, Vec2::zeros());
+    }
+    result
 }

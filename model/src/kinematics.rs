@@ -10,7 +10,7 @@
 
 use crate::body::Body;
 use crate::fault::Fault;
-use crate::links::{Link, JOINT_COUNT, LINK_COUNT};
+use crate::links::{Link, LINK_COUNT};
 
 #[cfg(test)]
 mod tests {
@@ -45,15 +45,15 @@ pub fn direction(angle: f64) -> Vec2 {
 }
 
 /// The unit vectors of all eight link angles (radians), computed four at a time: the sine and
-/// cosine are most of the cost of a static evaluation, and a vectorised Cephes/VCL polynomial
-/// (the `wide` crate) gives them within a few ulps of libm (tested against it) at a fraction
-/// of the time.
+/// cosine are the largest single cost of a static evaluation, and a vectorised Cephes/VCL
+/// polynomial ([`crate::trig`]) gives them within a few ulps of libm (tested against it) at a
+/// fraction of the time.
 #[inline]
 pub fn directions(angles: &[f64; LINK_COUNT]) -> [Vec2; LINK_COUNT] {
     let lo = wide::f64x4::new([angles[0], angles[1], angles[2], angles[3]]);
     let hi = wide::f64x4::new([angles[4], angles[5], angles[6], angles[7]]);
-    let (s_lo, c_lo) = lo.sin_cos();
-    let (s_hi, c_hi) = hi.sin_cos();
+    let (s_lo, c_lo) = crate::trig::sin_cos(lo);
+    let (s_hi, c_hi) = crate::trig::sin_cos(hi);
     let (s_lo, c_lo, s_hi, c_hi) = (
         s_lo.to_array(),
         c_lo.to_array(),
@@ -134,8 +134,6 @@ pub struct Kinematics {
     pub com: [Vec2; LINK_COUNT],
     /// The grip point (the hand's centre of mass), where the load is held.
     pub grip: Vec2,
-    /// Acceleration of each joint centre.
-    pub joint_acceleration: [Vec2; JOINT_COUNT],
     /// Acceleration of each centre of mass, as the formulation forms it.
     pub com_acceleration: [Vec2; LINK_COUNT],
     /// Acceleration of the grip point, as the formulation forms it.
@@ -157,7 +155,9 @@ impl Kinematics {
         formulation: Formulation,
         fault: Option<Fault>,
     ) -> Self {
-        Self::compute::<true>(body, motion, ankle, formulation, fault)
+        let mut k = Self::ZERO;
+        k.compute_into::<true>(body, motion, ankle, formulation, fault);
+        k
     }
 
     #[inline]
@@ -170,29 +170,41 @@ impl Kinematics {
         formulation: Formulation,
         fault: Option<Fault>,
     ) -> Self {
-        Self::compute::<false>(body, motion, ankle, formulation, fault)
+        let mut k = Self::ZERO;
+        k.compute_into::<false>(body, motion, ankle, formulation, fault);
+        k
     }
 
+    /// Every field zero: the blank that [`Kinematics::compute_into`] fills in.
+    pub const ZERO: Kinematics = Kinematics {
+        direction: [Vec2::new(0.0, 0.0); LINK_COUNT],
+        proximal: [Vec2::new(0.0, 0.0); LINK_COUNT],
+        distal: [Vec2::new(0.0, 0.0); LINK_COUNT],
+        com: [Vec2::new(0.0, 0.0); LINK_COUNT],
+        grip: Vec2::new(0.0, 0.0),
+        com_acceleration: [Vec2::new(0.0, 0.0); LINK_COUNT],
+        grip_acceleration: Vec2::new(0.0, 0.0),
+    };
+
     /// One source for both modes: `MOVING = false` is the static mode, where every velocity
-    /// and acceleration is zero and the compiler drops their terms.
+    /// and acceleration is zero and the compiler drops their terms (the acceleration fields
+    /// keep the zeros they had). Written in place, field by field, rather than returned: a
+    /// result assembled in locals and then moved is copied with wide loads over narrow stores,
+    /// which stalls store-to-load forwarding and cost a third of a static evaluation.
     #[inline(always)]
-    fn compute<const MOVING: bool>(
+    pub(crate) fn compute_into<const MOVING: bool>(
+        &mut self,
         body: &Body,
         motion: &LinkMotion,
         ankle: Vec2,
         formulation: Formulation,
         fault: Option<Fault>,
-    ) -> Self {
-        let zero = Vec2::zeros();
+    ) {
         let a = &body.anthropometry;
-        let mut direction = directions(&motion.angle);
+        let k = self;
+        k.direction = directions(&motion.angle);
         // The foot lies on the floor whatever its entry says.
-        direction[Link::Foot.index()] = Vec2::new(1.0, 0.0);
-        let mut proximal = [zero; LINK_COUNT];
-        let mut distal = [zero; LINK_COUNT];
-        let mut com = [zero; LINK_COUNT];
-        let mut com_acceleration = [zero; LINK_COUNT];
-        let mut joint_acceleration = [zero; JOINT_COUNT];
+        k.direction[Link::Foot.index()] = Vec2::new(1.0, 0.0);
 
         let com_fraction = |i: usize| {
             let c = body.segments[i].com_fraction;
@@ -205,16 +217,14 @@ impl Kinematics {
 
         // The foot lies on the floor, heel a quarter of its length behind the ankle.
         let foot = Link::Foot.index();
-        proximal[foot] = ankle + Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
-        distal[foot] = proximal[foot] + Vec2::new(a.foot_length, 0.0);
-        com[foot] = proximal[foot] + Vec2::new(com_fraction(foot) * a.foot_length, 0.0);
+        let heel = ankle + Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
+        k.proximal[foot] = heel;
+        k.distal[foot] = heel + Vec2::new(a.foot_length, 0.0);
+        k.com[foot] = heel + Vec2::new(com_fraction(foot) * a.foot_length, 0.0);
 
         // The acceleration of a point at `r` from the proximal joint of link `i`, relative to
         // that joint: tangential α·r plus normal −ω²·r.
         let relative_acceleration = |i: usize, r: Vec2| {
-            if !MOVING {
-                return Vec2::zeros();
-            }
             let (w, al) = (motion.omega[i], motion.alpha[i]);
             if fault == Some(Fault::TangentialNormalSwapped) {
                 w * w * perp(r) - al * r
@@ -223,46 +233,41 @@ impl Kinematics {
             }
         };
 
+        // Walk out from the ankle; `joint_acc` is the acceleration of link i's proximal joint.
         let mut joint = ankle;
-        let mut joint_acc = zero;
+        let mut joint_acc = Vec2::zeros();
         for i in 1..LINK_COUNT {
             let seg = &body.segments[i];
-            let along = seg.length * direction[i];
+            let along = seg.length * k.direction[i];
             let to_com = com_fraction(i) * along;
-            proximal[i] = joint;
-            distal[i] = joint + along;
-            com[i] = joint + to_com;
-            joint_acceleration[i - 1] = joint_acc;
-            com_acceleration[i] = match (formulation, fault) {
-                (Formulation::Literal, _) | (_, Some(Fault::ProximalAccelerationOmitted)) => {
-                    relative_acceleration(i, to_com)
+            k.proximal[i] = joint;
+            k.distal[i] = joint + along;
+            k.com[i] = joint + to_com;
+            if MOVING {
+                k.com_acceleration[i] = match (formulation, fault) {
+                    (Formulation::Literal, _) | (_, Some(Fault::ProximalAccelerationOmitted)) => {
+                        relative_acceleration(i, to_com)
+                    }
+                    _ => joint_acc + relative_acceleration(i, to_com),
+                };
+                if i < LINK_COUNT - 1 {
+                    joint_acc += relative_acceleration(i, along);
                 }
-                _ => joint_acc + relative_acceleration(i, to_com),
-            };
-            joint_acc += relative_acceleration(i, along);
-            joint = distal[i];
+            }
+            joint += along;
         }
 
+        // The grip is where the hand's centre of mass is (a seeded centre-of-mass fault moves
+        // the segment's, not the load's); `joint_acc` is now the wrist's acceleration.
         let hand = Link::Hand.index();
         let to_grip =
-            body.segments[hand].com_fraction * body.segments[hand].length * direction[hand];
-        let grip = proximal[hand] + to_grip;
-        let grip_acceleration = match formulation {
-            Formulation::Literal => relative_acceleration(hand, to_grip),
-            Formulation::NewtonEuler => {
-                joint_acceleration[JOINT_COUNT - 1] + relative_acceleration(hand, to_grip)
-            }
-        };
-
-        Kinematics {
-            direction,
-            proximal,
-            distal,
-            com,
-            grip,
-            joint_acceleration,
-            com_acceleration,
-            grip_acceleration,
+            body.segments[hand].com_fraction * body.segments[hand].length * k.direction[hand];
+        k.grip = k.proximal[hand] + to_grip;
+        if MOVING {
+            k.grip_acceleration = match formulation {
+                Formulation::Literal => relative_acceleration(hand, to_grip),
+                Formulation::NewtonEuler => joint_acc + relative_acceleration(hand, to_grip),
+            };
         }
     }
 }

@@ -26,12 +26,13 @@ pub mod max_load;
 pub mod posture;
 pub mod segments;
 pub mod trajectory;
+pub mod trig;
 pub mod units;
 
 pub use anthropometry::{Anthropometry, LinkLengths, Percentile, PresetSet, Sex};
 pub use body::Body;
 pub use compression::{CompressionLimit, L5S1};
-pub use dynamics::JointLoads;
+pub use dynamics::{JointLoads, L5S1Shares};
 pub use error::ModelError;
 pub use evaluation::{evaluate, evaluate_static, Evaluation, Options};
 pub use fault::Fault;

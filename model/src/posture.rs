@@ -266,6 +266,45 @@ pub fn joint_angles(link_angles: &[f64; LINK_COUNT], theta8: f64) -> [f64; 7] {
     ]
 }
 
+/// Whether every joint is within its range of motion (a NaN angle is not): the same test as
+/// [`range_of_motion_violation`], eight lanes at once and without a branch per joint, for the
+/// evaluation's happy path; the scalar search then names the joint when one is out.
+#[inline]
+pub fn within_ranges_of_motion(link_angles: &[f64; LINK_COUNT], theta8: f64) -> bool {
+    use wide::f64x4;
+    const R: [JointRange; 7] = RANGES_OF_MOTION;
+    // The eighth lane is padding: 0 within (−∞, ∞).
+    const MIN: [f64; 8] = [
+        R[0].min,
+        R[1].min,
+        R[2].min,
+        R[3].min,
+        R[4].min,
+        R[5].min,
+        R[6].min,
+        f64::NEG_INFINITY,
+    ];
+    const MAX: [f64; 8] = [
+        R[0].max,
+        R[1].max,
+        R[2].max,
+        R[3].max,
+        R[4].max,
+        R[5].max,
+        R[6].max,
+        f64::INFINITY,
+    ];
+    let a = joint_angles(link_angles, theta8);
+    let lo = f64x4::new([a[0], a[1], a[2], a[3]]);
+    let hi = f64x4::new([a[4], a[5], a[6], 0.0]);
+    let lanes = |v: [f64; 8], k: usize| f64x4::new([v[k], v[k + 1], v[k + 2], v[k + 3]]);
+    let inside = lo.simd_ge(lanes(MIN, 0))
+        & lo.simd_le(lanes(MAX, 0))
+        & hi.simd_ge(lanes(MIN, 4))
+        & hi.simd_le(lanes(MAX, 4));
+    inside.all()
+}
+
 /// The first joint outside its range of motion, with its relative angle; `None` if all are in.
 #[inline]
 pub fn range_of_motion_violation(

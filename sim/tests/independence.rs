@@ -7,8 +7,8 @@ use std::path::Path;
 
 const FORBIDDEN: [&str; 8] = [
     "Kinematics",
-    "segment_joint_loads",
-    "hand_load_per_newton",
+    "joint_loads",
+    "L5S1Shares",
     "evaluate",
     "dynamic_mode",
     "evaluation::resolve_posture",

@@ -27,8 +27,8 @@ use sagittal_model::dynamic_mode::{link_motions, DynamicAnalysis, Instant};
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::links::JOINT_COUNT;
 use sagittal_model::{
-    Body, Evaluation, Joint, JointLoads, Kinematics, Link, LinkMotion, ModelError, Options,
-    SafeLoadInterval, Vec2,
+    Body, Evaluation, Joint, JointLoads, Kinematics, L5S1Shares, Link, LinkMotion, ModelError,
+    Options, SafeLoadInterval, Vec2,
 };
 use sagittal_sim::{
     probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay, Health,
@@ -440,15 +440,6 @@ pub struct SimulateFailure {
     pub messages: Vec<String>,
 }
 
-/// Joint loads that the engine does not split (body and per-newton share): NaN, so that any
-/// use of them shows. The printers read only the totals.
-fn not_split() -> JointLoads {
-    JointLoads {
-        force: [Vec2::new(f64::NAN, f64::NAN); JOINT_COUNT],
-        moment: [f64::NAN; JOINT_COUNT],
-    }
-}
-
 /// An instant's evaluation with the probe's loads: the model's geometry of the posture, the
 /// probe's total joint loads, and L5/S1 from them by the model's muscle rule.
 fn probe_evaluation(
@@ -469,8 +460,6 @@ fn probe_evaluation(
     let j = Joint::L5S1.index();
     Evaluation {
         kinematics,
-        segment_loads: not_split(),
-        load_per_newton: not_split(),
         load,
         loads: *loads,
         l5s1: l5s1(
@@ -479,6 +468,7 @@ fn probe_evaluation(
             kinematics.direction[Link::Torso.index()],
             options.limit.newtons(body.anthropometry.sex),
         ),
+        l5s1_shares: L5S1Shares::NOT_SPLIT,
     }
 }
 

@@ -1,0 +1,150 @@
+//! Sine and cosine of four angles at once, for the link directions of the kinematics (§2): the
+//! trigonometry is the largest single cost of an evaluation, and every evaluation needs eight.
+//!
+//! The method is `wide`'s own `f64x4::sin_cos` (Agner Fog's vector class library, Cephes
+//! coefficients): the argument reduced by multiples of π/2 in three parts, a degree-13
+//! polynomial for each function, the quadrant chosen by the low bits of the multiple. It is
+//! written out here for one reason, measured: on AVX2 without AVX-512, `wide` turns the
+//! multiple into an integer with a saturating scalar conversion per lane (`f64 as i64`,
+//! compare-and-select each), which made `directions` take 23 ns where this takes 13 ns
+//! (`cargo bench -p sagittal-model --bench parts -- directions`, 2026-12-12). Here the
+//! multiple — a small whole number — is read from the low mantissa bits of `y + 1.5·2^52`,
+//! exact for |y| < 2^51. The reduction is accurate far beyond any link angle (|x| < 2^20 rad
+//! is used); a lane outside that, or a non-finite one, sends all four to the standard library.
+
+use wide::{f64x4, i64x4};
+
+/// Beyond this |x| the three-part reduction is not trusted; such lanes go to the standard
+/// library. Link angles are within a few turns.
+const REDUCTION_LIMIT: f64 = 1048576.0; // 2^20
+
+/// Evaluates c0 + c1·x + … + c5·x⁵ (Estrin's scheme: shorter dependency chains than Horner).
+#[inline(always)]
+fn polynomial_5(x: f64x4, c: [f64; 6]) -> f64x4 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let a = f64x4::splat(c[1]).mul_add(x, f64x4::splat(c[0]));
+    let b = f64x4::splat(c[3]).mul_add(x, f64x4::splat(c[2]));
+    let d = f64x4::splat(c[5]).mul_add(x, f64x4::splat(c[4]));
+    d.mul_add(x4, b.mul_add(x2, a))
+}
+
+/// (sin x, cos x) lane by lane, within a few ulps of the standard library (tested).
+// The coefficients are quoted digit for digit as Cephes and `wide` publish them, so that they
+// can be checked against the source; they round to the same doubles.
+#[allow(clippy::excessive_precision)]
+#[inline(always)]
+pub fn sin_cos(x: f64x4) -> (f64x4, f64x4) {
+    // Cephes' sin and cos coefficients, as in `wide` and the vector class library.
+    const SIN: [f64; 6] = [
+        -1.66666666666666307295E-1,
+        8.33333333332211858878E-3,
+        -1.98412698295895385996E-4,
+        2.75573136213857245213E-6,
+        -2.50507477628578072866E-8,
+        1.58962301576546568060E-10,
+    ];
+    const COS: [f64; 6] = [
+        4.16666666666665929218E-2,
+        -1.38888888888730564116E-3,
+        2.48015872888517045348E-5,
+        -2.75573141792967388112E-7,
+        2.08757008419747316778E-9,
+        -1.13585365213876817300E-11,
+    ];
+    // π/2 in three parts, so that y·(π/2) is subtracted without rounding error.
+    const DP1: f64 = 7.853981554508209228515625E-1 * 2.0;
+    const DP2: f64 = 7.94662735614792836714E-9 * 2.0;
+    const DP3: f64 = 3.06161699786838294307E-17 * 2.0;
+    // Adding 1.5·2^52 puts a whole number below 2^51 in the low mantissa bits.
+    const TO_INTEGER: f64 = 6755399441055744.0;
+
+    let xa = x.abs();
+    if !xa.simd_lt(f64x4::splat(REDUCTION_LIMIT)).all() {
+        return standard_library(x);
+    }
+    let y = (xa * f64x4::splat(std::f64::consts::FRAC_2_PI)).round_ties_even();
+    let q: i64x4 = wide::bytemuck::cast(y + f64x4::splat(TO_INTEGER));
+    let r = y.mul_neg_add(
+        f64x4::splat(DP3),
+        y.mul_neg_add(f64x4::splat(DP2), y.mul_neg_add(f64x4::splat(DP1), xa)),
+    );
+    let r2 = r * r;
+    let s = (r * r2).mul_add(polynomial_5(r2, SIN), r);
+    let c = (r2 * r2).mul_add(
+        polynomial_5(r2, COS),
+        r2.mul_neg_add(f64x4::splat(0.5), f64x4::splat(1.0)),
+    );
+
+    let one = i64x4::splat(1);
+    // An odd quadrant swaps the two functions.
+    let swap: f64x4 = wide::bytemuck::cast((q & one).simd_eq(one));
+    let sin = swap.select(c, s);
+    let cos = swap.select(s, c);
+    // sin changes sign with x and in quadrants 2 and 3; cos in quadrants 1 and 2.
+    let sin_sign: f64x4 = wide::bytemuck::cast((q << 62) ^ wide::bytemuck::cast::<_, i64x4>(x));
+    let cos_sign: f64x4 = wide::bytemuck::cast(((q + one) & i64x4::splat(2)) << 62);
+    let sign_bit = f64x4::splat(-0.0);
+    (sin ^ (sin_sign & sign_bit), cos ^ cos_sign)
+}
+
+/// The standard library's sine and cosine, lane by lane: the fallback for lanes the vector
+/// reduction does not cover (and NaN or infinity, which give NaN either way).
+#[cold]
+fn standard_library(x: f64x4) -> (f64x4, f64x4) {
+    let pairs = x.to_array().map(f64::sin_cos);
+    (
+        f64x4::new(pairs.map(|p| p.0)),
+        f64x4::new(pairs.map(|p| p.1)),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn worst_error(angles: impl Iterator<Item = f64>) -> f64 {
+        let mut worst: f64 = 0.0;
+        let angles: Vec<f64> = angles.collect();
+        for chunk in angles.chunks_exact(4) {
+            let (s, c) = sin_cos(f64x4::new([chunk[0], chunk[1], chunk[2], chunk[3]]));
+            for (k, &a) in chunk.iter().enumerate() {
+                let (ls, lc) = a.sin_cos();
+                worst = worst
+                    .max((s.to_array()[k] - ls).abs())
+                    .max((c.to_array()[k] - lc).abs());
+            }
+        }
+        worst
+    }
+
+    /// Every quadrant and both signs, over ±4 turns: a few ulps of libm, far finer than any
+    /// tolerance the model is checked at (1e-9). A wrong quadrant or sign rule is off by
+    /// order 1, and a wrong coefficient by far more than 4 ulps.
+    #[test]
+    fn matches_the_standard_library_over_four_turns() {
+        let step = 8.0 * std::f64::consts::TAU / 40_000.0;
+        let angles = (0..40_000).map(|k| -4.0 * std::f64::consts::TAU + k as f64 * step);
+        let worst = worst_error(angles);
+        assert!(worst < 4.0 * f64::EPSILON, "worst {worst:e}");
+    }
+
+    /// Exact quadrant boundaries, where the multiple of π/2 changes.
+    #[test]
+    fn matches_at_multiples_of_a_quarter_turn() {
+        let angles = (-16..16).map(|k| k as f64 * std::f64::consts::FRAC_PI_2);
+        assert!(worst_error(angles) < 4.0 * f64::EPSILON);
+    }
+
+    /// Lanes beyond the reduction's range and non-finite lanes take the standard library's
+    /// values, NaN for NaN and infinity: never a silent wrong number.
+    #[test]
+    fn large_and_non_finite_lanes_fall_back() {
+        let (s, c) = sin_cos(f64x4::new([1.0e7, 0.5, f64::NAN, f64::INFINITY]));
+        let (s, c) = (s.to_array(), c.to_array());
+        assert_eq!(s[0], 1.0e7f64.sin());
+        assert_eq!(c[0], 1.0e7f64.cos());
+        assert_eq!(s[1], 0.5f64.sin());
+        assert!(s[2].is_nan() && c[2].is_nan() && s[3].is_nan() && c[3].is_nan());
+    }
+}
