@@ -335,3 +335,46 @@ pub fn check_range_of_motion(
         )),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The vectorised screen and the scalar search are two forms of one test: they must
+    /// agree on every posture, at each limit exactly, just either side of it, and with a NaN.
+    /// A wrong bound or lane in the screen shows as a disagreement at that joint's limit.
+    #[test]
+    fn range_screen_agrees_with_the_scalar_search() {
+        // Link angles from joint angles: θ1, θ2, θ8 (= θ3 under the rigid split), then the
+        // arm chain, each relative angle put at `value` for the joint being probed.
+        let inside = [90.0, 20.0, 0.0, 0.0, 0.0, 30.0, 0.0];
+        let link_angles = |joint: [f64; 7]| {
+            let t1 = joint[0];
+            let t2 = t1 + joint[1];
+            let t8 = t2 - joint[2];
+            let t3 = t8;
+            let t4 = t3 + joint[3];
+            let t5 = joint[4] + t4 - 180.0;
+            let t6 = t5 + joint[5];
+            let t7 = t6 + joint[6];
+            ([0.0, t1, t2, t3, t4, t5, t6, t7], t8)
+        };
+        let mut probes = 0;
+        for (k, range) in RANGES_OF_MOTION.iter().enumerate() {
+            for edge in [range.min, range.max] {
+                for offset in [-1e-9, 0.0, 1e-9, f64::NAN] {
+                    let mut joint = inside;
+                    joint[k] = edge + offset;
+                    let (angles, theta8) = link_angles(joint);
+                    let screen = within_ranges_of_motion(&angles, theta8);
+                    let search = range_of_motion_violation(&angles, theta8).is_none();
+                    assert_eq!(screen, search, "{} at {}", range.joint, joint[k]);
+                    probes += 1;
+                }
+            }
+        }
+        let (angles, theta8) = link_angles(inside);
+        assert!(within_ranges_of_motion(&angles, theta8));
+        assert_eq!(probes, 7 * 2 * 4);
+    }
+}
