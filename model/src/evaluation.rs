@@ -182,8 +182,9 @@ pub fn evaluate_static(
     let load = check_load(load)?;
     let angles = resolve_posture(body, posture, options)?;
     let motion = LinkMotion::at_rest(angles);
-    // The blank is placed in the result before it is written, so the evaluation is built
-    // where the caller receives it rather than built and then moved (a third of the time).
+    // The blank is placed in the result before it is written, so that the evaluation is
+    // written where the caller receives it rather than built and then moved (with the
+    // in-place writing of `Kinematics::compute_into`: 110 → 79 ns, 2026-12-12).
     let mut result = Ok(Evaluation::ZERO);
     if let Ok(e) = &mut result {
         evaluate_into::<false>(e, body, &motion, load, options, Vec2::zeros());

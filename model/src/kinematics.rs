@@ -190,7 +190,8 @@ impl Kinematics {
     /// and acceleration is zero and the compiler drops their terms (the acceleration fields
     /// keep the zeros they had). Written in place, field by field, rather than returned: a
     /// result assembled in locals and then moved is copied with wide loads over narrow stores,
-    /// which stalls store-to-load forwarding and cost a third of a static evaluation.
+    /// which stalls store-to-load forwarding (with the result built in place: a static
+    /// evaluation 110 → 79 ns, 2026-12-12).
     #[inline(always)]
     pub(crate) fn compute_into<const MOVING: bool>(
         &mut self,
