@@ -290,6 +290,43 @@ fn dynamic_equals_static_at_rest() {
     }
 }
 
+/// The `_into` forms write exactly what the value forms return, whatever the result held
+/// before: a static evaluation written over a moving instant zeroes its accelerations. And a
+/// rejected input leaves the result as it was.
+#[test]
+fn the_into_forms_write_what_the_value_forms_return() {
+    use sagittal_model::evaluation::{evaluate_into, evaluate_static_into};
+    let body = male50();
+    let l = body.anthropometry.lengths;
+    for options in [
+        Options::default(),
+        Options {
+            trunk_split: TrunkSplit::PelvicRhythm,
+            formulation: Formulation::Literal,
+            ..Options::default()
+        },
+        Options {
+            fault: Some(Fault::InertialSignFlipped),
+            ..Options::default()
+        },
+    ] {
+        let lift = squat_lift(1.3);
+        let m = lift.link_motion(0.4, options.trunk_split, l.pelvis, l.torso);
+        let mut e = evaluate(&body, &m, 120.0, &options, Vec2::zeros());
+        assert!(e.kinematics.com_acceleration.iter().any(|a| a.norm() > 0.1));
+        let p = posture([80.0, 145.0, 55.0, -100.0, -60.0, -60.0]);
+        evaluate_static_into(&mut e, &body, &p, 250.0, &options).unwrap();
+        assert_eq!(e, evaluate_static(&body, &p, 250.0, &options).unwrap());
+        evaluate_into(&mut e, &body, &m, 120.0, &options, Vec2::zeros());
+        assert_eq!(e, evaluate(&body, &m, 120.0, &options, Vec2::zeros()));
+        let before = e;
+        assert!(evaluate_static_into(&mut e, &body, &p, f64::NAN, &options).is_err());
+        let out_of_range = Posture { theta1: 10.0, ..p };
+        assert!(evaluate_static_into(&mut e, &body, &out_of_range, 250.0, &options).is_err());
+        assert_eq!(e, before);
+    }
+}
+
 /// The largest dynamic load is exact: with it in the hands the peak compression meets the
 /// limit, and any heavier load exceeds it at some instant.
 #[test]

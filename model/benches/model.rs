@@ -7,6 +7,7 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, Criterion};
 use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::dynamic_mode::summarise;
+use sagittal_model::evaluation::{evaluate_into, evaluate_static_into};
 use sagittal_model::{
     evaluate, evaluate_static, Body, Motion, Options, Posture, Sampling, SegmentChoices, Vec2,
 };
@@ -38,6 +39,24 @@ fn static_evaluation(c: &mut Criterion) {
             black_box(&e);
         })
     });
+    // The same evaluation written into a caller's result, as a loop over postures uses it.
+    let mut e = evaluate_static(&body, &posture, 300.0, &options).expect("valid");
+    c.bench_function(
+        "static evaluation into a result (Table 3 row 1, 300 N)",
+        |b| {
+            b.iter(|| {
+                let checked = evaluate_static_into(
+                    &mut e,
+                    black_box(&body),
+                    black_box(&posture),
+                    black_box(300.0),
+                    &options,
+                );
+                black_box(&checked);
+                black_box(&e);
+            })
+        },
+    );
 }
 
 criterion_group!(benches, static_evaluation);
@@ -67,6 +86,25 @@ fn dynamic_evaluation(c: &mut Criterion) {
             black_box(&e);
         })
     });
+    let m0 = motion.link_motion(0.8, options.trunk_split, l.pelvis, l.torso);
+    let mut e = evaluate(&body, &m0, 300.0, &options, Vec2::zeros());
+    c.bench_function(
+        "dynamic instant into a result (stoop lift, t = 0.8 s, 300 N)",
+        |b| {
+            b.iter(|| {
+                let m = motion.link_motion(black_box(0.8), options.trunk_split, l.pelvis, l.torso);
+                evaluate_into(
+                    &mut e,
+                    black_box(&body),
+                    &m,
+                    black_box(300.0),
+                    &options,
+                    Vec2::zeros(),
+                );
+                black_box(&e);
+            })
+        },
+    );
     let times = motion.sample_times(Sampling::Step(0.001)).expect("times");
     assert_eq!(times.len(), 3201);
     c.bench_function(

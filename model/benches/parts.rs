@@ -1,6 +1,6 @@
 //! Parts of the static evaluation timed alone, for finding where its time goes: the posture
-//! resolution (angles, finiteness, ranges of motion) and the link directions (eight sines and
-//! cosines). Figures in BENCHMARKS.md.
+//! resolution (angles, finiteness, ranges of motion), the link directions (eight sines and
+//! cosines) and the link states of a motion at an instant. Figures in BENCHMARKS.md.
 
 use std::hint::black_box;
 
@@ -28,6 +28,22 @@ fn parts(c: &mut Criterion) {
             black_box(&angles);
         })
     });
+    let stoop = |theta8| Posture {
+        theta8,
+        ..Posture::UPRIGHT
+    };
+    let lift = sagittal_model::Motion::with_mean_trunk_velocity(&stoop(0.0), &stoop(80.0), 25.0)
+        .expect("motion");
+    let l = body.anthropometry.lengths;
+    c.bench_function(
+        "link states of a lift at t (the dynamic instant's first part)",
+        |b| {
+            b.iter(|| {
+                let m = lift.link_motion(black_box(0.8), options.trunk_split, l.pelvis, l.torso);
+                black_box(&m);
+            })
+        },
+    );
     c.bench_function("directions (8 sines and cosines)", |b| {
         b.iter(|| {
             let d = directions(black_box(&motion.angle));

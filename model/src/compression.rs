@@ -10,6 +10,11 @@ use crate::kinematics::Vec2;
 /// Lever arm of the erector spinae behind the disc centre, m.
 pub const ERECTOR_SPINAE_LEVER_ARM: f64 = 0.05;
 
+/// Erector spinae force per N·m of extensor moment, 1/m: 1 / 0.05 m, which rounds to exactly
+/// 20. Multiplying by it rather than dividing by the lever arm takes a division off the end of
+/// every evaluation's critical path; the product and the quotient differ by at most one ulp.
+pub const MUSCLE_FORCE_PER_MOMENT: f64 = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
+
 /// The compression limit the result is checked against.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum CompressionLimit {
@@ -54,7 +59,7 @@ impl CompressionLimit {
 pub struct L5S1 {
     /// The L5/S1 joint moment, N·m, positive extensor.
     pub moment: f64,
-    /// Erector spinae force, N: max(M, 0) / 0.05 m.
+    /// Erector spinae force, N: max(M, 0) / 0.05 m (as max(M, 0) · 20 /m).
     pub muscle_force: f64,
     /// Disc compression, N: muscle force plus the joint force along the torso.
     pub compression: f64,
@@ -86,7 +91,7 @@ impl L5S1 {
 /// The stress at L5/S1 from the joint force `force` on the torso, the moment `moment` and the
 /// torso's unit direction `torso` (L5/S1 → shoulder).
 pub fn l5s1(force: Vec2, moment: f64, torso: Vec2, limit: f64) -> L5S1 {
-    let muscle_force = moment.max(0.0) / ERECTOR_SPINAE_LEVER_ARM;
+    let muscle_force = moment.max(0.0) * MUSCLE_FORCE_PER_MOMENT;
     let compression = muscle_force + force.dot(&torso);
     let normal = Vec2::new(torso.y, -torso.x);
     L5S1 {

@@ -7,7 +7,7 @@
 
 use crate::body::Body;
 use crate::error::ModelError;
-use crate::evaluation::{check_load, evaluate, Evaluation, Options};
+use crate::evaluation::{check_load, evaluate, evaluate_into, Evaluation, Options};
 use crate::kinematics::{LinkMotion, Vec2};
 use crate::max_load::SafeLoadInterval;
 use crate::posture::check_range_of_motion;
@@ -80,9 +80,11 @@ pub fn summarise(
         peak_compression: f64::NEG_INFINITY,
         safe_loads: SafeLoadInterval::ALL,
     };
+    // One result, written over at every instant.
+    let mut e = Evaluation::ZERO;
     for &t in times {
         let m = motion.link_motion(t, options.trunk_split, l.pelvis, l.torso);
-        let e = evaluate(body, &m, load, options, Vec2::zeros());
+        evaluate_into(&mut e, body, &m, load, options, Vec2::zeros());
         if e.l5s1.compression > summary.peak_compression {
             summary.peak_compression = e.l5s1.compression;
             summary.peak_time = t;

@@ -10,7 +10,7 @@
 use crate::body::Body;
 use crate::fault::Fault;
 use crate::kinematics::{cross, Kinematics, LinkMotion, Vec2};
-use crate::links::{Joint, Link, JOINT_COUNT, LINK_COUNT};
+use crate::links::{Joint, JOINT_COUNT, LINK_COUNT};
 use crate::units::GRAVITY;
 
 /// Gravity as a vector, m/s².
@@ -89,6 +89,19 @@ pub fn joint_loads(
     (loads, shares)
 }
 
+/// The moment of force `f` at lever `r`, r × f. At rest (`MOVING = false`) every force of the
+/// recursion is vertical — weights, and sums of weights — so its x component is exactly zero
+/// (±0) and the moment is r_x·f_y; the compiler cannot drop the r_y·0 term itself (0·∞ is
+/// NaN), so the static mode says so. The same equation, its zero term compiled out.
+#[inline(always)]
+fn moment_of<const MOVING: bool>(r: Vec2, f: Vec2) -> f64 {
+    if MOVING {
+        cross(r, f)
+    } else {
+        r.x * f.y
+    }
+}
+
 /// The recursion from the hand down, written into `loads`. At each joint the body's share
 /// (weights, inertial forces m·a, inertial moments I·α) is carried down link by link, the
 /// load's share per newton is the point mass 1/g at the grip needing (a_grip − g)/g, and the
@@ -127,7 +140,7 @@ pub(crate) fn joint_loads_into<const MOVING: bool>(
     // beyond the hand), and where that end is.
     let mut force = Vec2::zeros();
     let mut moment = 0.0;
-    let mut distal_joint = kinematics.distal[Link::Hand.index()];
+    let mut distal_joint = kinematics.fingertip;
     for i in (1..LINK_COUNT).rev() {
         let seg = &body.segments[i];
         let joint = kinematics.proximal[i];
@@ -144,11 +157,11 @@ pub(crate) fn joint_loads_into<const MOVING: bool>(
         } else {
             0.0
         };
-        moment += cross(distal_joint - joint, force)
-            + cross(kinematics.com[i] - joint, segment_force)
+        moment += moment_of::<MOVING>(distal_joint - joint, force)
+            + moment_of::<MOVING>(kinematics.com[i] - joint, segment_force)
             + spin;
         force += segment_force;
-        let per_newton_moment = cross(kinematics.grip - joint, per_newton_force);
+        let per_newton_moment = moment_of::<MOVING>(kinematics.grip - joint, per_newton_force);
         let j = i - 1;
         loads.force[j] = force + load * per_newton_force;
         loads.moment[j] = moment + load * per_newton_moment;

@@ -72,8 +72,21 @@ pub fn evaluate(
     ankle: Vec2,
 ) -> Evaluation {
     let mut e = Evaluation::ZERO;
-    evaluate_into::<true>(&mut e, body, motion, load, options, ankle);
+    evaluate_into(&mut e, body, motion, load, options, ankle);
     e
+}
+
+/// [`evaluate`] written into `e`: the form for loops over the instants of a motion, which
+/// reuses one result instead of moving a kilobyte out of every call.
+pub fn evaluate_into(
+    e: &mut Evaluation,
+    body: &Body,
+    motion: &LinkMotion,
+    load: f64,
+    options: &Options,
+    ankle: Vec2,
+) {
+    write_evaluation::<true>(e, body, motion, load, options, ankle);
 }
 
 /// [`evaluate`] at rest: the same equations, velocities and accelerations zero.
@@ -85,14 +98,13 @@ pub fn evaluate_at_rest(
     ankle: Vec2,
 ) -> Evaluation {
     let mut e = Evaluation::ZERO;
-    evaluate_into::<false>(&mut e, body, motion, load, options, ankle);
+    write_evaluation::<false>(&mut e, body, motion, load, options, ankle);
     e
 }
 
-/// Writes the evaluation into `e`, a blank ([`Evaluation::ZERO`]), choosing the fault-free
-/// instance when no fault is seeded.
+/// Writes the evaluation into `e`, choosing the fault-free instance when no fault is seeded.
 #[inline(always)]
-fn evaluate_into<const MOVING: bool>(
+fn write_evaluation<const MOVING: bool>(
     e: &mut Evaluation,
     body: &Body,
     motion: &LinkMotion,
@@ -157,37 +169,49 @@ pub fn resolve_posture(
     let lengths = &body.anthropometry.lengths;
     let angles = posture.link_angles(options.trunk_split, lengths.pelvis, lengths.torso);
     // One branch-free screen on the happy path; the checks below then say what is wrong.
-    let finite = posture.to_array().iter().all(|v| v.is_finite());
-    if finite && (options.allow_any_posture || within_ranges_of_motion(&angles, posture.theta8)) {
+    // Every input angle enters some joint angle linearly, so a NaN or an infinity fails the
+    // range screen; the finiteness test is needed only where any posture is allowed.
+    let accepted = if options.allow_any_posture {
+        posture.to_array().iter().all(|v| v.is_finite())
+    } else {
+        within_ranges_of_motion(&angles, posture.theta8)
+    };
+    if accepted {
         return Ok(angles);
     }
-    // The fields are public, so a caller may have built a posture with a NaN in it.
-    if !finite {
-        Posture::from_array(posture.to_array())?;
-    }
-    if !options.allow_any_posture {
-        check_range_of_motion(&angles, posture.theta8)?;
-    }
+    // Say what is wrong: a non-finite angle first (the fields are public, so a caller may
+    // have built a posture with a NaN in it), then the first joint out of its range.
+    Posture::from_array(posture.to_array())?;
+    check_range_of_motion(&angles, posture.theta8)?;
     Ok(angles)
 }
 
 /// The static mode: `body` held still in `posture` with `load` newtons in the hands, the ankle
 /// at the origin.
+#[inline]
 pub fn evaluate_static(
     body: &Body,
     posture: &Posture,
     load: f64,
     options: &Options,
 ) -> Result<Evaluation, ModelError> {
+    let mut e = Evaluation::ZERO;
+    evaluate_static_into(&mut e, body, posture, load, options)?;
+    Ok(e)
+}
+
+/// [`evaluate_static`] written into `e`: the form for loops over many postures, which reuses
+/// one result instead of moving a kilobyte out of every call. On an error `e` is unchanged.
+pub fn evaluate_static_into(
+    e: &mut Evaluation,
+    body: &Body,
+    posture: &Posture,
+    load: f64,
+    options: &Options,
+) -> Result<(), ModelError> {
     let load = check_load(load)?;
     let angles = resolve_posture(body, posture, options)?;
     let motion = LinkMotion::at_rest(angles);
-    // The blank is placed in the result before it is written, so that the evaluation is
-    // written where the caller receives it rather than built and then moved (with the
-    // in-place writing of `Kinematics::compute_into`: 110 → 79 ns, 2026-12-12).
-    let mut result = Ok(Evaluation::ZERO);
-    if let Ok(e) = &mut result {
-        evaluate_into::<false>(e, body, &motion, load, options, Vec2::zeros());
-    }
-    result
+    write_evaluation::<false>(e, body, &motion, load, options, Vec2::zeros());
+    Ok(())
 }

@@ -128,8 +128,11 @@ pub struct Kinematics {
     pub direction: [Vec2; LINK_COUNT],
     /// Each link's proximal end; for the foot, the heel.
     pub proximal: [Vec2; LINK_COUNT],
-    /// Each link's distal end; for the foot, the toe; for the hand, the fingertip.
-    pub distal: [Vec2; LINK_COUNT],
+    /// The foot's distal end (the other links' distal ends are the next link's proximal
+    /// joint; see [`Kinematics::distal`]).
+    pub toe: Vec2,
+    /// The hand's distal end.
+    pub fingertip: Vec2,
     /// Each link's centre of mass.
     pub com: [Vec2; LINK_COUNT],
     /// The grip point (the hand's centre of mass), where the load is held.
@@ -141,6 +144,16 @@ pub struct Kinematics {
 }
 
 impl Kinematics {
+    /// Each link's distal end: the toe, each next link's proximal joint, the fingertip. Each
+    /// point is stored once because every evaluation writes all of them.
+    pub fn distal(&self) -> [Vec2; LINK_COUNT] {
+        std::array::from_fn(|i| match i {
+            0 => self.toe,
+            i if i == LINK_COUNT - 1 => self.fingertip,
+            i => self.proximal[i + 1],
+        })
+    }
+
     /// The centre of joint `j` (the proximal end of link `j + 1`).
     #[inline]
     pub fn joint(&self, j: usize) -> Vec2 {
@@ -179,7 +192,8 @@ impl Kinematics {
     pub const ZERO: Kinematics = Kinematics {
         direction: [Vec2::new(0.0, 0.0); LINK_COUNT],
         proximal: [Vec2::new(0.0, 0.0); LINK_COUNT],
-        distal: [Vec2::new(0.0, 0.0); LINK_COUNT],
+        toe: Vec2::new(0.0, 0.0),
+        fingertip: Vec2::new(0.0, 0.0),
         com: [Vec2::new(0.0, 0.0); LINK_COUNT],
         grip: Vec2::new(0.0, 0.0),
         com_acceleration: [Vec2::new(0.0, 0.0); LINK_COUNT],
@@ -188,7 +202,7 @@ impl Kinematics {
 
     /// One source for both modes: `MOVING = false` is the static mode, where every velocity
     /// and acceleration is zero and the compiler drops their terms (the acceleration fields
-    /// keep the zeros they had). Written in place, field by field, rather than returned: a
+    /// are set to zero). Written in place, field by field, rather than returned: a
     /// result assembled in locals and then moved is copied with wide loads over narrow stores,
     /// which stalls store-to-load forwarding (with the result built in place: a static
     /// evaluation 110 → 79 ns, 2026-12-12).
@@ -220,7 +234,7 @@ impl Kinematics {
         let foot = Link::Foot.index();
         let heel = ankle + Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
         k.proximal[foot] = heel;
-        k.distal[foot] = heel + Vec2::new(a.foot_length, 0.0);
+        k.toe = heel + Vec2::new(a.foot_length, 0.0);
         k.com[foot] = heel + Vec2::new(com_fraction(foot) * a.foot_length, 0.0);
 
         // The acceleration of a point at `r` from the proximal joint of link `i`, relative to
@@ -242,7 +256,6 @@ impl Kinematics {
             let along = seg.length * k.direction[i];
             let to_com = com_fraction(i) * along;
             k.proximal[i] = joint;
-            k.distal[i] = joint + along;
             k.com[i] = joint + to_com;
             if MOVING {
                 k.com_acceleration[i] = match (formulation, fault) {
@@ -257,6 +270,7 @@ impl Kinematics {
             }
             joint += along;
         }
+        k.fingertip = joint;
 
         // The grip is where the hand's centre of mass is (a seeded centre-of-mass fault moves
         // the segment's, not the load's); `joint_acc` is now the wrist's acceleration.
@@ -269,6 +283,11 @@ impl Kinematics {
                 Formulation::Literal => relative_acceleration(hand, to_grip),
                 Formulation::NewtonEuler => joint_acc + relative_acceleration(hand, to_grip),
             };
+        } else {
+            // At rest every acceleration is zero; written, because `self` may hold a moving
+            // instant's.
+            k.com_acceleration = [Vec2::zeros(); LINK_COUNT];
+            k.grip_acceleration = Vec2::zeros();
         }
     }
 }

@@ -34,7 +34,9 @@ pub use body::Body;
 pub use compression::{CompressionLimit, L5S1};
 pub use dynamics::{JointLoads, L5S1Shares};
 pub use error::ModelError;
-pub use evaluation::{evaluate, evaluate_static, Evaluation, Options};
+pub use evaluation::{
+    evaluate, evaluate_into, evaluate_static, evaluate_static_into, Evaluation, Options,
+};
 pub use fault::Fault;
 pub use kinematics::{Formulation, Kinematics, LinkMotion, Vec2};
 pub use links::{Joint, Link};

@@ -169,12 +169,12 @@ pub mod pelvic_rhythm {
         let a3 = -ddp * flexion + 2.0 * dp * w8 + p * a8;
         // θ4 = θ8 − ψ, ψ = asin(s), s = r·sin φ, φ = θ3 − θ8.
         let (phi, dphi, ddphi) = (t3 - t8, w3 - w8, a3 - a8);
-        let (sin, cos) = phi.sin_cos();
+        let (sin, cos) = crate::trig::sin_cos_one(phi);
         let s = ratio * sin;
         let ds = ratio * cos * dphi;
         let dds = ratio * (cos * ddphi - sin * dphi * dphi);
         let c = (1.0 - s * s).sqrt();
-        let psi = s.asin();
+        let psi = crate::trig::asin_one(s);
         let dpsi = ds / c;
         let ddpsi = dds / c + s * ds * ds / (c * c * c);
         ((t3, w3, a3), (t8 - psi, w8 - dpsi, a8 - ddpsi))
@@ -186,8 +186,11 @@ pub mod pelvic_rhythm {
     pub fn trunk_link_angles(theta1: f64, theta2: f64, theta8: f64, ratio: f64) -> (f64, f64) {
         let p = pelvic_share(theta2 - theta1);
         let theta3 = 90.0 - p * (90.0 - theta8);
-        let s = (ratio * (theta3 - theta8).to_radians().sin()).clamp(-1.0, 1.0);
-        let theta4 = theta8 - s.asin().to_degrees();
+        // Call-free sine and arcsine (see `trig::sin_cos_one`): this runs inside every
+        // evaluation's posture resolution.
+        let sin = crate::trig::sin_cos_one((theta3 - theta8).to_radians()).0;
+        let s = (ratio * sin).clamp(-1.0, 1.0);
+        let theta4 = theta8 - crate::trig::asin_one(s).to_degrees();
         (theta3, theta4)
     }
 }

@@ -88,6 +88,26 @@ pub fn sin_cos(x: f64x4) -> (f64x4, f64x4) {
     (sin ^ (sin_sign & sign_bit), cos ^ cos_sign)
 }
 
+/// (sin x, cos x) of one angle by [`sin_cos`]. Call-free, which is why it exists: the
+/// pelvic-rhythm trunk split needs a sine and an arcsine inside the evaluation, and a library
+/// call there, even on a branch the default split never takes, makes the compiler spill the
+/// evaluation's registers around it.
+#[inline(always)]
+pub fn sin_cos_one(x: f64) -> (f64, f64) {
+    let (s, c) = sin_cos(f64x4::splat(x));
+    (s.to_array()[0], c.to_array()[0])
+}
+
+/// asin x by `wide`'s vectorised Cephes arcsine (call-free, for the reason given at
+/// [`sin_cos_one`]); NaN outside [−1, 1] as the standard library's.
+#[inline(always)]
+pub fn asin_one(x: f64) -> f64 {
+    if !(-1.0..=1.0).contains(&x) {
+        return f64::NAN;
+    }
+    f64x4::splat(x).asin().to_array()[0]
+}
+
 /// The standard library's sine and cosine, lane by lane: the fallback for lanes the vector
 /// reduction does not cover (and NaN or infinity, which give NaN either way).
 #[cold]
@@ -134,6 +154,23 @@ mod tests {
     fn matches_at_multiples_of_a_quarter_turn() {
         let angles = (-16..16).map(|k| k as f64 * std::f64::consts::FRAC_PI_2);
         assert!(worst_error(angles) < 4.0 * f64::EPSILON);
+    }
+
+    /// The one-angle forms agree with the standard library too: the sine and cosine over four
+    /// turns, the arcsine over its whole domain (both ends included), NaN outside it.
+    #[test]
+    fn one_angle_forms_match_the_standard_library() {
+        let mut worst: f64 = 0.0;
+        for k in 0..=20_000 {
+            let turn = std::f64::consts::TAU;
+            let x = -4.0 * turn + k as f64 * 8.0 * turn / 20_000.0;
+            let (s, c) = sin_cos_one(x);
+            worst = worst.max((s - x.sin()).abs()).max((c - x.cos()).abs());
+            let u = -1.0 + k as f64 * 2.0 / 20_000.0;
+            worst = worst.max((asin_one(u) - u.asin()).abs());
+        }
+        assert!(worst < 4.0 * f64::EPSILON, "worst {worst:e}");
+        assert!(asin_one(1.0 + 1e-12).is_nan() && asin_one(f64::NAN).is_nan());
     }
 
     /// Lanes beyond the reduction's range and non-finite lanes take the standard library's

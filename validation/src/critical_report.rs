@@ -668,7 +668,8 @@ where
     DB::ErrorType: 'static,
 {
     let (w, h) = area.dim_in_pixel();
-    let pts: Vec<_> = k.proximal.iter().chain(k.distal.iter()).collect();
+    let distal = k.distal();
+    let pts: Vec<_> = k.proximal.iter().chain(distal.iter()).collect();
     let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
     for p in &pts {
         lo = (lo.0.min(p.x), lo.1.min(p.y));
@@ -693,7 +694,7 @@ where
         area.draw(&PathElement::new(
             vec![
                 px(k.proximal[i].x, k.proximal[i].y),
-                px(k.distal[i].x, k.distal[i].y),
+                px(k.distal()[i].x, k.distal()[i].y),
             ],
             BLACK.stroke_width(4),
         ))

@@ -57,7 +57,12 @@ pub fn write_stick_figure(
     caption: &str,
 ) -> Result<()> {
     let k = kinematics;
-    let mut points: Vec<Vec2> = k.proximal.iter().chain(k.distal.iter()).copied().collect();
+    let mut points: Vec<Vec2> = k
+        .proximal
+        .iter()
+        .chain(k.distal().iter())
+        .copied()
+        .collect();
     points.push(k.grip + Vec2::new(0.0, -0.12));
     let frame = Frame::around(&points);
 
@@ -91,7 +96,7 @@ pub fn write_stick_figure(
             _ => RGBColor(60, 60, 60),
         };
         root.draw(&PathElement::new(
-            vec![frame.px(k.proximal[i]), frame.px(k.distal[i])],
+            vec![frame.px(k.proximal[i]), frame.px(k.distal()[i])],
             colour.stroke_width(5),
         ))?;
         root.draw(&Circle::new(frame.px(k.com[i]), 3, BLACK.filled()))?;
@@ -193,7 +198,7 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
     let mut points: Vec<Vec2> = Vec::new();
     for i in &chosen {
         let k = &i.evaluation.kinematics;
-        points.extend(k.proximal.iter().chain(k.distal.iter()).copied());
+        points.extend(k.proximal.iter().chain(k.distal().iter()).copied());
     }
     let frame = Frame::around_in(&points, 480.0, 560.0);
     right.draw(&Text::new(
@@ -208,7 +213,7 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
         for link in Link::ALL {
             let l = link.index();
             right.draw(&PathElement::new(
-                vec![frame.px(k.proximal[l]), frame.px(k.distal[l])],
+                vec![frame.px(k.proximal[l]), frame.px(k.distal()[l])],
                 colour.stroke_width(2),
             ))?;
         }

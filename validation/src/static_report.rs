@@ -308,7 +308,7 @@ impl StaticCase<'_> {
                         mass: s.mass,
                         inertia: s.inertia,
                         proximal: xy(k.proximal[i]),
-                        distal: xy(k.distal[i]),
+                        distal: xy(k.distal()[i]),
                         com: xy(k.com[i]),
                     }
                 })

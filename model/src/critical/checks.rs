@@ -45,7 +45,7 @@ pub fn centre_of_mass_x(body: &Body, kinematics: &Kinematics, load: f64) -> f64 
 pub fn is_balanced(body: &Body, kinematics: &Kinematics, load: f64) -> bool {
     let x = centre_of_mass_x(body, kinematics, load);
     let foot = Link::Foot.index();
-    x >= kinematics.proximal[foot].x && x <= kinematics.distal[foot].x
+    x >= kinematics.proximal[foot].x && x <= kinematics.toe.x
 }
 
 /// Above the floor: every joint centre and the grip at or above the floor (the foot's line).
@@ -61,10 +61,10 @@ pub fn links_clear(body: &Body, kinematics: &Kinematics, pairs: ClearancePairs) 
     pairs.pairs().into_iter().all(|(i, j)| {
         !capsules_intersect(
             kinematics.proximal[i],
-            kinematics.distal[i],
+            kinematics.distal()[i],
             radius(i),
             kinematics.proximal[j],
-            kinematics.distal[j],
+            kinematics.distal()[j],
             radius(j),
         )
     })
