@@ -38,11 +38,11 @@ use serde::Serialize;
 
 use crate::cli::{BodyArgs, ChoiceArgs, DynamicChoiceArgs, MotionArgs, OutputArgs};
 use crate::commands::with_posture_hint;
-use crate::dynamic_report::{DynamicCase, DynamicReport};
+use crate::dynamic_report::DynamicCase;
 use crate::finding::Finding;
 use crate::inputs::{self, parse_number};
 use crate::motion_input;
-use crate::static_report::{StaticCase, StaticReport};
+use crate::static_report::StaticCase;
 use crate::units::Units;
 
 /// Where a `simulate` document's numbers come from.
@@ -415,20 +415,37 @@ impl ProbeJson {
     }
 }
 
-/// `static`'s document with the probe.
+/// `static`'s or `dynamic`'s document (`R`) with the probe.
 #[derive(Debug, Serialize)]
-pub struct SimulatedStatic {
+pub struct Simulated<R> {
     #[serde(flatten)]
-    pub report: StaticReport,
+    pub report: R,
     pub probe: ProbeJson,
 }
 
-/// `dynamic`'s document with the probe.
-#[derive(Debug, Serialize)]
-pub struct SimulatedDynamic {
-    #[serde(flatten)]
-    pub report: DynamicReport,
-    pub probe: ProbeJson,
+/// Writes a simulated case: the model's document with the probe as JSON, or its text with the
+/// probe's.
+fn write_simulated<R: Serialize>(
+    out: &mut dyn Write,
+    json: bool,
+    report: impl FnOnce() -> R,
+    text: impl FnOnce() -> String,
+    probe: ProbeJson,
+) -> Result<()> {
+    if json {
+        serde_json::to_writer_pretty(
+            &mut *out,
+            &Simulated {
+                report: report(),
+                probe,
+            },
+        )?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", text())?;
+        write!(out, "{}", probe.to_text())?;
+    }
+    Ok(())
 }
 
 /// A probe run without loads.
@@ -534,21 +551,13 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
             max_load: None,
             min_safe_load: None,
         };
-        let probe = ProbeJson::new(&run);
-        if args.output.json {
-            serde_json::to_writer_pretty(
-                &mut *out,
-                &SimulatedStatic {
-                    report: case.to_json(),
-                    probe,
-                },
-            )?;
-            writeln!(out)?;
-        } else {
-            write!(out, "{}", case.to_text(units))?;
-            write!(out, "{}", probe.to_text())?;
-        }
-        return Ok(());
+        return write_simulated(
+            out,
+            args.output.json,
+            || case.to_json(),
+            || case.to_text(units),
+            ProbeJson::new(&run),
+        );
     }
 
     let m = &args.motion;
@@ -607,19 +616,11 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         max_load: None,
         min_safe_load: None,
     };
-    let probe = ProbeJson::new(&run);
-    if args.output.json {
-        serde_json::to_writer_pretty(
-            &mut *out,
-            &SimulatedDynamic {
-                report: case.to_json(),
-                probe,
-            },
-        )?;
-        writeln!(out)?;
-    } else {
-        write!(out, "{}", case.to_text(units))?;
-        write!(out, "{}", probe.to_text())?;
-    }
-    Ok(())
+    write_simulated(
+        out,
+        args.output.json,
+        || case.to_json(),
+        || case.to_text(units),
+        ProbeJson::new(&run),
+    )
 }
