@@ -68,27 +68,6 @@ impl L5S1Shares {
     };
 }
 
-/// The joint loads of `body` in `kinematics` with `load` newtons in the hands (`motion`'s
-/// angular accelerations give the inertial moments; `None` is at rest), and the split of
-/// L5/S1's load by source.
-pub fn joint_loads(
-    body: &Body,
-    kinematics: &Kinematics,
-    motion: Option<&LinkMotion>,
-    load: f64,
-    fault: Option<Fault>,
-) -> (JointLoads, L5S1Shares) {
-    let mut loads = JointLoads::ZERO;
-    let shares = match motion {
-        Some(m) => joint_loads_into::<true>(&mut loads, body, kinematics, m, load, fault),
-        None => {
-            let rest = LinkMotion::at_rest([0.0; LINK_COUNT]);
-            joint_loads_into::<false>(&mut loads, body, kinematics, &rest, load, fault)
-        }
-    };
-    (loads, shares)
-}
-
 /// The moment of force `f` at lever `r`, r × f. At rest (`MOVING = false`) every force of the
 /// recursion is vertical — weights, and sums of weights — so its x component is exactly zero
 /// (±0) and the moment is r_x·f_y; the compiler cannot drop the r_y·0 term itself (0·∞ is

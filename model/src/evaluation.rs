@@ -89,19 +89,6 @@ pub fn evaluate_into(
     write_evaluation::<true>(e, body, motion, load, options, ankle);
 }
 
-/// [`evaluate`] at rest: the same equations, velocities and accelerations zero.
-pub fn evaluate_at_rest(
-    body: &Body,
-    motion: &LinkMotion,
-    load: f64,
-    options: &Options,
-    ankle: Vec2,
-) -> Evaluation {
-    let mut e = Evaluation::ZERO;
-    write_evaluation::<false>(&mut e, body, motion, load, options, ankle);
-    e
-}
-
 /// Writes the evaluation into `e`, choosing the fault-free instance when no fault is seeded.
 #[inline(always)]
 fn write_evaluation<const MOVING: bool>(

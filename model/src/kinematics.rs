@@ -204,8 +204,7 @@ impl Kinematics {
     /// and acceleration is zero and the compiler drops their terms (the acceleration fields
     /// are set to zero). Written in place, field by field, rather than returned: a
     /// result assembled in locals and then moved is copied with wide loads over narrow stores,
-    /// which stalls store-to-load forwarding (with the result built in place: a static
-    /// evaluation 110 → 79 ns, 2026-12-12).
+    /// which stalls store-to-load forwarding (BENCHMARKS.md, second session).
     #[inline(always)]
     pub(crate) fn compute_into<const MOVING: bool>(
         &mut self,
