@@ -3,10 +3,12 @@
 //! rest, the exact largest dynamic load, and the paper's case study 1 — and seeded faults that
 //! these checks must catch.
 
+use std::f64::consts::TAU;
+
 use proptest::prelude::*;
 use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::dynamic_mode::analyse;
-use sagittal_model::trajectory::{cycloid_phase, Cycloid};
+use sagittal_model::trajectory::{cycloid_phase, AngleLaw, Cycloid};
 use sagittal_model::units::GRAVITY;
 use sagittal_model::{
     evaluate, evaluate_static, Body, Fault, Formulation, Kinematics, LinkMotion, MaxLoad, Motion,
@@ -74,7 +76,7 @@ fn cycloid_phase_inverts_the_law() {
     for k in 0..=100 {
         let f = k as f64 / 100.0;
         let s = cycloid_phase(f);
-        let back = s - (std::f64::consts::TAU * s).sin() / std::f64::consts::TAU;
+        let back = s - (TAU * s).sin() / TAU;
         assert!((back - f).abs() < 1e-14, "{f}: {back}");
     }
 }
@@ -129,10 +131,48 @@ proptest! {
     fn omega_and_alpha_match_finite_differences_of_the_angles((motion, pelvic) in lift_strategy(), phase in 0.05..0.95f64) {
         let body = male50();
         let split = if pelvic { TrunkSplit::PelvicRhythm } else { TrunkSplit::Rigid };
-        let t = motion.start_time + phase * motion.duration;
+        let t = motion.start_time() + phase * motion.duration();
         let (dw, da) = fd_mismatch(&motion, split, &body, t);
         prop_assert!(dw < 1e-5, "omega off by {:e}", dw);
         prop_assert!(da < 1e-3, "alpha off by {:e}", da);
+    }
+
+    /// The laid-out path every from–to motion takes (six cycloids on one clock, eight lanes,
+    /// a vectorised sine) against the law-by-law reference (`input_state`, libm). Same laws,
+    /// so the two differ only by rounding: the sine and cosine (within 4 ulps of libm,
+    /// `trig`'s tests), a fused multiply-add and the rounded 1/2π, each a few ulps of the
+    /// quantity's scale — 8 ulps bounds their sum. The pelvic-rhythm split passes those
+    /// inputs through θ4 = θ8 − asin(r·sin φ) and its derivatives, whose 1/cos ψ factors are
+    /// at most (1 − r²)^(−3/2) ≈ 1.07 for this body's r = pelvis/torso = 0.21, in products of
+    /// up to three rounded inputs in α: 32 ulps. (Observed: under 2 ulps of scale either way, over 10^5
+    /// cases.) Times run from before the start to after the end, where the phase is
+    /// clamped.
+    #[test]
+    fn the_laid_out_link_states_agree_with_the_law_by_law_ones((motion, pelvic) in lift_strategy(), phase in -0.2..1.2f64) {
+        let body = male50();
+        let l = body.anthropometry.lengths;
+        let split = if pelvic { TrunkSplit::PelvicRhythm } else { TrunkSplit::Rigid };
+        let t = motion.start_time() + phase * motion.duration();
+        let fast = motion.link_motion(t, split, l.pelvis, l.torso);
+        let reference = motion.link_motion_by_laws(t, split, l.pelvis, l.torso);
+        let ulps = if pelvic { 32.0 } else { 8.0 } * f64::EPSILON;
+        let (mut angle_scale, mut rate_scale) = (0.0f64, 0.0f64);
+        for law in motion.laws() {
+            let AngleLaw::Cycloid(c) = law else { unreachable!("a from–to motion") };
+            angle_scale = angle_scale.max(c.start.abs() + c.displacement.abs());
+            rate_scale = rate_scale.max(c.displacement.abs() / c.duration);
+        }
+        let scales = [angle_scale, 2.0 * rate_scale, TAU * rate_scale / motion.duration()];
+        for (what, f, r, scale) in [
+            ("angle", fast.angle, reference.angle, scales[0]),
+            ("omega", fast.omega, reference.omega, scales[1]),
+            ("alpha", fast.alpha, reference.alpha, scales[2]),
+        ] {
+            for i in 0..8 {
+                prop_assert!((f[i] - r[i]).abs() <= ulps * scale,
+                    "{} of link {}: {:e} vs {:e} (scale {:e})", what, i, f[i], r[i], scale);
+            }
+        }
     }
 
     #[test]
@@ -142,7 +182,7 @@ proptest! {
             allow_any_posture: true,
             ..Options::default()
         };
-        let t = motion.start_time + phase * motion.duration;
+        let t = motion.start_time() + phase * motion.duration();
         let r = power_residual(&male50(), &motion, t, load, &options);
         prop_assert!(r < POWER_TOLERANCE, "power residual {:e}", r);
     }

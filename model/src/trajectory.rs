@@ -13,6 +13,9 @@
 
 use std::f64::consts::TAU;
 
+mod shared_clock;
+
+use self::shared_clock::SharedClock;
 use crate::error::ModelError;
 use crate::kinematics::LinkMotion;
 use crate::links::LINK_COUNT;
@@ -159,13 +162,17 @@ pub struct FitResidual {
     pub max: [f64; 6],
 }
 
-/// A motion of the six input angles over `[start_time, start_time + duration]`.
+/// A motion of the six input angles over `[start_time, start_time + duration]`. Built only by
+/// its constructors, which check their inputs and lay out the laws for fast evaluation
+/// (the fields are read through accessors, so the two cannot disagree).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Motion {
-    pub start_time: f64,
-    pub duration: f64,
-    pub laws: [AngleLaw; 6],
-    pub fit: Option<MotionFit>,
+    start_time: f64,
+    duration: f64,
+    laws: [AngleLaw; 6],
+    fit: Option<MotionFit>,
+    /// The laws laid out for [`Motion::link_motion`] when all six are cycloids on one clock.
+    clock: Option<SharedClock>,
 }
 
 /// The six input angles with their rates, radians, rad/s, rad/s², in [`Posture::NAMES`] order.
@@ -198,6 +205,40 @@ fn require_duration(field: &str, duration: f64) -> Result<f64, ModelError> {
 }
 
 impl Motion {
+    /// The one place a motion is assembled: the laws are laid out here, once, when they
+    /// share a clock.
+    fn new(start_time: f64, duration: f64, laws: [AngleLaw; 6], fit: Option<MotionFit>) -> Self {
+        let mut motion = Motion {
+            start_time,
+            duration,
+            laws,
+            fit,
+            clock: None,
+        };
+        motion.clock = motion.shared_clock().map(|laws| SharedClock::new(&laws));
+        motion
+    }
+
+    /// When the motion starts, s.
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
+    /// How long it lasts, s.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// Each input angle's law, in [`Posture::NAMES`] order.
+    pub fn laws(&self) -> &[AngleLaw; 6] {
+        &self.laws
+    }
+
+    /// How the motion was fitted to samples; `None` for a from–to motion.
+    pub fn fitted_by(&self) -> Option<MotionFit> {
+        self.fit
+    }
+
     /// Every angle from `from` to `to` along the Slote–Stone law in `duration` seconds.
     pub fn slote_stone(from: &Posture, to: &Posture, duration: f64) -> Result<Self, ModelError> {
         let duration = require_duration("duration", duration)?;
@@ -205,19 +246,15 @@ impl Motion {
             Posture::from_array(from.to_array())?.to_array(),
             Posture::from_array(to.to_array())?.to_array(),
         );
-        Ok(Motion {
-            start_time: 0.0,
-            duration,
-            laws: std::array::from_fn(|i| {
-                AngleLaw::Cycloid(Cycloid {
-                    start: a[i].to_radians(),
-                    displacement: (b[i] - a[i]).to_radians(),
-                    start_time: 0.0,
-                    duration,
-                })
-            }),
-            fit: None,
-        })
+        let laws = std::array::from_fn(|i| {
+            AngleLaw::Cycloid(Cycloid {
+                start: a[i].to_radians(),
+                displacement: (b[i] - a[i]).to_radians(),
+                start_time: 0.0,
+                duration,
+            })
+        });
+        Ok(Motion::new(0.0, duration, laws, None))
     }
 
     /// As [`Motion::slote_stone`], the duration set by the trunk's mean angular velocity
@@ -300,12 +337,7 @@ impl Motion {
             });
         }
         let laws: [AngleLaw; 6] = laws.try_into().expect("six laws");
-        let motion = Motion {
-            start_time: first.t,
-            duration,
-            laws,
-            fit: Some(fit),
-        };
+        let motion = Motion::new(first.t, duration, laws, Some(fit));
         let mut rms = [0.0; 6];
         let mut max = [0.0f64; 6];
         for s in samples {
@@ -334,7 +366,7 @@ impl Motion {
         };
         // Cycloids on one clock (every from–to motion, every Slote–Stone fit) share their
         // phase, so its sine and cosine are taken once rather than six times.
-        if let Some(clock) = self.shared_clock() {
+        if let (Some(_), AngleLaw::Cycloid(clock)) = (&self.clock, &self.laws[0]) {
             let phase = ((t - clock.start_time) / clock.duration).clamp(0.0, 1.0);
             let (sin, cos) = (TAU * phase).sin_cos();
             for (i, law) in self.laws.iter().enumerate() {
@@ -350,18 +382,28 @@ impl Motion {
         s
     }
 
-    /// The timing every law shares, when all six are cycloids on the same clock.
-    fn shared_clock(&self) -> Option<Cycloid> {
+    /// The six cycloids, when all six laws are cycloids on the same clock.
+    fn shared_clock(&self) -> Option<[Cycloid; 6]> {
         let AngleLaw::Cycloid(first) = self.laws[0] else {
             return None;
         };
-        self.laws
-            .iter()
-            .all(|l| {
-                matches!(l, AngleLaw::Cycloid(c)
-                    if c.start_time == first.start_time && c.duration == first.duration)
-            })
-            .then_some(first)
+        let on_first_clock = |law: &AngleLaw| match law {
+            AngleLaw::Cycloid(c)
+                if c.start_time == first.start_time && c.duration == first.duration =>
+            {
+                Some(*c)
+            }
+            _ => None,
+        };
+        let [a, b, c, d, e, f] = &self.laws;
+        Some([
+            on_first_clock(a)?,
+            on_first_clock(b)?,
+            on_first_clock(c)?,
+            on_first_clock(d)?,
+            on_first_clock(e)?,
+            on_first_clock(f)?,
+        ])
     }
 
     /// The posture (degrees) at `t`.
@@ -377,8 +419,27 @@ impl Motion {
         }
     }
 
-    /// Every link's angle, velocity and acceleration at `t`, θ3 and θ4 by `split`.
+    /// Every link's angle, velocity and acceleration at `t`, θ3 and θ4 by `split` (`pelvis`
+    /// and `torso` the two lengths, m). Cycloids on one clock take the laid-out path
+    /// ([`shared_clock`]), which agrees with the general one to a few ulps (tested).
     pub fn link_motion(&self, t: f64, split: TrunkSplit, pelvis: f64, torso: f64) -> LinkMotion {
+        match &self.clock {
+            Some(clock) => clock.link_motion(t, split, pelvis, torso),
+            None => self.link_motion_by_laws(t, split, pelvis, torso),
+        }
+    }
+
+    /// [`Motion::link_motion`] law by law, through [`Motion::input_state`]: any laws, and the
+    /// reference the laid-out path is tested against. Out of line so that the laid-out path's
+    /// result is not taken apart to be merged with this one's.
+    #[inline(never)]
+    pub fn link_motion_by_laws(
+        &self,
+        t: f64,
+        split: TrunkSplit,
+        pelvis: f64,
+        torso: f64,
+    ) -> LinkMotion {
         link_motion(&self.input_state(t), split, pelvis / torso)
     }
 

@@ -356,7 +356,7 @@ pub mod fig5 {
                     .iter()
                     .zip(&motions)
                     .map(|(&v, m)| {
-                        let t = m.start_time + phase * m.duration;
+                        let t = m.start_time() + phase * m.duration();
                         let a = analyse(body, m, &[t], LOAD, &options)?;
                         let i = &a.instants[0];
                         Ok(DynamicPoint {
