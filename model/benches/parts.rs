@@ -1,6 +1,7 @@
-//! Parts of the static evaluation timed alone, for finding where its time goes: the posture
-//! resolution (angles, finiteness, ranges of motion), the link directions (eight sines and
-//! cosines) and the link states of a motion at an instant. Figures in BENCHMARKS.md.
+//! Parts of the static evaluation and the dynamic instant timed alone, for finding where their
+//! time goes: the posture resolution (angles, finiteness, ranges of motion), the link
+//! directions (eight sines and cosines), the link states of a motion at an instant and the
+//! evaluation at given link states. Figures in BENCHMARKS.md.
 
 use std::hint::black_box;
 
@@ -41,6 +42,26 @@ fn parts(c: &mut Criterion) {
             b.iter(|| {
                 let m = lift.link_motion(black_box(0.8), options.trunk_split, l.pelvis, l.torso);
                 black_box(&m);
+            })
+        },
+    );
+    // The dynamic instant's second part: the evaluation on link states computed beforehand
+    // (in the instant's benchmark it has to wait for them).
+    let states = lift.link_motion(0.8, options.trunk_split, l.pelvis, l.torso);
+    let mut e = sagittal_model::Evaluation::ZERO;
+    c.bench_function(
+        "evaluation at the lift's link states (the dynamic instant's second part)",
+        |b| {
+            b.iter(|| {
+                sagittal_model::evaluation::evaluate_into(
+                    &mut e,
+                    black_box(&body),
+                    black_box(&states),
+                    black_box(300.0),
+                    &options,
+                    sagittal_model::Vec2::zeros(),
+                );
+                black_box(&e);
             })
         },
     );
