@@ -366,8 +366,8 @@ impl Motion {
         };
         // Cycloids on one clock (every from–to motion, every Slote–Stone fit) share their
         // phase, so its sine and cosine are taken once rather than six times.
-        if let (Some(_), AngleLaw::Cycloid(clock)) = (&self.clock, &self.laws[0]) {
-            let phase = ((t - clock.start_time) / clock.duration).clamp(0.0, 1.0);
+        if let (Some(_), AngleLaw::Cycloid(first)) = (&self.clock, &self.laws[0]) {
+            let phase = ((t - first.start_time) / first.duration).clamp(0.0, 1.0);
             let (sin, cos) = (TAU * phase).sin_cos();
             for (i, law) in self.laws.iter().enumerate() {
                 if let AngleLaw::Cycloid(c) = law {
