@@ -144,9 +144,9 @@ proptest! {
     /// quantity's scale — 8 ulps bounds their sum. The pelvic-rhythm split passes those
     /// inputs through θ4 = θ8 − asin(r·sin φ) and its derivatives, whose 1/cos ψ factors are
     /// at most (1 − r²)^(−3/2) ≈ 1.07 for this body's r = pelvis/torso = 0.21, in products of
-    /// up to three rounded inputs in α: 32 ulps. (Observed: under 2 ulps of scale either way, over 10^5
-    /// cases.) Times run from before the start to after the end, where the phase is
-    /// clamped.
+    /// up to three rounded inputs in α: 32 ulps. (Observed: within 2 ulps of scale either
+    /// way, `PROPTEST_CASES=100000` with the bound set to 2 ulps.) Times run from before the
+    /// start to after the end, where the phase is clamped.
     #[test]
     fn the_laid_out_link_states_agree_with_the_law_by_law_ones((motion, pelvic) in lift_strategy(), phase in -0.2..1.2f64) {
         let body = male50();
