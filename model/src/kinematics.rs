@@ -188,7 +188,7 @@ impl Kinematics {
         k
     }
 
-    /// Every field zero: the blank that [`Kinematics::compute_into`] fills in.
+    /// Every field zero: the blank that an evaluation writes into.
     pub const ZERO: Kinematics = Kinematics {
         direction: [Vec2::new(0.0, 0.0); LINK_COUNT],
         proximal: [Vec2::new(0.0, 0.0); LINK_COUNT],

@@ -124,8 +124,8 @@ impl TrunkSplit {
 /// The `pelvic-rhythm` trunk split.
 ///
 /// **Assumption** (no source recovered): the pelvis's share `p` of the trunk's flexion from
-/// upright (90° − θ8) grows linearly with knee flexion (θ2 − θ1) from [`P_STRAIGHT`] with
-/// straight knees to [`P_BENT`] at 160° of flexion, clamped outside that range. The lumbar
+/// upright (90° − θ8) grows linearly with knee flexion (θ2 − θ1) from [`P_STRAIGHT`](pelvic_rhythm::P_STRAIGHT) with
+/// straight knees to [`P_BENT`](pelvic_rhythm::P_BENT) at 160° of flexion, clamped outside that range. The lumbar
 /// spine takes the rest. The coefficients are chosen so that the L5/S1 angle θ4 − θ3 stays
 /// inside MODEL.md's −30° limit at a horizontal trunk: (1 − 0.75)·90°·(1 + Lp/Lt) ≈ 27°
 /// for the default lengths. Slackened hamstrings with bent knees let the pelvis rotate more,

@@ -420,8 +420,9 @@ impl Motion {
     }
 
     /// Every link's angle, velocity and acceleration at `t`, θ3 and θ4 by `split` (`pelvis`
-    /// and `torso` the two lengths, m). Cycloids on one clock take the laid-out path
-    /// ([`shared_clock`]), which agrees with the general one to a few ulps (tested).
+    /// and `torso` the two lengths, m). Cycloids on one clock take a laid-out path (module
+    /// `trajectory::shared_clock`), held to [`Motion::link_motion_by_laws`] within a few ulps
+    /// (tested).
     pub fn link_motion(&self, t: f64, split: TrunkSplit, pelvis: f64, torso: f64) -> LinkMotion {
         match &self.clock {
             Some(clock) => clock.link_motion(t, split, pelvis, torso),

@@ -7,7 +7,7 @@
 //! their reference heights, the [`grid`] of postures (each input angle an integer multiple of
 //! its increment, within the ranges of motion) and the filters a posture must pass to be kept
 //! ([`checks`]: balance, floor, clearance of the links drawn as capsules of [`clearance`]
-//! thickness). [`sweep`] is the exhaustive, parallel sweep.
+//! thickness). [`sweep`](mod@sweep) is the exhaustive, parallel sweep.
 
 pub mod checks;
 pub mod clearance;

@@ -15,8 +15,8 @@
 //! The foot's lane holds a zero law (the foot rests on the floor). The pelvis and torso lanes
 //! hold θ8's law, which is the rigid trunk split; the pelvic-rhythm split then replaces those
 //! two lanes from the θ1, θ2 and θ8 lanes, out of line so that the default split's vectors
-//! stay in registers. [`super::Motion::input_state`] with [`super::link_motion`] is the
-//! reference this is tested against.
+//! stay in registers. [`super::Motion::link_motion_by_laws`] (through `input_state`, with
+//! libm) is the reference this is tested against.
 
 use std::f64::consts::TAU;
 
