@@ -4,13 +4,13 @@
 
 use crate::body::Body;
 use crate::compression::{l5s1, CompressionLimit, L5S1};
-use crate::dynamics::{joint_loads_into, JointLoads, L5S1Shares};
 use crate::error::ModelError;
 use crate::fault::Fault;
+use crate::joint_loads::{joint_loads_into, JointLoads, L5S1Shares};
 use crate::kinematics::{Formulation, Kinematics, LinkMotion, Vec2};
 use crate::links::{Joint, Link};
-use crate::max_load::SafeLoadInterval;
 use crate::posture::{check_range_of_motion, within_ranges_of_motion, Posture, TrunkSplit};
+use crate::safe_load::SafeLoadInterval;
 
 /// The readings and switches an evaluation runs under. `Default` is MODEL.md's defaults.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

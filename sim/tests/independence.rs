@@ -10,9 +10,9 @@ const FORBIDDEN: [&str; 8] = [
     "joint_loads",
     "L5S1Shares",
     "evaluate",
-    "dynamic_mode",
+    "motion_analysis",
     "evaluation::resolve_posture",
-    "sagittal_model::dynamics",
+    "sagittal_model::joint_loads",
     "sagittal_model::kinematics",
 ];
 

@@ -5,8 +5,8 @@ use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use sagittal_model::dynamic_mode::analyse;
 use sagittal_model::evaluation::resolve_posture;
+use sagittal_model::motion_analysis::analyse;
 use sagittal_model::{evaluate_static, Formulation, MaxLoad, ModelError};
 
 use crate::cli::{

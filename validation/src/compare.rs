@@ -3,7 +3,7 @@
 //! `sagittal_model`, the engine's from `sagittal_sim`; the L5/S1 compression of both goes
 //! through the model's one muscle rule. Nothing here computes mechanics.
 
-use sagittal_model::dynamic_mode::analyse_states;
+use sagittal_model::motion_analysis::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
     l5s1_from_loads, probe_body_along, replay_body, replay_body_along, Health, ProbeKind,

@@ -5,8 +5,8 @@
 
 use std::fmt::Write as _;
 
-use sagittal_model::dynamic_mode::{DynamicAnalysis, Instant};
-use sagittal_model::trajectory::FitResidual;
+use sagittal_model::motion::FitResidual;
+use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
 use sagittal_model::{Body, Joint, Link, MaxLoad, Options, Posture};
 use serde::Serialize;
 

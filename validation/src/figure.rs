@@ -6,7 +6,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use plotters::prelude::*;
-use sagittal_model::dynamic_mode::{DynamicAnalysis, Instant};
+use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
 use sagittal_model::{Joint, Kinematics, Link, Vec2};
 
 const WIDTH: u32 = 640;

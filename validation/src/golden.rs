@@ -13,7 +13,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
-use sagittal_model::dynamic_mode::analyse;
+use sagittal_model::motion_analysis::analyse;
 use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::{
     evaluate_static, Body, Evaluation, Fault, Gyration, Joint, MassResidual, MaxLoad, ModelError,

@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use sagittal_model::trajectory::{FitResidual, Motion, MotionFit, PostureSample, Sampling};
+use sagittal_model::motion::{FitResidual, Motion, MotionFit, PostureSample, Sampling};
 use sagittal_model::{ModelError, Posture};
 use serde::Deserialize;
 

@@ -265,8 +265,8 @@ pub fn table3_text(report: &Table3Report) -> String {
 /// angle. The five discrete angles of the paper are 0, 20, 40, 60 and 80°.
 pub mod fig5 {
     use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
-    use sagittal_model::dynamic_mode::analyse;
-    use sagittal_model::trajectory::cycloid_phase;
+    use sagittal_model::motion::cycloid_phase;
+    use sagittal_model::motion_analysis::analyse;
     use sagittal_model::{
         evaluate_static, Body, ModelError, Motion, Options, Posture, SegmentChoices,
     };

@@ -23,9 +23,9 @@ use std::str::FromStr;
 use anyhow::Result;
 use clap::Args;
 use sagittal_model::compression::l5s1;
-use sagittal_model::dynamic_mode::{link_motions, DynamicAnalysis, Instant};
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::links::JOINT_COUNT;
+use sagittal_model::motion_analysis::{link_motions, DynamicAnalysis, Instant};
 use sagittal_model::{
     Body, Evaluation, Joint, JointLoads, Kinematics, L5S1Shares, Link, LinkMotion, ModelError,
     Options, SafeLoadInterval, Vec2,
@@ -594,7 +594,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
             evaluation: probe_evaluation(&body, &m, &l.loads, load, &options, true),
         })
         .collect();
-    let peak = sagittal_model::dynamic_mode::peak_index(&instants);
+    let peak = sagittal_model::motion_analysis::peak_index(&instants);
     let analysis = DynamicAnalysis {
         instants,
         peak,

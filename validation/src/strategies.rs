@@ -12,8 +12,8 @@ use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use sagittal_model::anthropometry::fractions;
-use sagittal_model::dynamic_mode::link_motions;
 use sagittal_model::evaluation::resolve_posture;
+use sagittal_model::motion_analysis::link_motions;
 use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::{
     Anthropometry, Body, CompressionLimit, Gyration, LinkLengths, LinkMotion, MassResidual,

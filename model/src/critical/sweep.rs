@@ -34,8 +34,8 @@ use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
 use crate::kinematics::{direction, Vec2};
 use crate::links::{Link, LINK_COUNT};
-use crate::max_load::SafeLoadInterval;
 use crate::posture::Posture;
+use crate::safe_load::SafeLoadInterval;
 use crate::units::GRAVITY;
 
 /// The default width of a band of grip height, m (5 cm).

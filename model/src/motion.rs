@@ -421,7 +421,7 @@ impl Motion {
 
     /// Every link's angle, velocity and acceleration at `t`, θ3 and θ4 by `split` (`pelvis`
     /// and `torso` the two lengths, m). Cycloids on one clock take a laid-out path (module
-    /// `trajectory::shared_clock`), held to [`Motion::link_motion_by_laws`] within a few ulps
+    /// `motion::shared_clock`), held to [`Motion::link_motion_by_laws`] within a few ulps
     /// (tested).
     pub fn link_motion(&self, t: f64, split: TrunkSplit, pelvis: f64, torso: f64) -> LinkMotion {
         match &self.clock {

@@ -9,9 +9,9 @@ use crate::body::Body;
 use crate::error::ModelError;
 use crate::evaluation::{check_load, evaluate, evaluate_into, Evaluation, Options};
 use crate::kinematics::{LinkMotion, Vec2};
-use crate::max_load::SafeLoadInterval;
+use crate::motion::Motion;
 use crate::posture::check_range_of_motion;
-use crate::trajectory::Motion;
+use crate::safe_load::SafeLoadInterval;
 
 /// One evaluated instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
