@@ -14,7 +14,7 @@ use sagittal_model::{
     evaluate, evaluate_static, Body, Fault, Formulation, Kinematics, LinkMotion, MaxLoad, Motion,
     Options, Posture, SegmentChoices, TrunkSplit, Vec2,
 };
-use sagittal_validation::reproduce::fig5;
+use sagittal_validation::paper::fig5;
 
 fn male50() -> Body {
     Body::preset(

@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod support;
 
 use sagittal_model::{Fault, Link};
-use sagittal_validation::golden;
+use sagittal_validation::regression::golden;
 use support::sagittal;
 
 fn golden_dir() -> PathBuf {

@@ -1,5 +1,5 @@
 //! The model against the rapier2d engine on generated bodies, postures, loads and motions
-//! (`sagittal_validation::strategies`), through the comparison layer only.
+//! (`sagittal_validation::crosscheck::strategies`), through the comparison layer only.
 //!
 //! - inverse probe, static postures and motions: relative error ≤ 1e-6. The inverse probe at
 //!   its default dt (1e-9 s) carries rapier's dt·C Coriolis term, O(dt·|ω|) relative, about
@@ -28,9 +28,11 @@
 
 use proptest::prelude::*;
 use sagittal_sim::{ProbeKind, ProbeSettings};
-use sagittal_validation::compare::{compare_case, dt_sweep};
-use sagittal_validation::metrics::{fitted_order, CaseSeries};
-use sagittal_validation::strategies::{motion_cases_every, short_motions, static_cases, CaseSpec};
+use sagittal_validation::crosscheck::compare::{compare_case, dt_sweep};
+use sagittal_validation::crosscheck::metrics::{fitted_order, CaseSeries};
+use sagittal_validation::crosscheck::strategies::{
+    motion_cases_every, short_motions, static_cases, CaseSpec,
+};
 
 /// The inverse probe's tolerance, relative (see the file's doc).
 const INVERSE_TOLERANCE: f64 = 1e-6;

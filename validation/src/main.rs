@@ -36,7 +36,7 @@ fn main() -> ExitCode {
         Err(e) => {
             // A finding (a probe that failed, a discrepancy over tolerance) exits with 1; bad
             // input with 2.
-            let code = sagittal_validation::finding::exit_code(&e);
+            let code = sagittal_validation::error::exit_code(&e);
             let kind = if code == 1 { "finding" } else { "error" };
             eprintln!("{kind}: {e:#}");
             ExitCode::from(code)

@@ -2,11 +2,17 @@
 //! subcommands, with one set of body, posture and choice options shared by all of them.
 //!
 //! Parsing only: turning these strings into model inputs, with the errors that name the field,
-//! is [`crate::inputs`]'s job.
+//! is [`inputs`]'s job.
 
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+
+pub mod critical;
+pub mod inputs;
+pub mod motion;
+pub mod simulate;
+pub mod validate;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -40,13 +46,13 @@ pub enum Command {
     Diff(DiffArgs),
     /// Menu option 5: sweep every posture of a lifting range for the critical ones, the worst
     /// and the most favourable posture per band of grip height.
-    Critical(crate::critical_report::CriticalArgs),
+    Critical(critical::CriticalArgs),
     /// The joint loads measured by a rapier2d probe (inverse, replay or constraint) on the
     /// same body, posture or motion and load as `static` and `dynamic`, in their output shapes.
-    Simulate(crate::simulate::SimulateArgs),
+    Simulate(simulate::SimulateArgs),
     /// The cross-validation suite: the model against the rapier2d probes on the paper's
     /// cases and a seeded random sample, written as a report (json, md, html).
-    Validate(crate::validate::ValidateArgs),
+    Validate(validate::ValidateArgs),
 }
 
 /// Options of `static` and `max-load`.

@@ -226,7 +226,7 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
 
 /// Writes the case-study-1 plot (the paper's Fig. 5): L5/S1 compression against trunk angle,
 /// static and dynamic at each speed, with the limit and the paper's five angles marked.
-pub fn write_fig5_plot(path: &Path, report: &crate::reproduce::fig5::Fig5Report) -> Result<()> {
+pub fn write_fig5_plot(path: &Path, report: &crate::paper::fig5::Fig5Report) -> Result<()> {
     let root = SVGBackend::new(path, FIG5_SIZE).into_drawing_area();
     draw_fig5(&root, report)?;
     root.present()
@@ -235,7 +235,7 @@ pub fn write_fig5_plot(path: &Path, report: &crate::reproduce::fig5::Fig5Report)
 }
 
 /// The Fig. 5 plot as an SVG string, for pages that inline it.
-pub fn fig5_svg(report: &crate::reproduce::fig5::Fig5Report) -> Result<String> {
+pub fn fig5_svg(report: &crate::paper::fig5::Fig5Report) -> Result<String> {
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, FIG5_SIZE).into_drawing_area();
@@ -249,7 +249,7 @@ const FIG5_SIZE: (u32, u32) = (760, 520);
 
 fn draw_fig5(
     root: &DrawingArea<SVGBackend, plotters::coord::Shift>,
-    report: &crate::reproduce::fig5::Fig5Report,
+    report: &crate::paper::fig5::Fig5Report,
 ) -> Result<()> {
     root.fill(&WHITE).context("drawing the plot")?;
     let top = report

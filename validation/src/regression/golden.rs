@@ -22,7 +22,7 @@ use sagittal_model::{
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::reproduce::{fig5, TABLE3};
+use crate::paper::{fig5, TABLE3};
 
 pub const SCHEMA: &str = "sagittal/golden/1";
 

@@ -8,8 +8,8 @@ use sagittal_model::{
 };
 
 use crate::cli::{
-    AnthropometryArg, BodyArgs, ChoiceArgs, GyrationArg, MassResidualArg, SexArg, TrunkSplitArg,
-    UnitsArg,
+    AnthropometryArg, BodyArgs, ChoiceArgs, FormulationArg, GyrationArg, MassResidualArg, SexArg,
+    TrunkSplitArg, UnitsArg,
 };
 use crate::units::Units;
 
@@ -240,4 +240,24 @@ pub fn load(text: Option<&str>, units: Units) -> Result<f64, InputError> {
         ));
     }
     Ok(units.force().from_user(v))
+}
+
+/// Adds the way out to a range-of-motion error.
+pub fn with_posture_hint(e: ModelError) -> ModelError {
+    if e.field.contains("posture (") {
+        ModelError {
+            expected: format!("{}; --allow-any-posture accepts it", e.expected),
+            ..e
+        }
+    } else {
+        e
+    }
+}
+
+/// The dynamic-mode formulation a `--formulation` names.
+pub fn formulation(arg: FormulationArg) -> sagittal_model::Formulation {
+    match arg {
+        FormulationArg::NewtonEuler => sagittal_model::Formulation::NewtonEuler,
+        FormulationArg::Literal => sagittal_model::Formulation::Literal,
+    }
 }

@@ -10,8 +10,8 @@ use sagittal_sim::{
     ProbeMetadata, ProbeSettings,
 };
 
-use crate::metrics::{channel_values, CaseSeries, ChannelValues};
-use crate::strategies::CaseSpec;
+use crate::crosscheck::metrics::{channel_values, CaseSeries, ChannelValues};
+use crate::crosscheck::strategies::CaseSpec;
 
 /// The model's channel values at each state.
 pub fn model_values(
@@ -171,12 +171,12 @@ pub fn dt_sweep(
         .iter()
         .map(|&r| {
             let (refined, dt) = match &spec.shape {
-                crate::strategies::Shape::Motion {
+                crate::crosscheck::strategies::Shape::Motion {
                     from, to, duration, ..
                 } => {
                     let intervals = ((duration / base_step).round() as usize).max(1);
                     let refined = CaseSpec {
-                        shape: crate::strategies::Shape::Motion {
+                        shape: crate::crosscheck::strategies::Shape::Motion {
                             from: *from,
                             to: *to,
                             duration: *duration,
@@ -186,7 +186,9 @@ pub fn dt_sweep(
                     };
                     (refined, duration / (r * intervals) as f64)
                 }
-                crate::strategies::Shape::Static(_) => (spec.clone(), base_step / r as f64),
+                crate::crosscheck::strategies::Shape::Static(_) => {
+                    (spec.clone(), base_step / r as f64)
+                }
             };
             let states = refined.states(&body)?;
             let settings = ProbeSettings { dt, iterations };

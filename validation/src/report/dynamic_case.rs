@@ -10,7 +10,7 @@ use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
 use sagittal_model::{Body, Joint, Link, MaxLoad, Options, Posture};
 use serde::Serialize;
 
-use crate::static_report::{
+use crate::report::static_case::{
     BodyJson, ChoicesJson, JointJson, L5S1Json, LinkJson, LoadJson, MaxLoadJson,
 };
 use crate::units::Units;
@@ -109,9 +109,9 @@ impl DynamicCase<'_> {
 
     /// The first instant as a static case: the body, choices and segment table the dynamic
     /// report shares with the static one (its posture field is not read).
-    fn first_instant(&self) -> crate::static_report::StaticCase<'_> {
+    fn first_instant(&self) -> crate::report::static_case::StaticCase<'_> {
         let first = &self.instants()[0];
-        crate::static_report::StaticCase {
+        crate::report::static_case::StaticCase {
             command: self.command,
             body: self.body,
             options: self.options,
@@ -221,7 +221,7 @@ impl DynamicCase<'_> {
                             }
                         })
                         .collect(),
-                    joints: crate::static_report::joints_json(&i.evaluation),
+                    joints: crate::report::static_case::joints_json(&i.evaluation),
                     l5s1: L5S1Json::from(&i.evaluation.l5s1),
                 })
                 .collect(),

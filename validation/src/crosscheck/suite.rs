@@ -18,14 +18,13 @@
 //! on scheduling. The report is written to a temporary directory beside `--out` and renamed
 //! into place, so an interrupted run leaves the earlier report intact.
 
-use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result};
-use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
+use anyhow::Result;
+
 use rayon::prelude::*;
+
+use crate::progress::progress_bar;
 use sagittal_model::anthropometry::{fractions, preset, Percentile, PresetSet};
 use sagittal_model::{
     CompressionLimit, Fault, Formulation, ModelError, Options, Posture, SegmentChoices, Sex,
@@ -34,48 +33,17 @@ use sagittal_model::{
 use sagittal_sim::{ProbeKind, ProbeSettings};
 use serde::Serialize;
 
-use crate::compare::{dt_sweep, model_values, probe_values};
-use crate::finding::Finding;
-use crate::metrics::{channel_stats, convergence, CaseSeries, ChannelStats, Convergence};
-use crate::reproduce::{self, Table3Report, TABLE3};
-use crate::strategies::{
+use crate::crosscheck::compare::{dt_sweep, model_values, probe_values};
+use crate::crosscheck::metrics::{
+    channel_stats, convergence, CaseSeries, ChannelStats, Convergence,
+};
+use crate::crosscheck::strategies::{
     motion_cases_every, sample, short_motions, static_cases, BodySpec, CaseJson, CaseSpec, Shape,
 };
+use crate::paper::{self, Table3Report, TABLE3};
 
 /// The report's schema; bumped when a field changes meaning.
 pub const SCHEMA: &str = "sagittal/validate/1";
-
-/// Options of `validate`.
-#[derive(Debug, Args)]
-pub struct ValidateArgs {
-    /// Random static cases in the sample (motions: a tenth as many, at least two).
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub cases: Option<String>,
-
-    /// Seed of the random sample: the same seed draws the same cases.
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    pub seed: Option<String>,
-
-    /// Directory of the report.
-    #[arg(long, value_name = "DIR", default_value = "report")]
-    pub out: PathBuf,
-
-    /// Five times the random cases, 300 random postures and four random motions for the
-    /// constraint probe.
-    #[arg(long)]
-    pub thorough: bool,
-
-    /// Run every seeded fault of the model against the inverse probe and report whether each
-    /// is caught.
-    #[arg(long)]
-    pub faults: bool,
-
-    /// Run the whole suite with one seeded fault switched on in the model (a name from
-    /// --faults' list, or literal-formulation): the report must fail, which shows end to end
-    /// that it can.
-    #[arg(long, value_name = "FAULT")]
-    pub inject_fault: Option<String>,
-}
 
 /// The tolerances and why.
 pub mod tolerances {
@@ -102,6 +70,16 @@ pub mod tolerances {
     pub const SWEEP: [f64; 3] = [1e-3, 2e-3, 4e-3];
 }
 
+/// `validate`'s options as given, before they are checked.
+#[derive(Debug, Clone, Default)]
+pub struct SuiteOptions {
+    pub cases: Option<String>,
+    pub seed: Option<String>,
+    pub thorough: bool,
+    pub faults: bool,
+    pub inject_fault: Option<String>,
+}
+
 /// What to run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SuiteConfig {
@@ -117,7 +95,9 @@ pub const DEFAULT_CASES: usize = 200;
 pub const DEFAULT_SEED: u64 = 1988;
 
 impl SuiteConfig {
-    pub fn from_args(args: &ValidateArgs) -> Result<Self, ModelError> {
+    /// The configuration `validate`'s options ask for, checked: each error names its option.
+    pub fn from_options(options: &SuiteOptions) -> Result<Self, ModelError> {
+        let args = options;
         let cases = match &args.cases {
             None => DEFAULT_CASES,
             Some(text) => text.trim().parse::<usize>().map_err(|_| {
@@ -381,10 +361,10 @@ struct CaseResult {
     sweep_peak: Option<(Vec<f64>, f64)>,
 }
 
-fn peak_compression(values: &[[f64; crate::metrics::CHANNELS]]) -> f64 {
+fn peak_compression(values: &[[f64; crate::crosscheck::metrics::CHANNELS]]) -> f64 {
     values
         .iter()
-        .map(|v| v[crate::metrics::CHANNELS - 1])
+        .map(|v| v[crate::crosscheck::metrics::CHANNELS - 1])
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
@@ -563,7 +543,7 @@ pub struct MetadataJson {
 pub struct PaperJson {
     pub table3: Table3Report,
     /// Case study 1 (Fig. 5), as `sagittal reproduce fig5 --json` gives it.
-    pub case_study_1: reproduce::fig5::Fig5Report,
+    pub case_study_1: paper::fig5::Fig5Report,
 }
 
 #[derive(Debug, Serialize)]
@@ -583,20 +563,6 @@ pub struct PlotData {
     pub worst_series: Vec<(String, String, CaseSeries)>,
 }
 
-fn progress(total: usize) -> ProgressBar {
-    if std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(total as u64);
-        bar.set_style(
-            ProgressStyle::with_template("{msg:18} [{bar:40}] {pos}/{len} cases {elapsed}")
-                .expect("a valid template")
-                .progress_chars("=> "),
-        );
-        bar
-    } else {
-        ProgressBar::hidden()
-    }
-}
-
 /// Runs the suite and builds the report. Wall times go to `timing`.
 pub fn run_suite(
     config: &SuiteConfig,
@@ -604,7 +570,7 @@ pub fn run_suite(
 ) -> Result<(ValidationReport, PlotData)> {
     let plans = plans(config);
     let total: usize = plans.iter().map(|p| p.cases.len()).sum();
-    let bar = progress(total);
+    let bar = progress_bar(total as u64);
     let mut sections = Vec::new();
     let mut convergence_json = Vec::new();
     let mut worst_series = Vec::new();
@@ -731,8 +697,8 @@ pub fn run_suite(
         sections,
         convergence: convergence_json,
         paper: PaperJson {
-            table3: reproduce::table3()?,
-            case_study_1: reproduce::fig5::report()?,
+            table3: paper::table3()?,
+            case_study_1: paper::fig5::report()?,
         },
         faults,
     };
@@ -810,105 +776,4 @@ pub fn fault_checks(cases: &[(Labelled, CaseSeries)]) -> Result<Vec<FaultJson>> 
             })
         })
         .collect()
-}
-
-/// Checks that `out` can be created: its parent exists and is a directory, and `out` itself
-/// is a directory if it exists.
-fn check_out(out: &Path) -> Result<(), ModelError> {
-    let parent = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    if !parent.is_dir() {
-        return Err(ModelError::new(
-            "--out",
-            out.display(),
-            "a directory path whose parent directory exists",
-        ));
-    }
-    if out.exists() && !out.is_dir() {
-        return Err(ModelError::new(
-            "--out",
-            out.display(),
-            "a directory (this is a file)",
-        ));
-    }
-    Ok(())
-}
-
-/// Writes the report files into a fresh temporary directory beside `out`, then swaps it in.
-fn write_report(out: &Path, files: &[(&str, Vec<u8>)]) -> Result<()> {
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "report".into());
-    let parent = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let pid = std::process::id();
-    let tmp = parent.join(format!(".{name}.tmp-{pid}"));
-    let old = parent.join(format!(".{name}.old-{pid}"));
-    let unwritable = |e: std::io::Error| {
-        ModelError::new(
-            "--out",
-            out.display(),
-            format!("a writable directory ({e})"),
-        )
-    };
-    std::fs::create_dir_all(&tmp).map_err(unwritable)?;
-    for (file, bytes) in files {
-        std::fs::write(tmp.join(file), bytes).map_err(unwritable)?;
-    }
-    if out.exists() {
-        std::fs::rename(out, &old).map_err(unwritable)?;
-    }
-    std::fs::rename(&tmp, out).map_err(unwritable)?;
-    if old.exists() {
-        std::fs::remove_dir_all(&old).with_context(|| format!("removing {}", old.display()))?;
-    }
-    Ok(())
-}
-
-/// `sagittal validate`.
-pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
-    let config = SuiteConfig::from_args(args)?;
-    check_out(&args.out)?;
-    let started = Instant::now();
-    let mut timing = Vec::new();
-    let (report, plots) = run_suite(&config, &mut timing)?;
-    let wall = started.elapsed().as_secs_f64();
-    let mut json = serde_json::to_vec_pretty(&report)?;
-    json.push(b'\n');
-    let timing_json = serde_json::to_vec_pretty(&serde_json::json!({
-        "wall_time_s": wall,
-        "sections_s": timing.iter().map(|(n, t)| serde_json::json!({"section": n, "wall_time_s": t})).collect::<Vec<_>>(),
-    }))?;
-    let md = crate::validate_report::markdown(&report);
-    let html = crate::validate_report::html(&report, &plots)?;
-    write_report(
-        &args.out,
-        &[
-            ("report.json", json),
-            ("report.md", md.into_bytes()),
-            ("index.html", html.into_bytes()),
-            ("timing.json", timing_json),
-        ],
-    )?;
-    write!(out, "{}", crate::validate_report::summary(&report))?;
-    writeln!(
-        out,
-        "report: {} ({:.1} s)",
-        args.out.join("report.md").display(),
-        wall
-    )?;
-    if report.pass {
-        Ok(())
-    } else {
-        Err(Finding(format!(
-            "a discrepancy exceeds its tolerance or a fault went undetected: see {}",
-            args.out.join("report.md").display()
-        ))
-        .into())
-    }
 }

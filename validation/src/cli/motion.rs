@@ -9,8 +9,8 @@ use sagittal_model::motion::{FitResidual, Motion, MotionFit, PostureSample, Samp
 use sagittal_model::{ModelError, Posture};
 use serde::Deserialize;
 
+use crate::cli::inputs::{parse_number, posture, InputError};
 use crate::cli::{MotionArgs, MotionFitArg};
-use crate::inputs::{parse_number, posture, InputError};
 
 /// The column names of a motion file, in order.
 pub const COLUMNS: [&str; 7] = [

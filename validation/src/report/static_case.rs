@@ -43,7 +43,7 @@ pub struct StaticReport {
     /// m above the floor.
     pub grip_height: f64,
     /// MODEL.md's critical-posture rules for this posture (default clearance pairs).
-    pub posture_checks: crate::critical_report::PostureChecksJson,
+    pub posture_checks: crate::report::critical::PostureChecksJson,
     #[serde(flatten)]
     pub max_load: Option<MaxLoadJson>,
     pub messages: Vec<String>,
@@ -261,7 +261,7 @@ impl StaticCase<'_> {
             Source::WeightAndStature => ("weight-and-stature", None, Default::default()),
         };
         let (grip_height, posture_checks) =
-            crate::critical_report::static_checks(body, e, &self.link_angles, self.posture.theta8);
+            crate::report::critical::static_checks(body, e, &self.link_angles, self.posture.theta8);
         StaticReport {
             schema: SCHEMA,
             command: self.command,

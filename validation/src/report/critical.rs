@@ -1,215 +1,22 @@
-//! `sagittal critical` (menu option 5, §2.2's last paragraph): the command's options, its run,
-//! its JSON document and table of bands, and the `--plot` SVG of the compression envelope
-//! against grip height with the worst posture drawn. The sweep itself is
-//! `sagittal_model::critical`.
+//! The report of `sagittal critical` (menu option 5, §2.2's last paragraph): its JSON document
+//! and table of bands, and the `--plot` SVG of the compression envelope against grip height
+//! with the worst posture drawn. The sweep itself is `sagittal_model::critical`.
 
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::path::Path;
 
-use anyhow::{Context, Result};
-use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
+use anyhow::Result;
 use plotters::prelude::*;
 use sagittal_model::critical::checks::posture_checks;
 use sagittal_model::critical::range::height_above_floor;
-use sagittal_model::critical::sweep::DEFAULT_CRITICAL_CAP;
-use sagittal_model::critical::{
-    sweep, ClearancePairs, Extreme, Increments, LiftRange, SweepResult, SweepSpec,
-};
-use sagittal_model::{
-    evaluate_static, Body, Evaluation, Kinematics, Link, ModelError, Options, Posture,
-};
+use sagittal_model::critical::{ClearancePairs, Extreme, SweepResult};
+use sagittal_model::{evaluate_static, Body, Evaluation, Kinematics, Link, Options, Posture};
 use serde::Serialize;
 
-use crate::cli::{BodyArgs, ChoiceArgs, OutputArgs};
-use crate::inputs::{self, parse_number};
 use crate::units::Units;
 
 /// The JSON schema identifier of `critical --json`.
 pub const SCHEMA: &str = "sagittal/critical/1";
-
-/// Options of `critical`.
-#[derive(Debug, Args)]
-pub struct CriticalArgs {
-    #[command(flatten)]
-    pub body: BodyArgs,
-
-    /// The lifting range: floor-knuckle, floor-shoulder, floor-reach, knuckle-shoulder,
-    /// knuckle-reach or shoulder-reach.
-    #[arg(long, value_name = "RANGE")]
-    pub range: String,
-
-    /// Weight held at the grip, N (lbf with --units us). Without it the body is swept alone
-    /// and the safe loads are the result.
-    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
-    pub load: Option<String>,
-
-    /// Angle increment, degrees: one for all six input angles, or six comma-separated
-    /// (θ1,θ2,θ8,θ5,θ6,θ7).
-    #[arg(
-        long,
-        value_name = "DEG",
-        default_value = "5",
-        allow_hyphen_values = true
-    )]
-    pub step: String,
-
-    /// Width of a band of grip height, m (in with --units us).
-    #[arg(
-        long,
-        value_name = "HEIGHT",
-        default_value = "0.05",
-        allow_hyphen_values = true
-    )]
-    pub band: String,
-
-    /// Which link pairs must be clear of one another.
-    #[arg(long, value_enum, default_value_t = ClearanceArg::LateralArms)]
-    pub clearance: ClearanceArg,
-
-    /// How many critical postures to list (all are counted).
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_CRITICAL_CAP)]
-    pub critical_cap: usize,
-
-    #[command(flatten)]
-    pub choices: ChoiceArgs,
-
-    #[command(flatten)]
-    pub output: OutputArgs,
-
-    /// Write an SVG of the compression envelope against grip height, the worst posture drawn.
-    #[arg(long, value_name = "FILE")]
-    pub plot: Option<PathBuf>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ClearanceArg {
-    /// Trunk and legs among themselves, the hand against the upper arm (the arms hang beside
-    /// the body).
-    LateralArms,
-    /// Every pair of links that do not share a joint.
-    All,
-}
-
-impl From<ClearanceArg> for ClearancePairs {
-    fn from(c: ClearanceArg) -> Self {
-        match c {
-            ClearanceArg::LateralArms => ClearancePairs::LateralArms,
-            ClearanceArg::All => ClearancePairs::All,
-        }
-    }
-}
-
-/// The increments from `--step`: one number or six.
-pub fn increments(text: &str) -> Result<Increments, ModelError> {
-    let values: [f64; 6] = if text.contains(',') {
-        inputs::parse_list("--step", text, &Posture::NAMES)?
-    } else {
-        [parse_number("--step", text)?; 6]
-    };
-    Increments::new(values).map_err(|e| ModelError {
-        field: if text.contains(',') {
-            e.field.replace("step.", "--step ")
-        } else {
-            "--step".into()
-        },
-        ..e
-    })
-}
-
-/// The band width from `--band`, m.
-pub fn band(text: &str, units: Units) -> Result<f64, ModelError> {
-    let v = parse_number("--band", text)?;
-    if v <= 0.0 {
-        return Err(ModelError::new(
-            "--band",
-            v,
-            format!("a band of grip height above 0 {}", units.length().symbol),
-        ));
-    }
-    Ok(units.length().from_user(v))
-}
-
-/// Runs `critical`.
-pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
-    let range = LiftRange::from_name(&args.range)?;
-    let increments = increments(&args.step)?;
-    let band = band(&args.band, units)?;
-    let load = match &args.load {
-        Some(text) => Some(inputs::load(Some(text), units)?),
-        None => None,
-    };
-    let body = inputs::body(&args.body, &args.choices, units)?;
-    let options = inputs::options(&args.choices, units, false)?;
-    let spec = SweepSpec::new(
-        range,
-        increments,
-        band,
-        load,
-        args.clearance.into(),
-        args.critical_cap,
-    )
-    .map_err(|e| rename_field(e, units))?;
-
-    let bar = progress_bar();
-    let started = Instant::now();
-    let result = sweep(&body, &options, &spec, &|done, total| {
-        bar.set_length(total);
-        bar.set_position(done);
-    })
-    .map_err(|e| rename_field(e, units))?;
-    let elapsed = started.elapsed().as_secs_f64();
-    bar.finish_and_clear();
-
-    if let Some(path) = &args.plot {
-        write_plot(path, &body, &options, &result)
-            .with_context(|| format!("--plot {}", path.display()))?;
-    }
-    if args.output.json {
-        serde_json::to_writer_pretty(&mut *out, &to_json(&body, &options, &result, elapsed))?;
-        writeln!(out)?;
-    } else {
-        write!(out, "{}", to_text(&body, &options, &result, elapsed, units))?;
-    }
-    Ok(())
-}
-
-fn rename_field(e: ModelError, units: Units) -> ModelError {
-    match e.field.as_str() {
-        "band" => ModelError {
-            field: "--band".into(),
-            value: format!(
-                "{} {}",
-                units.length().to_user(e.value.parse().unwrap_or(f64::NAN)),
-                units.length().symbol
-            ),
-            expected: e.expected,
-            bounds: e.bounds,
-        },
-        "load" => ModelError {
-            field: "--load".into(),
-            ..e
-        },
-        _ => e,
-    }
-}
-
-/// A bar with the time left, on stderr when it is a terminal; hidden otherwise (pipes, CI).
-fn progress_bar() -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(0);
-    if let Ok(style) =
-        ProgressStyle::with_template("{bar:30} {percent:>3}%  {elapsed} elapsed, {eta} left")
-    {
-        bar.set_style(style);
-    }
-    bar
-}
 
 #[derive(Debug, Serialize)]
 pub struct PostureAngles {

@@ -8,8 +8,8 @@ use std::fmt::Write as _;
 use anyhow::Result;
 use plotters::prelude::*;
 
-use crate::metrics::{Channel, CHANNELS};
-use crate::validate::{PlotData, ValidationReport};
+use crate::crosscheck::metrics::{Channel, CHANNELS};
+use crate::crosscheck::suite::{PlotData, ValidationReport};
 
 fn verdict(pass: bool) -> &'static str {
     if pass {
@@ -189,11 +189,11 @@ pub fn markdown(r: &ValidationReport) -> String {
     let _ = writeln!(s, "\n## The paper's results\n");
     let _ = writeln!(s, "### Case study 2, Table 3 (static maximum loads)\n");
     let _ = writeln!(s, "```");
-    s.push_str(&crate::reproduce::table3_text(&r.paper.table3));
+    s.push_str(&crate::paper::table3_text(&r.paper.table3));
     let _ = writeln!(s, "```\n");
     let _ = writeln!(s, "### Case study 1, Fig. 5\n");
     let _ = writeln!(s, "```");
-    s.push_str(&crate::reproduce::fig5::text(&r.paper.case_study_1));
+    s.push_str(&crate::paper::fig5::text(&r.paper.case_study_1));
     let _ = writeln!(s, "```\n");
     let _ = writeln!(
         s,
@@ -296,7 +296,7 @@ fn channel_plot(r: &ValidationReport) -> Result<String> {
     })
 }
 
-fn series_plot(title: &str, s: &crate::metrics::CaseSeries) -> Result<String> {
+fn series_plot(title: &str, s: &crate::crosscheck::metrics::CaseSeries) -> Result<String> {
     // The channel with the largest error in this case.
     let rel = s.relative_errors();
     let (ch, _) = rel
@@ -490,13 +490,13 @@ pub fn html(r: &ValidationReport, plots: &PlotData) -> Result<String> {
     let _ = writeln!(
         s,
         "<h2>Table 3</h2><pre>{}</pre>",
-        escape(&crate::reproduce::table3_text(&r.paper.table3))
+        escape(&crate::paper::table3_text(&r.paper.table3))
     );
     let _ = writeln!(
         s,
         "<h2>Fig. 5 (case study 1)</h2><pre>{}</pre>{}</body></html>",
-        escape(&crate::reproduce::fig5::text(&r.paper.case_study_1)),
-        crate::figure::fig5_svg(&r.paper.case_study_1)?
+        escape(&crate::paper::fig5::text(&r.paper.case_study_1)),
+        crate::report::figure::fig5_svg(&r.paper.case_study_1)?
     );
     Ok(s)
 }

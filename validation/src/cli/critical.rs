@@ -1,0 +1,115 @@
+//! The options of `sagittal critical` (menu option 5) and the parsing of its own values: the
+//! angle increments and the band width.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use sagittal_model::critical::sweep::DEFAULT_CRITICAL_CAP;
+use sagittal_model::critical::{ClearancePairs, Increments};
+use sagittal_model::{ModelError, Posture};
+
+use crate::cli::inputs::{self, parse_number};
+use crate::cli::{BodyArgs, ChoiceArgs, OutputArgs};
+use crate::units::Units;
+
+/// Options of `critical`.
+#[derive(Debug, Args)]
+pub struct CriticalArgs {
+    #[command(flatten)]
+    pub body: BodyArgs,
+
+    /// The lifting range: floor-knuckle, floor-shoulder, floor-reach, knuckle-shoulder,
+    /// knuckle-reach or shoulder-reach.
+    #[arg(long, value_name = "RANGE")]
+    pub range: String,
+
+    /// Weight held at the grip, N (lbf with --units us). Without it the body is swept alone
+    /// and the safe loads are the result.
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
+    pub load: Option<String>,
+
+    /// Angle increment, degrees: one for all six input angles, or six comma-separated
+    /// (θ1,θ2,θ8,θ5,θ6,θ7).
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value = "5",
+        allow_hyphen_values = true
+    )]
+    pub step: String,
+
+    /// Width of a band of grip height, m (in with --units us).
+    #[arg(
+        long,
+        value_name = "HEIGHT",
+        default_value = "0.05",
+        allow_hyphen_values = true
+    )]
+    pub band: String,
+
+    /// Which link pairs must be clear of one another.
+    #[arg(long, value_enum, default_value_t = ClearanceArg::LateralArms)]
+    pub clearance: ClearanceArg,
+
+    /// How many critical postures to list (all are counted).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_CRITICAL_CAP)]
+    pub critical_cap: usize,
+
+    #[command(flatten)]
+    pub choices: ChoiceArgs,
+
+    #[command(flatten)]
+    pub output: OutputArgs,
+
+    /// Write an SVG of the compression envelope against grip height, the worst posture drawn.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ClearanceArg {
+    /// Trunk and legs among themselves, the hand against the upper arm (the arms hang beside
+    /// the body).
+    LateralArms,
+    /// Every pair of links that do not share a joint.
+    All,
+}
+
+impl From<ClearanceArg> for ClearancePairs {
+    fn from(c: ClearanceArg) -> Self {
+        match c {
+            ClearanceArg::LateralArms => ClearancePairs::LateralArms,
+            ClearanceArg::All => ClearancePairs::All,
+        }
+    }
+}
+
+/// The increments from `--step`: one number or six.
+pub fn increments(text: &str) -> Result<Increments, ModelError> {
+    let values: [f64; 6] = if text.contains(',') {
+        inputs::parse_list("--step", text, &Posture::NAMES)?
+    } else {
+        [parse_number("--step", text)?; 6]
+    };
+    Increments::new(values).map_err(|e| ModelError {
+        field: if text.contains(',') {
+            e.field.replace("step.", "--step ")
+        } else {
+            "--step".into()
+        },
+        ..e
+    })
+}
+
+/// The band width from `--band`, m.
+pub fn band(text: &str, units: Units) -> Result<f64, ModelError> {
+    let v = parse_number("--band", text)?;
+    if v <= 0.0 {
+        return Err(ModelError::new(
+            "--band",
+            v,
+            format!("a band of grip height above 0 {}", units.length().symbol),
+        ));
+    }
+    Ok(units.length().from_user(v))
+}

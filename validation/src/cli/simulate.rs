@@ -1,0 +1,107 @@
+//! The options of `sagittal simulate`: those of `static` and `dynamic`, and the probe's, with
+//! the probe's own values (kind, dt, iterations) parsed and checked.
+
+use std::str::FromStr;
+
+use clap::Args;
+use sagittal_model::ModelError;
+use sagittal_sim::{ProbeKind, ProbeSettings, SimError};
+
+use crate::cli::inputs::parse_number;
+use crate::cli::{BodyArgs, ChoiceArgs, DynamicChoiceArgs, MotionArgs, OutputArgs};
+
+/// Options of `simulate`: those of `static` and `dynamic`, and the probe's.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// inverse (reduced coordinates, Q = M·(q̈ − a)), replay (forward dynamics driven by the
+    /// inverse probe's torques) or constraint (impulse joints with position motors).
+    #[arg(long, value_name = "PROBE")]
+    pub probe: String,
+
+    /// rapier's time step, s (default: 1e-9 for inverse, 1e-3 for replay and constraint). It
+    /// is shortened where needed so that a whole number of steps spans each sampling interval.
+    #[arg(long, value_name = "DT", allow_hyphen_values = true)]
+    pub dt: Option<String>,
+
+    /// Solver iterations per step (default 1000 for constraint; inverse and replay have no
+    /// constraints to iterate on and do not use it).
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub iterations: Option<String>,
+
+    #[command(flatten)]
+    pub body: BodyArgs,
+
+    /// A static posture θ1,θ2,θ8,θ5,θ6,θ7 (degrees): one instant at rest. Without it, a
+    /// motion (--from/--to or --motion).
+    #[arg(
+        long,
+        value_name = "ANGLES",
+        allow_hyphen_values = true,
+        conflicts_with_all = ["from", "to", "motion", "duration", "mean_velocity", "samples", "step", "smoothing"]
+    )]
+    pub posture: Option<String>,
+
+    #[command(flatten)]
+    pub motion: MotionArgs,
+
+    /// Accept postures outside the ranges of motion.
+    #[arg(long)]
+    pub allow_any_posture: bool,
+
+    /// Weight held at the grip, N (lbf with --units us); its mass moves with the grip.
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
+    pub load: Option<String>,
+
+    #[command(flatten)]
+    pub choices: ChoiceArgs,
+
+    /// Accepted so that a `dynamic` command line runs unchanged; the engine has no
+    /// formulation, and it is only echoed in the choices.
+    #[command(flatten)]
+    pub dynamics: DynamicChoiceArgs,
+
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// A sim input error as the CLI names it: `--dt`, `--iterations`, `--probe`.
+pub fn option_error(e: SimError) -> ModelError {
+    match e {
+        SimError::Invalid {
+            field,
+            value,
+            expected,
+        } => {
+            let field = match field.as_str() {
+                "dt" | "iterations" | "probe" => format!("--{field}"),
+                _ => field,
+            };
+            ModelError::new(field, value, expected)
+        }
+        SimError::Model(e) => e,
+    }
+}
+
+/// The probe and its settings from the command line, checked.
+pub fn probe_settings(
+    probe: &str,
+    dt: Option<&str>,
+    iterations: Option<&str>,
+) -> Result<(ProbeKind, ProbeSettings), ModelError> {
+    let kind = ProbeKind::from_str(probe.trim()).map_err(option_error)?;
+    let mut settings = ProbeSettings::default_for(kind);
+    if let Some(dt) = dt {
+        settings.dt = parse_number("--dt", dt)?;
+    }
+    if let Some(n) = iterations {
+        settings.iterations = n.trim().parse::<usize>().map_err(|_| {
+            ModelError::new(
+                "--iterations",
+                format!("'{n}'"),
+                "a whole number of solver iterations, 1 or more",
+            )
+        })?;
+    }
+    let settings = settings.validate().map_err(option_error)?;
+    Ok((kind, settings))
+}

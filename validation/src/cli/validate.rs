@@ -1,0 +1,37 @@
+//! The options of `sagittal validate`.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+/// Options of `validate`.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// Random static cases in the sample (motions: a tenth as many, at least two).
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub cases: Option<String>,
+
+    /// Seed of the random sample: the same seed draws the same cases.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub seed: Option<String>,
+
+    /// Directory of the report.
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    pub out: PathBuf,
+
+    /// Five times the random cases, 300 random postures and four random motions for the
+    /// constraint probe.
+    #[arg(long)]
+    pub thorough: bool,
+
+    /// Run every seeded fault of the model against the inverse probe and report whether each
+    /// is caught.
+    #[arg(long)]
+    pub faults: bool,
+
+    /// Run the whole suite with one seeded fault switched on in the model (a name from
+    /// --faults' list, or literal-formulation): the report must fail, which shows end to end
+    /// that it can.
+    #[arg(long, value_name = "FAULT")]
+    pub inject_fault: Option<String>,
+}

@@ -1,0 +1,36 @@
+//! `sagittal diff`: two golden sets, golden files or JSON reports compared channel by channel.
+
+use std::io::Write;
+
+use anyhow::Result;
+use sagittal_model::ModelError;
+
+use crate::cli::inputs;
+use crate::cli::DiffArgs;
+use crate::commands::golden::print_changes;
+use crate::error::Finding;
+use crate::regression::golden;
+
+pub fn run(args: &DiffArgs, out: &mut dyn Write) -> Result<()> {
+    let tolerance = inputs::parse_number("--tolerance", &args.tolerance)?;
+    if tolerance < 0.0 {
+        return Err(ModelError::new(
+            "--tolerance",
+            tolerance,
+            "a relative tolerance of 0 or more",
+        )
+        .into());
+    }
+    let (a, b) = (golden::read_json(&args.a)?, golden::read_json(&args.b)?);
+    golden::check_same_schema(&a, &b, "")?;
+    let changes = golden::compare(&a, &b, tolerance);
+    print_changes(out, "diff", &changes)?;
+    if !changes.is_empty() {
+        return Err(Finding(format!(
+            "{} channel(s) moved beyond {tolerance:e}",
+            changes.len()
+        ))
+        .into());
+    }
+    Ok(())
+}

@@ -1,0 +1,104 @@
+//! The subcommands, one file each: glue from parsed arguments to the model, the probes and the
+//! reports, and back to a printout, a JSON document or a file. No mechanics and no rendering
+//! here: every number comes from `sagittal_model` or `sagittal_sim`, every text from `report`.
+//! Nothing in the crate depends on this layer but the binary.
+
+use std::io::Write;
+
+use anyhow::Result;
+use sagittal_model::ModelError;
+
+use crate::cli::{Cli, Command};
+
+mod critical;
+mod diff;
+mod dynamic;
+mod golden;
+mod reproduce;
+mod simulate;
+mod static_posture;
+mod validate;
+
+/// Runs one parsed command line, writing its output to `out`.
+pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
+    match cli.command {
+        Command::Static(args) => static_posture::run(
+            &static_posture::StaticInputs {
+                body: &args.body,
+                choices: &args.choices,
+                formulation: None,
+                output: &args.output,
+                posture: &args.posture,
+                allow_any_posture: args.allow_any_posture,
+                load: args.load.as_deref(),
+                figure: args.figure.as_deref(),
+            },
+            "static",
+            out,
+        ),
+        Command::MaxLoad(args) => {
+            if let Some(load) = &args.load {
+                return Err(ModelError::new(
+                    "--load",
+                    load,
+                    "no --load with max-load, which solves for the load",
+                )
+                .into());
+            }
+            if args.dynamic {
+                dynamic::run(
+                    &dynamic::DynamicInputs {
+                        body: &args.body,
+                        choices: &args.choices,
+                        formulation: args.dynamics.formulation,
+                        output: &args.output,
+                        motion: &args.motion,
+                        allow_any_posture: args.allow_any_posture,
+                        load: None,
+                        csv: None,
+                        plot: args.figure.as_deref(),
+                    },
+                    "max-load",
+                    out,
+                )
+            } else {
+                let posture = args.posture.as_deref().unwrap_or_default();
+                static_posture::run(
+                    &static_posture::StaticInputs {
+                        body: &args.body,
+                        choices: &args.choices,
+                        formulation: Some(args.dynamics.formulation),
+                        output: &args.output,
+                        posture,
+                        allow_any_posture: args.allow_any_posture,
+                        load: None,
+                        figure: args.figure.as_deref(),
+                    },
+                    "max-load",
+                    out,
+                )
+            }
+        }
+        Command::Dynamic(args) => dynamic::run(
+            &dynamic::DynamicInputs {
+                body: &args.body,
+                choices: &args.choices,
+                formulation: args.dynamics.formulation,
+                output: &args.output,
+                motion: &args.motion,
+                allow_any_posture: args.allow_any_posture,
+                load: args.load.as_deref(),
+                csv: args.csv.as_deref(),
+                plot: args.plot.as_deref(),
+            },
+            "dynamic",
+            out,
+        ),
+        Command::Critical(args) => critical::run(&args, out),
+        Command::Golden(args) => golden::run(&args, out),
+        Command::Diff(args) => diff::run(&args, out),
+        Command::Simulate(args) => simulate::run(&args, out),
+        Command::Validate(args) => validate::run(&args, out),
+        Command::Reproduce(args) => reproduce::run(args.what, out),
+    }
+}

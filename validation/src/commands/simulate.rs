@@ -1,0 +1,251 @@
+//! `sagittal simulate`: one of the rapier2d probes run on the same inputs as `static` and
+//! `dynamic` — body, posture or motion, load, sampling — printed in their output shapes, so any
+//! output of the model can be put beside the engine's with nothing but the CLI.
+//!
+//! What comes from where. The joint loads are the probe's (rapier's machinery, crate `sim`).
+//! The L5/S1 figures are the probe's L5/S1 force and moment put through the model's muscle
+//! rule ([`sagittal_model::compression::l5s1`]), the same rule the model's report uses. The
+//! joint positions and the link table are the model's geometry of the posture (the probes
+//! report loads only); the link states (θ, ω, α) are the motion's, the model's *inputs*.
+//!
+//! The replay probe needs joint torques: it replays the inverse probe's joint moments on the
+//! same motion (the forward–inverse round trip), so the loads printed are the inverse probe's
+//! and the finding is the followed motion's deviation from the prescribed one, per instant.
+//!
+//! A probe that diverges or produces a non-finite number prints its metadata and health, no
+//! loads, and returns a [`Finding`] (exit code 1). Impossible settings are input errors (exit
+//! code 2) naming the option.
+
+use std::io::Write;
+
+use anyhow::Result;
+use sagittal_model::compression::l5s1;
+use sagittal_model::evaluation::resolve_posture;
+use sagittal_model::motion_analysis::{link_motions, DynamicAnalysis, Instant};
+use sagittal_model::{
+    Body, Evaluation, Joint, JointLoads, Kinematics, L5S1Shares, Link, LinkMotion, ModelError,
+    Options, SafeLoadInterval, Vec2,
+};
+use serde::Serialize;
+
+use crate::cli::inputs::{self, with_posture_hint};
+use crate::cli::motion as motion_input;
+use crate::cli::simulate::{option_error, probe_settings, SimulateArgs};
+use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
+use crate::error::Finding;
+use crate::report::dynamic_case::DynamicCase;
+use crate::report::static_case::StaticCase;
+use crate::units::Units;
+
+/// The JSON schema of a probe run that produced no loads.
+pub const FAILURE_SCHEMA: &str = "sagittal/simulate-failure/1";
+
+/// `static`'s or `dynamic`'s document (`R`) with the probe.
+#[derive(Debug, Serialize)]
+pub struct Simulated<R> {
+    #[serde(flatten)]
+    pub report: R,
+    pub probe: ProbeJson,
+}
+
+/// Writes a simulated case: the model's document with the probe as JSON, or its text with the
+/// probe's.
+fn write_simulated<R: Serialize>(
+    out: &mut dyn Write,
+    json: bool,
+    report: impl FnOnce() -> R,
+    text: impl FnOnce() -> String,
+    probe: ProbeJson,
+) -> Result<()> {
+    if json {
+        serde_json::to_writer_pretty(
+            &mut *out,
+            &Simulated {
+                report: report(),
+                probe,
+            },
+        )?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", text())?;
+        write!(out, "{}", probe.to_text())?;
+    }
+    Ok(())
+}
+
+/// A probe run without loads.
+#[derive(Debug, Serialize)]
+pub struct SimulateFailure {
+    pub schema: &'static str,
+    pub command: &'static str,
+    pub probe: ProbeJson,
+    pub messages: Vec<String>,
+}
+
+/// An instant's evaluation with the probe's loads: the model's geometry of the posture, the
+/// probe's total joint loads, and L5/S1 from them by the model's muscle rule.
+fn probe_evaluation(
+    body: &Body,
+    motion: &LinkMotion,
+    loads: &JointLoads,
+    load: f64,
+    options: &Options,
+    moving: bool,
+) -> Evaluation {
+    // Positions only are read from these kinematics; with `moving` false the rates are
+    // not read at all.
+    let kinematics = if moving {
+        Kinematics::new(body, motion, Vec2::zeros(), options.formulation, None)
+    } else {
+        Kinematics::at_rest(body, motion, Vec2::zeros(), options.formulation, None)
+    };
+    let j = Joint::L5S1.index();
+    Evaluation {
+        kinematics,
+        load,
+        loads: *loads,
+        l5s1: l5s1(
+            loads.force[j],
+            loads.moment[j],
+            kinematics.direction[Link::Torso.index()],
+            options.limit.newtons(body.anthropometry.sex),
+        ),
+        l5s1_shares: L5S1Shares::NOT_SPLIT,
+    }
+}
+
+/// Writes the failure and returns the finding.
+fn report_failure(run: &ProbeRun, json: bool, out: &mut dyn Write) -> Result<()> {
+    let probe = ProbeJson::new(run);
+    let message = format!(
+        "the {} probe failed ({}): no loads reported",
+        run.metadata.probe,
+        run.health.describe()
+    );
+    if json {
+        serde_json::to_writer_pretty(
+            &mut *out,
+            &SimulateFailure {
+                schema: FAILURE_SCHEMA,
+                command: "simulate",
+                probe,
+                messages: vec![message.clone()],
+            },
+        )?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", probe.to_text())?;
+        writeln!(out, "note: {message}")?;
+    }
+    Err(Finding(message).into())
+}
+
+/// `sagittal simulate`.
+pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
+    let units: Units = args.output.units.into();
+    let (kind, settings) =
+        probe_settings(&args.probe, args.dt.as_deref(), args.iterations.as_deref())?;
+    let body = inputs::body(&args.body, &args.choices, units)?;
+    let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
+    options.formulation = match args.dynamics.formulation {
+        crate::cli::FormulationArg::NewtonEuler => sagittal_model::Formulation::NewtonEuler,
+        crate::cli::FormulationArg::Literal => sagittal_model::Formulation::Literal,
+    };
+    let load = inputs::load(args.load.as_deref(), units)?;
+    let pelvis_fraction = inputs::pelvis_fraction(&args.choices)?;
+
+    if let Some(text) = &args.posture {
+        let posture = inputs::posture(text)?;
+        let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
+        let states = [(0.0, LinkMotion::at_rest(link_angles))];
+        // A posture is one instant: nothing between samples.
+        let run = run_probe(kind, &body, load, &states, None, &settings).map_err(option_error)?;
+        let Some(loads) = &run.loads else {
+            return report_failure(&run, args.output.json, out);
+        };
+        let evaluation =
+            probe_evaluation(&body, &states[0].1, &loads[0].loads, load, &options, false);
+        let case = StaticCase {
+            command: "simulate",
+            body: &body,
+            options: &options,
+            pelvis_fraction,
+            posture,
+            link_angles,
+            evaluation,
+            max_load: None,
+            min_safe_load: None,
+        };
+        return write_simulated(
+            out,
+            args.output.json,
+            || case.to_json(),
+            || case.to_text(units),
+            ProbeJson::new(&run),
+        );
+    }
+
+    let m = &args.motion;
+    if m.from.is_none() && m.motion.is_none() {
+        return Err(ModelError::new(
+            "--posture/--from/--motion",
+            "none given",
+            "a static --posture ANGLES, or a motion: --from ANGLES --to ANGLES with --duration \
+             or --mean-velocity, or --motion FILE",
+        )
+        .into());
+    }
+    let motion = motion_input::motion(m)?;
+    let states =
+        link_motions(&body, &motion.motion, &motion.times, &options).map_err(with_posture_hint)?;
+    // The samples' own trajectory, so the constraint probe's targets between samples are exact.
+    let lengths = &body.anthropometry.lengths;
+    let trajectory = |t| {
+        motion
+            .motion
+            .link_motion(t, options.trunk_split, lengths.pelvis, lengths.torso)
+    };
+    let run = run_probe(kind, &body, load, &states, Some(&trajectory), &settings)
+        .map_err(option_error)?;
+    let Some(loads) = &run.loads else {
+        return report_failure(&run, args.output.json, out);
+    };
+    let instants: Vec<Instant> = states
+        .iter()
+        .zip(loads)
+        .map(|(&(t, m), l)| Instant {
+            t,
+            motion: m,
+            evaluation: probe_evaluation(&body, &m, &l.loads, load, &options, true),
+        })
+        .collect();
+    let peak = sagittal_model::motion_analysis::peak_index(&instants);
+    let analysis = DynamicAnalysis {
+        instants,
+        peak,
+        // The engine gives no safe-load interval (that is the model's exact solve); the
+        // dynamic report reads it only for max-load, which `simulate` is not.
+        safe_loads: SafeLoadInterval::ALL,
+    };
+    let case = DynamicCase {
+        command: "simulate",
+        body: &body,
+        options: &options,
+        pelvis_fraction,
+        form: motion.form,
+        fit: motion.motion.fitted_by().map(|f| f.name()),
+        residual: motion.residual,
+        start_time: motion.motion.start_time(),
+        duration: motion.motion.duration(),
+        analysis: &analysis,
+        max_load: None,
+        min_safe_load: None,
+    };
+    write_simulated(
+        out,
+        args.output.json,
+        || case.to_json(),
+        || case.to_text(units),
+        ProbeJson::new(&run),
+    )
+}

@@ -1,0 +1,98 @@
+//! `sagittal static` (menu option 3) and `max-load` on a posture (menu option 4): evaluate the
+//! posture, solve the safe load where asked, print the report and draw the figure.
+
+use std::io::Write;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use sagittal_model::evaluation::resolve_posture;
+use sagittal_model::{evaluate_static, MaxLoad};
+
+use crate::cli::inputs::{self, with_posture_hint};
+use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, OutputArgs};
+use crate::files::check_writable;
+use crate::report::figure::write_stick_figure;
+use crate::report::static_case::StaticCase;
+use crate::units::Units;
+
+/// What the static commands read, from whichever subcommand's arguments.
+pub(crate) struct StaticInputs<'a> {
+    pub body: &'a BodyArgs,
+    pub choices: &'a ChoiceArgs,
+    pub formulation: Option<FormulationArg>,
+    pub output: &'a OutputArgs,
+    pub posture: &'a str,
+    pub allow_any_posture: bool,
+    pub load: Option<&'a str>,
+    pub figure: Option<&'a Path>,
+}
+
+pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
+    let units: Units = args.output.units.into();
+    if let Some(path) = args.figure {
+        check_writable("--figure", path)?;
+    }
+    let body = inputs::body(args.body, args.choices, units)?;
+    let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
+    if let Some(f) = args.formulation {
+        options.formulation = inputs::formulation(f);
+    }
+    let posture = inputs::posture(args.posture)?;
+    let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
+    let given_load = inputs::load(args.load, units)?;
+
+    // max-load reports the joint loads with the largest safe load in the hands.
+    let unloaded = evaluate_static(&body, &posture, given_load, &options)?;
+    let (evaluation, max_load, min_safe_load) = if command == "max-load" {
+        let safe = unloaded.safe_loads();
+        let max = safe.max_load();
+        let at = match max {
+            MaxLoad::Largest(w) => w,
+            _ => safe.smallest_above_zero().unwrap_or(0.0),
+        };
+        (
+            evaluate_static(&body, &posture, at, &options)?,
+            Some(max),
+            safe.smallest_above_zero(),
+        )
+    } else {
+        (unloaded, None, None)
+    };
+
+    let case = StaticCase {
+        command,
+        body: &body,
+        options: &options,
+        pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        posture,
+        link_angles,
+        evaluation,
+        max_load,
+        min_safe_load,
+    };
+
+    if let Some(path) = args.figure {
+        let l = &case.evaluation.l5s1;
+        let caption = format!(
+            "L5/S1 compression {:.0} N, limit {:.0} N ({})",
+            l.compression,
+            l.limit,
+            if l.within_limit { "within" } else { "over" }
+        );
+        write_stick_figure(
+            path,
+            &case.evaluation.kinematics,
+            case.evaluation.load,
+            &caption,
+        )
+        .with_context(|| format!("--figure {}", path.display()))?;
+    }
+
+    if args.output.json {
+        serde_json::to_writer_pretty(&mut *out, &case.to_json())?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", case.to_text(units))?;
+    }
+    Ok(())
+}

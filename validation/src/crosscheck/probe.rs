@@ -1,0 +1,288 @@
+//! One rapier2d probe run on the model's inputs — body, load, the motion's link states — and
+//! its metadata, health and loads as JSON and text, for `sagittal simulate` and the suite.
+//!
+//! What comes from where. The joint loads are the probe's (rapier's machinery, crate `sim`).
+//! The replay probe needs joint torques: it replays the inverse probe's joint moments on the
+//! same motion (the forward–inverse round trip), so the loads printed are the inverse probe's
+//! and the finding is the followed motion's deviation from the prescribed one, per instant.
+
+use std::fmt::Write as _;
+
+use sagittal_model::links::JOINT_COUNT;
+use sagittal_model::{Body, LinkMotion};
+use sagittal_sim::{
+    probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay, Health,
+    ProbeKind, ProbeMetadata, ProbeReport, ProbeSettings, SimError,
+};
+use serde::Serialize;
+
+/// Where a `simulate` document's numbers come from.
+pub const SOURCES: &str =
+    "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads through \
+    the model's muscle rule; positions and link table: the model's geometry of the posture \
+    (the probes report loads only); link states: the motion (the model's inputs)";
+
+/// What a probe run produced: the loads per instant, with the replay's followed motion.
+pub struct ProbeRun {
+    pub metadata: ProbeMetadata,
+    pub health: Health,
+    /// `None` exactly when `health` is not ok.
+    pub loads: Option<Vec<BodyLoads>>,
+    /// For the replay: the inverse probe that supplied the torques.
+    pub torques_from: Option<ProbeMetadata>,
+    /// For the replay: the motion it followed.
+    pub followed: Option<BodyReplay>,
+}
+
+/// Runs `kind` on `body` with `load` newtons along `states`, sampled from `trajectory` when
+/// given (the constraint probe then takes its motor targets between samples from it). For the
+/// replay, the torques are the inverse probe's joint moments, at the inverse probe's default
+/// (exact) dt, on the trajectory at every replay step when given, else on the states (linear
+/// between them); the replay itself runs at `settings`.
+pub fn run_probe(
+    kind: ProbeKind,
+    body: &Body,
+    load: f64,
+    states: &[(f64, LinkMotion)],
+    trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
+    settings: &ProbeSettings,
+) -> Result<ProbeRun, SimError> {
+    let from_report = |r: ProbeReport<Vec<BodyLoads>>| ProbeRun {
+        metadata: r.metadata,
+        health: r.health,
+        loads: r.output,
+        torques_from: None,
+        followed: None,
+    };
+    match kind {
+        ProbeKind::Inverse | ProbeKind::Constraint => Ok(from_report(probe_body_along(
+            kind, body, load, states, trajectory, settings,
+        )?)),
+        ProbeKind::Replay => {
+            let inverse = probe_body(
+                ProbeKind::Inverse,
+                body,
+                load,
+                states,
+                &ProbeSettings::default_for(ProbeKind::Inverse),
+            )?;
+            let Some(loads) = inverse.output else {
+                // The torques could not be obtained: the inverse probe's failure is the run's.
+                return Ok(from_report(ProbeReport {
+                    metadata: inverse.metadata,
+                    health: inverse.health,
+                    output: None,
+                }));
+            };
+            let replay = match trajectory {
+                // Each replay step driven by the inverse probe's moments at its own instant:
+                // no torque interpolation between samples. A failure there is a NaN row, which
+                // the replay reports as its health.
+                Some(f) => {
+                    let at = |t: f64| {
+                        probe_body(
+                            ProbeKind::Inverse,
+                            body,
+                            load,
+                            &[(t, f(t))],
+                            &ProbeSettings::default_for(ProbeKind::Inverse),
+                        )
+                        .ok()
+                        .and_then(|r| r.output)
+                        .map_or([f64::NAN; JOINT_COUNT], |l| l[0].loads.moment)
+                    };
+                    replay_body_along(body, load, states, &at, settings)?
+                }
+                // Torques at the samples only: linear between them.
+                None => {
+                    let torques: Vec<[f64; JOINT_COUNT]> =
+                        loads.iter().map(|l| l.loads.moment).collect();
+                    replay_body(body, load, states, &torques, settings)?
+                }
+            };
+            let ok = replay.health.is_ok();
+            Ok(ProbeRun {
+                metadata: replay.metadata,
+                health: replay.health,
+                loads: ok.then_some(loads),
+                torques_from: Some(inverse.metadata),
+                followed: replay.output,
+            })
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+pub struct HealthJson {
+    /// `ok`, `non-finite` or `diverged`.
+    pub status: &'static str,
+    pub message: String,
+    /// s, where the probe failed.
+    pub t: Option<f64>,
+    pub quantity: Option<String>,
+    pub value: Option<f64>,
+    pub limit: Option<f64>,
+}
+
+impl From<&Health> for HealthJson {
+    fn from(h: &Health) -> Self {
+        let message = h.describe();
+        match h {
+            Health::Ok => HealthJson {
+                status: "ok",
+                message,
+                t: None,
+                quantity: None,
+                value: None,
+                limit: None,
+            },
+            Health::NonFinite { t, quantity } => HealthJson {
+                status: "non-finite",
+                message,
+                t: Some(*t),
+                quantity: Some(quantity.clone()),
+                value: None,
+                limit: None,
+            },
+            Health::Diverged {
+                t,
+                quantity,
+                value,
+                limit,
+            } => HealthJson {
+                status: "diverged",
+                message,
+                t: Some(*t),
+                quantity: Some(quantity.clone()),
+                value: Some(*value),
+                limit: Some(*limit),
+            },
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+pub struct MetadataJson {
+    pub probe: &'static str,
+    pub rapier_version: &'static str,
+    pub precision: &'static str,
+    /// s
+    pub requested_dt: f64,
+    /// s: the largest step actually taken.
+    pub dt: f64,
+    pub iterations: usize,
+    pub steps: usize,
+    pub sampling: &'static str,
+    /// s
+    pub wall_time: f64,
+}
+
+impl From<&ProbeMetadata> for MetadataJson {
+    fn from(m: &ProbeMetadata) -> Self {
+        MetadataJson {
+            probe: m.probe.name(),
+            rapier_version: m.rapier_version,
+            precision: m.precision,
+            requested_dt: m.requested_dt,
+            dt: m.dt,
+            iterations: m.iterations,
+            steps: m.steps,
+            sampling: m.sampling,
+            wall_time: m.wall_time.as_secs_f64(),
+        }
+    }
+}
+
+/// The replay's followed motion at one instant.
+#[derive(Debug, Serialize)]
+pub struct FollowedJson {
+    /// s
+    pub t: f64,
+    /// degrees: max over links of |θ followed − θ prescribed|.
+    pub angle_deviation: f64,
+    /// deg/s: max over links of |ω followed − ω prescribed|.
+    pub omega_deviation: f64,
+    /// degrees, the links from the lower leg to the hand.
+    pub angles: Vec<f64>,
+}
+
+/// The `probe` object added to the static and dynamic documents.
+#[derive(Debug, Serialize)]
+pub struct ProbeJson {
+    #[serde(flatten)]
+    pub metadata: MetadataJson,
+    pub health: HealthJson,
+    /// Where the document's numbers come from.
+    pub sources: &'static str,
+    /// The replay's torques: the inverse probe that produced them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub torques_from: Option<MetadataJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub followed: Option<Vec<FollowedJson>>,
+}
+
+impl ProbeJson {
+    pub fn new(run: &ProbeRun) -> Self {
+        ProbeJson {
+            metadata: MetadataJson::from(&run.metadata),
+            health: HealthJson::from(&run.health),
+            sources: SOURCES,
+            torques_from: run.torques_from.as_ref().map(MetadataJson::from),
+            followed: run.followed.as_ref().map(|f| {
+                f.samples
+                    .iter()
+                    .zip(f.angle_deviation.iter().zip(&f.omega_deviation))
+                    .map(|(s, (da, dw))| FollowedJson {
+                        t: s.t,
+                        angle_deviation: da.to_degrees(),
+                        omega_deviation: dw.to_degrees(),
+                        angles: s.angle.iter().map(|a| a.to_degrees()).collect(),
+                    })
+                    .collect()
+            }),
+        }
+    }
+
+    /// The printed probe lines.
+    pub fn to_text(&self) -> String {
+        let m = &self.metadata;
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "Probe: {} (rapier2d {} {}), dt {:e} s (requested {:e} s), {} iteration(s), {} \
+             steps, {:.3} s; health: {}",
+            m.probe,
+            m.rapier_version,
+            m.precision,
+            m.dt,
+            m.requested_dt,
+            m.iterations,
+            m.steps,
+            m.wall_time,
+            self.health.message
+        );
+        let _ = writeln!(s, "Probe sampling: {}", m.sampling);
+        let _ = writeln!(s, "Sources: {}", self.sources);
+        if let Some(t) = &self.torques_from {
+            let _ = writeln!(
+                s,
+                "Replayed torques: the {} probe's joint moments on the same motion (dt {:e} s)",
+                t.probe, t.dt
+            );
+        }
+        if let Some(f) = &self.followed {
+            let _ = writeln!(
+                s,
+                "Followed motion, deviation from the prescribed one (max over links):"
+            );
+            for i in f {
+                let _ = writeln!(
+                    s,
+                    "  t = {:.4} s: |Δθ| {:.3e} deg, |Δω| {:.3e} deg/s",
+                    i.t, i.angle_deviation, i.omega_deviation
+                );
+            }
+        }
+        s
+    }
+}
