@@ -1,6 +1,7 @@
 //! The `sagittal` binary: parse, run, and turn every error into one line: exit code 1 for a
 //! finding, 2 for bad input.
 
+use std::io::Write as _;
 use std::process::ExitCode;
 
 use clap::error::ErrorKind;
@@ -31,8 +32,14 @@ fn main() -> ExitCode {
         },
     };
     let mut stdout = std::io::stdout().lock();
-    match run(cli, &mut stdout) {
+    // The last of the output may still sit in the buffer: a closed pipe shows up here too.
+    let result = run(cli, &mut stdout).and_then(|()| Ok(stdout.flush()?));
+    match result {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader went away (`sagittal … | head -1`): what it wanted it has, so the program
+        // ends quietly and successfully, as `cat` and `rg` do. Rust ignores SIGPIPE, so the
+        // closed pipe arrives as this error from whichever write came first.
+        Err(e) if closed_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             // A finding (a probe that failed, a discrepancy over tolerance) exits with 1; bad
             // input with 2.
@@ -42,4 +49,18 @@ fn main() -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+/// Whether `e` is, or was caused by, a write to a pipe whose reader has closed it. serde_json
+/// keeps the I/O error inside its own (its `source` skips it), so it is asked directly.
+fn closed_pipe(e: &anyhow::Error) -> bool {
+    use std::io::ErrorKind::BrokenPipe;
+    e.chain().any(|cause| {
+        cause
+            .downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == BrokenPipe)
+            || cause
+                .downcast_ref::<serde_json::Error>()
+                .is_some_and(|json| json.io_error_kind() == Some(BrokenPipe))
+    })
 }

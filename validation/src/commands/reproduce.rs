@@ -8,6 +8,7 @@ use crate::cli::ReproduceWhat;
 use crate::files::check_writable;
 use crate::paper;
 use crate::report::figure::write_fig5_plot;
+use crate::report::number::without_negative_zeros;
 
 pub(crate) fn run(what: ReproduceWhat, out: &mut dyn Write) -> Result<()> {
     match what {
@@ -17,7 +18,11 @@ pub(crate) fn run(what: ReproduceWhat, out: &mut dyn Write) -> Result<()> {
                 serde_json::to_writer_pretty(&mut *out, &report)?;
                 writeln!(out)?;
             } else {
-                write!(out, "{}", paper::table3_text(&report))?;
+                write!(
+                    out,
+                    "{}",
+                    without_negative_zeros(&paper::table3_text(&report))
+                )?;
             }
             Ok(())
         }
@@ -33,7 +38,11 @@ pub(crate) fn run(what: ReproduceWhat, out: &mut dyn Write) -> Result<()> {
                 serde_json::to_writer_pretty(&mut *out, &report)?;
                 writeln!(out)?;
             } else {
-                write!(out, "{}", paper::fig5::text(&report))?;
+                write!(
+                    out,
+                    "{}",
+                    without_negative_zeros(&paper::fig5::text(&report))
+                )?;
             }
             Ok(())
         }

@@ -53,6 +53,7 @@ pub struct Simulated<R> {
 fn write_simulated<R: Serialize>(
     out: &mut dyn Write,
     json: bool,
+    what: &str,
     report: impl FnOnce() -> R,
     text: impl FnOnce() -> String,
     probe: ProbeJson,
@@ -67,7 +68,12 @@ fn write_simulated<R: Serialize>(
         )?;
         writeln!(out)?;
     } else {
-        write!(out, "{}", text())?;
+        // The model's printout opens with the line naming its menu option; `simulate` is not
+        // that option, so its own line (the command and the probe) takes its place.
+        let text = text();
+        let rest = text.split_once('\n').map_or("", |(_, rest)| rest);
+        writeln!(out, "{}", probe.title(what))?;
+        write!(out, "{rest}")?;
         write!(out, "{}", probe.to_text())?;
     }
     Ok(())
@@ -134,6 +140,7 @@ fn report_failure(run: &ProbeRun, json: bool, out: &mut dyn Write) -> Result<()>
         )?;
         writeln!(out)?;
     } else {
+        writeln!(out, "{}", probe.title("the given case"))?;
         write!(out, "{}", probe.to_text())?;
         writeln!(out, "note: {message}")?;
     }
@@ -179,6 +186,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         return write_simulated(
             out,
             args.output.json,
+            "a static posture",
             || case.to_json(),
             || case.to_text(units),
             ProbeJson::new(&run),
@@ -244,6 +252,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     write_simulated(
         out,
         args.output.json,
+        "a motion",
         || case.to_json(),
         || case.to_text(units),
         ProbeJson::new(&run),

@@ -244,6 +244,16 @@ impl ProbeJson {
     }
 
     /// The printed probe lines.
+    /// The first line of `simulate`'s printout: the command and its probe, for `what` (a
+    /// static posture, a motion).
+    pub fn title(&self, what: &str) -> String {
+        format!(
+            "sagittal simulate — the {} probe (rapier2d {} {}) on {what}: the engine's joint \
+             loads in the model's report",
+            self.metadata.probe, self.metadata.rapier_version, self.metadata.precision
+        )
+    }
+
     pub fn to_text(&self) -> String {
         let m = &self.metadata;
         let mut s = String::new();
@@ -283,6 +293,6 @@ impl ProbeJson {
                 );
             }
         }
-        s
+        crate::report::number::without_negative_zeros(&s)
     }
 }

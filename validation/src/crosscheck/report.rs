@@ -10,6 +10,7 @@ use plotters::prelude::*;
 
 use crate::crosscheck::metrics::{Channel, CHANNELS};
 use crate::crosscheck::suite::{PlotData, ValidationReport};
+use crate::report::number::without_negative_zeros;
 
 fn verdict(pass: bool) -> &'static str {
     if pass {
@@ -17,6 +18,12 @@ fn verdict(pass: bool) -> &'static str {
     } else {
         "FAIL"
     }
+}
+
+/// Text for a Markdown table cell: a `|` inside it (`|omega|`) would end the cell, so it is
+/// escaped as GFM tables read it.
+fn cell(text: &str) -> String {
+    text.replace('|', "\\|")
 }
 
 /// The lines printed on the terminal.
@@ -86,7 +93,7 @@ pub fn markdown(r: &ValidationReport) -> String {
             sec.max_relative_error,
             verdict(sec.pass),
             sec.failures,
-            sec.tolerance_rule
+            cell(sec.tolerance_rule)
         );
     }
     let _ = writeln!(s, "\n## Worst cases\n");
@@ -144,16 +151,17 @@ pub fn markdown(r: &ValidationReport) -> String {
     let _ = writeln!(
         s,
         "| case | relative error at dt = 1, 2, 4 ms | observed order | fitted order | \
-         Richardson at dt → 0 | peak compression: observed order, extrapolated − model (N), GCI |"
+         Richardson at dt → 0 | peak compression: observed order | extrapolated − model (N) \
+         | GCI |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
     for c in &r.convergence {
         let e = &c.relative_error;
         let opt = |v: Option<f64>, p: usize| v.map(|x| format!("{x:.p$e}")).unwrap_or("—".into());
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {}, {}, {} |",
-            c.case,
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
+            cell(&c.case),
             e.engine
                 .iter()
                 .map(|v| format!("{v:.2e}"))
@@ -182,18 +190,22 @@ pub fn markdown(r: &ValidationReport) -> String {
                 if f.detected { "yes" } else { "**no**" },
                 f.error,
                 f.tolerance,
-                f.worst_case
+                cell(&f.worst_case)
             );
         }
     }
     let _ = writeln!(s, "\n## The paper's results\n");
     let _ = writeln!(s, "### Case study 2, Table 3 (static maximum loads)\n");
     let _ = writeln!(s, "```");
-    s.push_str(&crate::paper::table3_text(&r.paper.table3));
+    s.push_str(&without_negative_zeros(&crate::paper::table3_text(
+        &r.paper.table3,
+    )));
     let _ = writeln!(s, "```\n");
     let _ = writeln!(s, "### Case study 1, Fig. 5\n");
     let _ = writeln!(s, "```");
-    s.push_str(&crate::paper::fig5::text(&r.paper.case_study_1));
+    s.push_str(&without_negative_zeros(&crate::paper::fig5::text(
+        &r.paper.case_study_1,
+    )));
     let _ = writeln!(s, "```\n");
     let _ = writeln!(
         s,

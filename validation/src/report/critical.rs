@@ -385,7 +385,7 @@ pub fn to_text(
         "Columns: worst = highest compression at the load; best = largest safe load (the most \
          favourable posture); all = the largest load safe in every kept posture of the band."
     );
-    s
+    crate::report::number::without_negative_zeros(&s)
 }
 
 /// The SVG: per band, the worst posture's compression (the upper envelope) against grip

@@ -5,15 +5,42 @@
 
 use std::fmt::Write as _;
 
+use sagittal_model::critical::range::height_above_floor;
 use sagittal_model::motion::FitResidual;
 use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
 use sagittal_model::{Body, Joint, Link, MaxLoad, Options, Posture};
 use serde::Serialize;
 
+use crate::report::number::{csv_number, kind_scales};
 use crate::report::static_case::{
     BodyJson, ChoicesJson, JointJson, L5S1Json, LinkJson, LoadJson, MaxLoadJson,
 };
 use crate::units::Units;
+
+/// The kind of quantity of each CSV column, in `write_csv`'s order, for rounding each against
+/// its kind's scale: time, link angles, ω, α, joint positions, forces, moments; L5/S1's four
+/// figures are forces.
+const CSV_KINDS: [usize; 1 + 8 * 3 + 7 * 5 + 4] = {
+    let (time, angle, omega, alpha, position, force, moment) = (0, 1, 2, 3, 4, 5, 6);
+    let mut kinds = [force; 1 + 8 * 3 + 7 * 5 + 4];
+    kinds[0] = time;
+    let mut k = 0;
+    while k < 8 {
+        kinds[1 + 3 * k] = angle;
+        kinds[2 + 3 * k] = omega;
+        kinds[3 + 3 * k] = alpha;
+        k += 1;
+    }
+    let mut j = 0;
+    while j < 7 {
+        let at = 1 + 8 * 3 + 5 * j;
+        kinds[at] = position;
+        kinds[at + 1] = position;
+        kinds[at + 4] = moment;
+        j += 1;
+    }
+    kinds
+};
 
 /// The JSON schema identifier of the dynamic report.
 pub const SCHEMA: &str = "sagittal/dynamic/1";
@@ -276,7 +303,16 @@ impl DynamicCase<'_> {
         );
         for i in self.instants() {
             let e = &i.evaluation;
-            let _ = writeln!(s, "\nt = {:.4} s", i.t);
+            let _ = writeln!(
+                s,
+                "\nt = {:.4} s, grip {:.3} {} above the floor",
+                i.t,
+                len.to_user(height_above_floor(
+                    e.kinematics.grip.y,
+                    self.body.anthropometry.ankle_height
+                )),
+                len.symbol
+            );
             let _ = writeln!(
                 s,
                 "  {:<10} {:>9} {:>11} {:>12}   {:<9} {:>8} {:>8} {:>9} {:>9} {:>10}",
@@ -355,11 +391,13 @@ impl DynamicCase<'_> {
         for msg in self.messages(units) {
             let _ = writeln!(s, "note: {msg}");
         }
-        s
+        crate::report::number::without_negative_zeros(&s)
     }
 
     /// Every instant as a CSV row: t, each link's angle/omega/alpha (deg, deg/s, deg/s²), each
-    /// joint's x, y, fx, fy, moment, and the L5/S1 figures.
+    /// joint's x, y, fx, fy, moment, and the L5/S1 figures, each to twelve significant digits of
+    /// the largest value of its kind, every force or every position in the file
+    /// ([`CSV_DIGITS`](crate::report::number::CSV_DIGITS)).
     pub fn write_csv<W: std::io::Write>(&self, writer: W) -> csv::Result<()> {
         let mut w = csv::Writer::from_writer(writer);
         let mut header = vec!["t".to_string()];
@@ -383,33 +421,49 @@ impl DynamicCase<'_> {
             ]
             .map(String::from),
         );
+        debug_assert_eq!(
+            header.len(),
+            CSV_KINDS.len() + 1,
+            "a kind per number column"
+        );
         w.write_record(&header)?;
-        for i in self.instants() {
-            let e = &i.evaluation;
-            let mut row = vec![format!("{}", i.t)];
-            for k in 0..8 {
-                row.push(format!("{}", i.motion.angle[k].to_degrees()));
-                row.push(format!("{}", i.motion.omega[k].to_degrees()));
-                row.push(format!("{}", i.motion.alpha[k].to_degrees()));
-            }
-            for k in 0..7 {
-                let p = e.kinematics.joint(k);
-                for v in [
-                    p.x,
-                    p.y,
-                    e.loads.force[k].x,
-                    e.loads.force[k].y,
-                    e.loads.moment[k],
-                ] {
-                    row.push(format!("{v}"));
+        // The numbers first, so that each column is rounded against its own scale.
+        let rows: Vec<(Vec<f64>, bool)> = self
+            .instants()
+            .iter()
+            .map(|i| {
+                let e = &i.evaluation;
+                let mut row = vec![i.t];
+                for k in 0..8 {
+                    row.push(i.motion.angle[k].to_degrees());
+                    row.push(i.motion.omega[k].to_degrees());
+                    row.push(i.motion.alpha[k].to_degrees());
                 }
-            }
-            let l = &e.l5s1;
-            for v in [l.compression, l.muscle_force, l.shear, l.limit] {
-                row.push(format!("{v}"));
-            }
-            row.push(format!("{}", l.within_limit));
-            w.write_record(&row)?;
+                for k in 0..7 {
+                    let p = e.kinematics.joint(k);
+                    row.extend([
+                        p.x,
+                        p.y,
+                        e.loads.force[k].x,
+                        e.loads.force[k].y,
+                        e.loads.moment[k],
+                    ]);
+                }
+                let l = &e.l5s1;
+                row.extend([l.compression, l.muscle_force, l.shear, l.limit]);
+                (row, l.within_limit)
+            })
+            .collect();
+        let numbers: Vec<Vec<f64>> = rows.iter().map(|(r, _)| r.clone()).collect();
+        let scales = kind_scales(&numbers, &CSV_KINDS);
+        for (row, within_limit) in &rows {
+            let mut record: Vec<String> = row
+                .iter()
+                .zip(&scales)
+                .map(|(&v, &scale)| csv_number(v, scale))
+                .collect();
+            record.push(within_limit.to_string());
+            w.write_record(&record)?;
         }
         w.flush()?;
         Ok(())

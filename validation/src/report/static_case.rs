@@ -6,6 +6,7 @@
 use std::fmt::Write as _;
 
 use sagittal_model::anthropometry::Source;
+use sagittal_model::critical::range::height_above_floor;
 use sagittal_model::{Body, Evaluation, Joint, Link, MaxLoad, Options, Posture, Vec2, L5S1};
 use serde::Serialize;
 
@@ -404,11 +405,14 @@ impl StaticCase<'_> {
             self.link_angles[Link::Pelvis.index()],
             self.link_angles[Link::Torso.index()]
         );
-        let _ = writeln!(
+        let _ =
+            writeln!(
             s,
-            "Load: {:.1} {} at the grip ({:.3}, {:.3}) {}",
+            "Load: {:.1} {} at the grip, {:.3} {} above the floor ({:.3}, {:.3}) {} from the ankle",
             force.to_user(e.load),
             force.symbol,
+            len.to_user(height_above_floor(k.grip.y, body.anthropometry.ankle_height)),
+            len.symbol,
             len.to_user(k.grip.x),
             len.to_user(k.grip.y),
             len.symbol
@@ -501,6 +505,6 @@ impl StaticCase<'_> {
         for msg in self.messages(units) {
             let _ = writeln!(s, "note: {msg}");
         }
-        s
+        crate::report::number::without_negative_zeros(&s)
     }
 }
