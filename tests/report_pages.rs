@@ -125,3 +125,210 @@ fn the_cell_splitter_counts_as_a_renderer_does() {
     assert_eq!(cells("| `a|b` | c |").len(), 2);
     assert_eq!(cells("| O(dt*|omega|) | b |").len(), 4);
 }
+
+/// The headless Chromium to test with: `$SAGITTAL_CHROMIUM`, else `chromium` or
+/// `chromium-browser` on the PATH.
+fn chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("SAGITTAL_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .flat_map(|dir| ["chromium", "chromium-browser"].map(|n| dir.join(n)))
+        .find(|p| p.is_file())
+}
+
+/// The viewport a reader's laptop gives the report.
+const WIDTH: u32 = 1024;
+
+/// Runs headless Chromium on `url` with `extra` (`--dump-dom`, `--screenshot=…`), returning
+/// its standard output. Its own profile directory each time, nothing fetched from the network.
+fn browse(browser: &Path, url: &str, height: u32, extra: &[String]) -> String {
+    let profile = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--no-first-run",
+            "--hide-scrollbars",
+            "--virtual-time-budget=10000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .arg(format!("--window-size={WIDTH},{height}"))
+        .args(extra)
+        .arg(url)
+        .output()
+        .unwrap_or_else(|e| panic!("{}: {e}", browser.display()));
+    assert!(
+        out.status.success(),
+        "{} failed: {}",
+        browser.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Measures the page from inside after it loads: the document's width, every element's right
+/// edge, each plot's box, the headings, and every error the page raised (a script error or a
+/// resource that failed to load). The report has no scripts; this one goes into a copy only.
+const PROBE: &str = r#"<script>
+window.__errors = [];
+addEventListener('error', e => __errors.push(String(e.message || (e.target && (e.target.src || e.target.href)))), true);
+addEventListener('load', () => {
+  const d = document.documentElement;
+  const out = {width: d.scrollWidth, height: d.scrollHeight, errors: __errors, wide: [], plots: [], headings: []};
+  for (const el of document.body.querySelectorAll('*')) {
+    const r = el.getBoundingClientRect();
+    if (r.right > innerWidth + 0.5) out.wide.push(el.tagName + ' to ' + Math.round(r.right) + ' px: ' + (el.textContent || '').slice(0, 60));
+  }
+  for (const f of document.querySelectorAll('figure.plot')) {
+    const s = f.querySelector('svg');
+    const r = s ? s.getBoundingClientRect() : {width: 0, height: 0};
+    out.plots.push({width: r.width, height: r.height, marks: s ? s.querySelectorAll('circle,polyline,path,line,polygon,rect').length : 0});
+  }
+  for (const h of document.querySelectorAll('h1, h2, h3')) out.headings.push(h.textContent.trim());
+  const p = document.createElement('pre');
+  p.id = 'probe';
+  p.textContent = JSON.stringify(out);
+  document.body.appendChild(p);
+});
+</script>"#;
+
+fn unescape(html: &str) -> String {
+    html.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&")
+}
+
+/// Every `<figure class="plot">…</figure>` of the report, in order.
+fn plot_figures(html: &str) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut rest = html;
+    while let Some(start) = rest.find("<figure class=\"plot\">") {
+        let end = rest[start..].find("</figure>").expect("closed figure") + start + 9;
+        out.push(&rest[start..end]);
+        rest = &rest[end..];
+    }
+    out
+}
+
+/// A PNG's width and height, from its IHDR chunk.
+fn png_size(bytes: &[u8]) -> (u32, u32) {
+    assert!(bytes.len() > 24 && &bytes[1..4] == b"PNG", "not a PNG");
+    let be = |b: &[u8]| u32::from_be_bytes([b[0], b[1], b[2], b[3]]);
+    (be(&bytes[16..20]), be(&bytes[20..24]))
+}
+
+#[test]
+fn index_html_reads_in_a_real_browser_at_1024_px() {
+    let Some(browser) = chromium() else {
+        // CI installs Chromium and sets SAGITTAL_REQUIRE_BROWSER, so there it cannot pass
+        // by being skipped.
+        assert!(
+            std::env::var_os("SAGITTAL_REQUIRE_BROWSER").is_none(),
+            "SAGITTAL_REQUIRE_BROWSER is set but no chromium was found"
+        );
+        eprintln!("skipped: no chromium");
+        return;
+    };
+    let dir = report();
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(
+        !html.contains("<script"),
+        "the report itself runs no scripts"
+    );
+    let probe_dir = tempfile::tempdir().unwrap();
+    let probed = probe_dir.path().join("index.html");
+    std::fs::write(
+        &probed,
+        html.replacen("<head>", &format!("<head>{PROBE}"), 1),
+    )
+    .unwrap();
+    let dom = browse(
+        &browser,
+        &format!("file://{}", probed.display()),
+        2000,
+        &["--dump-dom".into()],
+    );
+    let start = dom.find("<pre id=\"probe\">").expect("the probe ran") + 16;
+    let end = dom[start..].find("</pre>").unwrap() + start;
+    let page: serde_json::Value = serde_json::from_str(&unescape(&dom[start..end])).unwrap();
+
+    assert_eq!(page["errors"], serde_json::json!([]), "errors on the page");
+    assert!(
+        page["width"].as_u64().unwrap() <= u64::from(WIDTH),
+        "the page is {} px wide",
+        page["width"]
+    );
+    assert_eq!(page["wide"], serde_json::json!([]), "wider than {WIDTH} px");
+    let figures = plot_figures(&html);
+    let boxes = page["plots"].as_array().unwrap();
+    // The per-channel errors, the convergence, Fig. 5 and a worst case per section.
+    assert!(figures.len() >= 7, "{} plots", figures.len());
+    assert_eq!(boxes.len(), figures.len());
+    for (i, b) in boxes.iter().enumerate() {
+        let (w, h) = (b["width"].as_f64().unwrap(), b["height"].as_f64().unwrap());
+        assert!(w > 300.0 && h > 150.0, "plot {i} rendered {w}×{h}");
+        assert!(
+            b["marks"].as_u64().unwrap() > 10,
+            "plot {i} draws nothing: {b}"
+        );
+    }
+    // Every heading of report.md, as a heading of the page.
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    let headings: Vec<&str> = page["headings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|h| h.as_str().unwrap())
+        .collect();
+    for line in md.lines().filter(|l| l.starts_with('#')) {
+        let title = line.trim_start_matches('#').trim();
+        assert!(
+            headings.contains(&title),
+            "report.md's section {title:?} is not in index.html ({headings:?})"
+        );
+    }
+
+    // Screenshots for a person to look at: the whole page, and each plot alone.
+    let screens = dir.join("screens");
+    std::fs::create_dir_all(&screens).unwrap();
+    let height = page["height"].as_u64().unwrap().min(30_000) as u32;
+    let shot = screens.join("page.png");
+    browse(
+        &browser,
+        &format!("file://{}", dir.join("index.html").display()),
+        height,
+        &[format!("--screenshot={}", shot.display())],
+    );
+    assert_eq!(png_size(&std::fs::read(&shot).unwrap()).0, WIDTH);
+    for (i, (figure, b)) in figures.iter().zip(boxes).enumerate() {
+        let page = screens.join(format!("plot-{}.html", i + 1));
+        let style = html
+            .split_once("<style>")
+            .and_then(|(_, rest)| rest.split_once("</style>"))
+            .map_or("", |(css, _)| css);
+        std::fs::write(
+            &page,
+            format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>{style}</style></head><body>{figure}</body></html>"),
+        )
+        .unwrap();
+        let shot = screens.join(format!("plot-{}.png", i + 1));
+        let h = b["height"].as_f64().unwrap() as u32 + 160;
+        browse(
+            &browser,
+            &format!("file://{}", page.display()),
+            h,
+            &[format!("--screenshot={}", shot.display())],
+        );
+        std::fs::remove_file(&page).unwrap();
+        let size = png_size(&std::fs::read(&shot).unwrap());
+        assert_eq!(size, (WIDTH, h), "{}", shot.display());
+    }
+    eprintln!("screenshots in {}", screens.display());
+}

@@ -325,7 +325,9 @@ fn draw_fig5(
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
+        // Lower left: under the curves, which start above 4000 N and fall to the right, so
+        // that the key covers no data.
+        .position(SeriesLabelPosition::LowerLeft)
         .draw()?;
     Ok(())
 }
