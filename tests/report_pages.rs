@@ -183,7 +183,11 @@ addEventListener('load', () => {
   const out = {width: d.scrollWidth, height: d.scrollHeight, errors: __errors, wide: [], plots: [], headings: []};
   for (const el of document.body.querySelectorAll('*')) {
     const r = el.getBoundingClientRect();
-    if (r.right > innerWidth + 0.5) out.wide.push(el.tagName + ' to ' + Math.round(r.right) + ' px: ' + (el.textContent || '').slice(0, 60));
+    // Past the viewport's edge, or content wider than its own box (cut off, or scrolled
+    // inside it, where the page's width does not show it).
+    // (HTML boxes only: an SVG element's client box is not its drawn extent.)
+    const inner = !(el instanceof SVGElement) && el.clientWidth > 0 && el.scrollWidth > el.clientWidth + 1;
+    if (r.right > innerWidth + 0.5 || inner) out.wide.push(el.tagName + ' to ' + Math.round(Math.max(r.right, r.left + el.scrollWidth)) + ' px: ' + (el.textContent || '').slice(0, 60));
   }
   for (const f of document.querySelectorAll('figure.plot')) {
     const s = f.querySelector('svg');
