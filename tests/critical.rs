@@ -48,11 +48,10 @@ fn kinematics(body: &Body, posture: &Posture, options: &Options) -> Kinematics {
         .kinematics
 }
 
+/// Equal to `rel` of the larger magnitude, or to `rel` absolutely near zero (approx's
+/// relative comparison; two equal infinities, the sweep's "every load" and "none", are equal).
 fn close(a: f64, b: f64, rel: f64) -> bool {
-    if a.is_infinite() || b.is_infinite() {
-        return a == b;
-    }
-    (a - b).abs() <= rel * (1.0 + a.abs().max(b.abs()))
+    approx::relative_eq!(a, b, epsilon = rel, max_relative = rel)
 }
 
 /// The largest safe load as the sweep encodes it: +∞ every load, −∞ none.
@@ -562,7 +561,7 @@ fn sweep_is_the_same_whatever_the_thread_split() {
 }
 
 fn sagittal(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
+    Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
         .args(args)
         .output()
         .unwrap()

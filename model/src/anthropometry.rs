@@ -2,7 +2,7 @@
 //! lengths — from a percentile preset, from weight and stature, or from measured lengths.
 //!
 //! The paper (§2.3) takes the subject's weight, sex and link lengths, "based on actual body
-//! dimension or … a table of percentile values", but gives neither table. MODEL.md fixes them:
+//! dimension or … a table of percentile values", but gives neither table. docs/model.md fixes them:
 //! stature and mass presets as 3DSSPP tabulates NHANES, and link lengths from stature by
 //! Drillis & Contini's fractions.
 
@@ -48,7 +48,7 @@ pub enum PresetSet {
     /// NHANES II as 3DSSPP tabulates it (the older set), the default.
     #[default]
     NhanesII,
-    /// The 2016 set. MODEL.md records it at the 50th percentile only, so the 5th and 95th are
+    /// The 2016 set. docs/model.md records it at the 50th percentile only, so the 5th and 95th are
     /// refused rather than invented.
     Nhanes2016,
 }
@@ -69,7 +69,7 @@ pub struct StatureMass {
     pub mass: f64,
 }
 
-/// The stature and mass of a percentile preset (MODEL.md, "Anthropometry").
+/// The stature and mass of a percentile preset (docs/model.md, "Anthropometry").
 pub fn preset(sex: Sex, percentile: Percentile, set: PresetSet) -> Result<StatureMass, ModelError> {
     use Percentile::*;
     let (cm, kg) = match (set, sex, percentile) {
@@ -95,7 +95,7 @@ pub fn preset(sex: Sex, percentile: Percentile, set: PresetSet) -> Result<Statur
     })
 }
 
-/// Drillis & Contini's link lengths as fractions of stature H (MODEL.md).
+/// Drillis & Contini's link lengths as fractions of stature H (docs/model.md).
 pub mod fractions {
     pub const LOWER_LEG: f64 = 0.246;
     pub const UPPER_LEG: f64 = 0.245;
@@ -269,7 +269,7 @@ impl Anthropometry {
         })
     }
 
-    /// A percentile preset of MODEL.md, lengths by Drillis & Contini unless `lengths` is given.
+    /// A percentile preset of docs/model.md, lengths by Drillis & Contini unless `lengths` is given.
     pub fn preset(
         sex: Sex,
         percentile: Percentile,
@@ -283,7 +283,7 @@ impl Anthropometry {
         Ok(body)
     }
 
-    /// The heel's distance behind the ankle: a quarter of the foot (MODEL.md).
+    /// The heel's distance behind the ankle: a quarter of the foot (docs/model.md).
     pub fn heel_behind_ankle(&self) -> f64 {
         0.25 * self.foot_length
     }

@@ -24,7 +24,7 @@ impl Body {
         })
     }
 
-    /// A percentile preset with MODEL.md's default pelvis length (0.050 H), lengths from
+    /// A percentile preset with docs/model.md's default pelvis length (0.050 H), lengths from
     /// stature, and the given segment choices: the body of the paper's case studies and of
     /// most tests and benchmarks.
     pub fn preset(

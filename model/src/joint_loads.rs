@@ -1,6 +1,6 @@
 //! Joint loads by Newton–Euler equilibrium from the hand down (§2.1, Fig. 2): at every joint
 //! the force Fx, Fy and the moment M that the proximal segment exerts on everything distal of
-//! the joint, in world axes, M counter-clockwise positive about the joint centre (MODEL.md).
+//! the joint, in world axes, M counter-clockwise positive about the joint centre (docs/model.md).
 //!
 //! The static mode (§2.2) is the same recursion with zero velocities and accelerations: one
 //! code path. The load in the hands is a point mass W/g at the grip; its share of every joint
@@ -18,7 +18,7 @@ pub fn gravity() -> Vec2 {
     Vec2::new(0.0, -GRAVITY)
 }
 
-/// Force (N) and moment (N·m) at each joint, in joint order, MODEL.md's convention.
+/// Force (N) and moment (N·m) at each joint, in joint order, docs/model.md's convention.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointLoads {
     pub force: [Vec2; JOINT_COUNT],

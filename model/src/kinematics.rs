@@ -4,7 +4,7 @@
 //!
 //! The acceleration of a point at r from its link's proximal joint is the joint's acceleration
 //! plus the tangential term α·r (along the link's normal) and the normal term ω²·r (towards the
-//! joint). The scan's §2.1 swaps the two names; MODEL.md reads them this way. The `literal`
+//! joint). The scan's §2.1 swaps the two names; docs/model.md reads them this way. The `literal`
 //! formulation reads the paper's equations as written: each centre of mass accelerated only
 //! about its own proximal articulation, as if that joint were fixed.
 

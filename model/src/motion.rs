@@ -1,5 +1,5 @@
 //! Motions for the dynamic mode (§2.1): every input angle follows the displacement–time law of
-//! Slote & Stone (1963), which MODEL.md reads as the cycloidal law
+//! Slote & Stone (1963), which docs/model.md reads as the cycloidal law
 //!
 //! θ(t) = θ0 + D·(s − sin(2πs)/2π),  s = (t − t0)/T,
 //! ω(t) = (D/T)·(1 − cos 2πs),  α(t) = (2πD/T²)·sin 2πs,

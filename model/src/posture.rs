@@ -6,7 +6,7 @@
 //! positive, in degrees. θ8 is the trunk angle: the line from the hip to the shoulder.
 //! The paper computes θ3 (pelvis) and θ4 (torso) from θ8 and θ2 after Fisher (1967) and
 //! Freivalds et al. (1984), a rule that could not be recovered; [`TrunkSplit`] holds the two
-//! readings MODEL.md allows.
+//! readings docs/model.md allows.
 
 use crate::error::{require_finite, ModelError};
 use crate::links::LINK_COUNT;
@@ -127,7 +127,7 @@ impl TrunkSplit {
 /// upright (90° − θ8) grows linearly with knee flexion (θ2 − θ1) from [`P_STRAIGHT`](pelvic_rhythm::P_STRAIGHT) with
 /// straight knees to [`P_BENT`](pelvic_rhythm::P_BENT) at 160° of flexion, clamped outside that range. The lumbar
 /// spine takes the rest. The coefficients are chosen so that the L5/S1 angle θ4 − θ3 stays
-/// inside MODEL.md's −30° limit at a horizontal trunk: (1 − 0.75)·90°·(1 + Lp/Lt) ≈ 27°
+/// inside docs/model.md's −30° limit at a horizontal trunk: (1 − 0.75)·90°·(1 + Lp/Lt) ≈ 27°
 /// for the default lengths. Slackened hamstrings with bent knees let the pelvis rotate more,
 /// which is the direction of the rule, not its size.
 pub mod pelvic_rhythm {
@@ -205,7 +205,7 @@ pub struct JointRange {
     pub max: f64,
 }
 
-/// MODEL.md's ranges of motion, in joint order. **Assumption**: MODEL.md gives them as
+/// docs/model.md's ranges of motion, in joint order. **Assumption**: docs/model.md gives them as
 /// program defaults without a source; they are broad adult ranges (ankle, knee, hip, L5/S1,
 /// shoulder, elbow, wrist), to be replaced by measured ones where a study has them.
 pub const RANGES_OF_MOTION: [JointRange; 7] = [

@@ -1,7 +1,7 @@
 //! Segment parameters: the weight, centre of mass and radius of gyration of each link —
 //! the paper's stored data (§2): Table 1 (weights, a regression in pounds after Miller &
 //! Morrison and Morris et al.), Table 2 (centres of mass after Dempster and Garg & Chaffin) and
-//! the radii of gyration it cites from Chaffin & Andersson, which MODEL.md replaces by Winter's
+//! the radii of gyration it cites from Chaffin & Andersson, which docs/model.md replaces by Winter's
 //! table (default) or de Leva's.
 
 use crate::anthropometry::{Anthropometry, Sex};

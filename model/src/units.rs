@@ -2,7 +2,7 @@
 //! degrees at its interfaces); US customary units exist only at the edges — Table 1's pound
 //! regression here, the CLI's `--units us` in `validation`.
 
-/// Gravitational acceleration, m/s², as MODEL.md fixes it.
+/// Gravitational acceleration, m/s², as docs/model.md fixes it.
 pub const GRAVITY: f64 = 9.81;
 /// Kilograms per avoirdupois pound (exact by definition).
 pub const KG_PER_LB: f64 = 0.453_592_37;

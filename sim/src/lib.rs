@@ -38,7 +38,7 @@ pub use settings::{ProbeKind, ProbeSettings};
 pub const RAPIER_VERSION: &str = rapier2d_f64::VERSION;
 
 /// A force (N, world axes) and moment (N·m, CCW about the joint centre) that a joint's
-/// proximal side exerts on everything distal of it: MODEL.md's convention.
+/// proximal side exerts on everything distal of it: docs/model.md's convention.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointLoad {
     pub force: sagittal_model::Vec2,

@@ -42,7 +42,7 @@ impl Followed {
     }
 }
 
-/// The joint torques driving a replay, N·m, the joint moments of MODEL.md's convention.
+/// The joint torques driving a replay, N·m, the joint moments of docs/model.md's convention.
 #[derive(Clone, Copy)]
 pub enum Torques<'a> {
     /// One row per motion sample, linear between samples: for torques known at the samples

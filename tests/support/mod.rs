@@ -8,7 +8,7 @@ use serde_json::Value;
 
 /// The binary under test.
 pub fn sagittal() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
+    Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
 }
 
 /// Runs a command that must succeed and parses its standard output as JSON.

@@ -1,4 +1,4 @@
-//! The filters of MODEL.md's "Critical postures", one posture at a time and written for
+//! The filters of docs/model.md's "Critical postures", one posture at a time and written for
 //! plainness, not speed: the static report prints them for any posture (`posture_checks` in
 //! `sagittal static --json`), and the tests compare the fast sweep against them.
 

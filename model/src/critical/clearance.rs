@@ -1,4 +1,4 @@
-//! Links clear of one another (MODEL.md, "Critical postures"): each link is drawn as a capsule
+//! Links clear of one another (docs/model.md, "Critical postures"): each link is drawn as a capsule
 //! — its segment between articulations, swept by a disc — and a posture is kept only if no two
 //! capsules that are not neighbours at a shared joint overlap. parry2d's capsule intersection
 //! test is the arbiter ([`capsules_intersect`]); the sweep calls it only where a cheap exact
@@ -29,7 +29,7 @@ pub const CAPSULE_RADIUS_FRACTION: [f64; LINK_COUNT] =
 /// band the cheap test and parry cannot disagree; inside it parry decides.
 pub const AMBIGUITY: f64 = 1e-6;
 
-/// **Choice** (`clearance pairs`, an assumption: MODEL.md says "neighbours at a shared joint
+/// **Choice** (`clearance pairs`, an assumption: docs/model.md says "neighbours at a shared joint
 /// excepted" and no more): which pairs of links must be clear.
 ///
 /// The model is sagittal and both limbs of a pair are one link, but the body is not flat: the

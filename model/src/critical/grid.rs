@@ -1,4 +1,4 @@
-//! The grid of postures (MODEL.md, "Critical postures"): every posture whose six input angles
+//! The grid of postures (docs/model.md, "Critical postures"): every posture whose six input angles
 //! are integer multiples of their increments and whose joint angles lie in the ranges of
 //! motion, so that two programs sweeping the same range at the same increments consider the
 //! same postures. An angle is `k · increment` degrees for an integer `k`, computed as exactly
@@ -17,7 +17,7 @@ pub struct Increments(pub [f64; 6]);
 /// θ7 the wrist.
 pub const BOUNDING_JOINT: [usize; 6] = [0, 1, 2, 4, 5, 6];
 
-/// The default increment, degrees (MODEL.md).
+/// The default increment, degrees (docs/model.md).
 pub const DEFAULT_INCREMENT: f64 = 5.0;
 
 impl Default for Increments {

@@ -1,5 +1,5 @@
-//! The six lifting ranges of MODEL.md ("Critical postures") and the reference heights that
-//! bound them — knuckle, shoulder and reach, from the standing posture (MODEL.md,
+//! The six lifting ranges of docs/model.md ("Critical postures") and the reference heights that
+//! bound them — knuckle, shoulder and reach, from the standing posture (docs/model.md,
 //! "Anthropometry"), and the floor at y = −ankle height. Heights here are metres above the
 //! floor.
 

@@ -5,7 +5,7 @@
 use sagittal_model::{Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
 use std::f64::consts::TAU;
 
-/// The 50th-percentile male under MODEL.md's defaults.
+/// The 50th-percentile male under docs/model.md's defaults.
 pub fn male50() -> Body {
     Body::preset(
         Sex::Male,

@@ -285,7 +285,7 @@ pub struct BodyArgs {
     pub lengths: Option<String>,
 }
 
-/// MODEL.md's **choices**, by name; the defaults are MODEL.md's.
+/// docs/model.md's **choices**, by name; the defaults are docs/model.md's.
 #[derive(Debug, Args, Clone)]
 pub struct ChoiceArgs {
     /// How θ3 (pelvis) and θ4 (torso) follow from θ8 and the knee.

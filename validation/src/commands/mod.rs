@@ -4,11 +4,17 @@
 //! Nothing in the crate depends on this layer but the binary.
 
 use std::io::Write;
+use std::process::ExitCode;
+
+use clap::error::ErrorKind;
+use clap::Parser;
+
+use crate::cli::Cli;
 
 use anyhow::Result;
 use sagittal_model::ModelError;
 
-use crate::cli::{Cli, Command};
+use crate::cli::Command;
 
 mod critical;
 mod diff;
@@ -100,5 +106,44 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
         Command::Simulate(args) => simulate::run(&args, out),
         Command::Validate(args) => validate::run(&args, out),
         Command::Reproduce(args) => reproduce::run(args.what, out),
+    }
+}
+
+/// The `sagittal` binary: parse, run, and turn every error into one line on stderr with its
+/// exit code (`crate::error::exit_code`). `src/main.rs` calls only this, and so does the
+/// integration tests' copy of the binary, so that the tests run exactly what is installed.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => match e.kind() {
+            // --help, --version, and a bare `sagittal`: clap's own text and exit code.
+            ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => e.exit(),
+            // A usage error: clap's message on one line (it spreads lists of arguments over
+            // several), without the usage block.
+            _ => {
+                let rendered = e.render().to_string();
+                let message: Vec<&str> = rendered
+                    .lines()
+                    .take_while(|l| !l.trim().is_empty())
+                    .map(str::trim)
+                    .collect();
+                eprintln!("{} (see --help)", message.join(" "));
+                return ExitCode::from(2);
+            }
+        },
+    };
+    let mut stdout = std::io::stdout().lock();
+    match run(cli, &mut stdout) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            // A finding (a probe that failed, a discrepancy over tolerance) exits with 1; bad
+            // input with 2.
+            let code = crate::error::exit_code(&e);
+            let kind = if code == 1 { "finding" } else { "error" };
+            eprintln!("{kind}: {e:#}");
+            ExitCode::from(code)
+        }
     }
 }

@@ -1,5 +1,5 @@
 //! proptest strategies for the cross-validation: bodies (sex, weight 40–140 kg, stature
-//! 1.45–2.00 m, or the seven lengths given directly; every choice of MODEL.md), postures within
+//! 1.45–2.00 m, or the seven lengths given directly; every choice of docs/model.md), postures within
 //! the ranges of motion, loads 0–500 N, and Slote–Stone motions between two such postures in
 //! 0.5–5 s. They generate plain *specifications* ([`CaseSpec`]) that print as the inputs a
 //! user would type, so a failing or worst case can be shown and replayed; [`CaseSpec::body`],
@@ -241,7 +241,7 @@ pub fn segment_choices() -> impl Strategy<Value = SegmentChoices> {
 }
 
 /// Bodies: weight and stature in range, the pelvis length 0.04–0.06 of stature around
-/// MODEL.md's 0.05, and in one case of three the lengths given directly (Drillis & Contini's
+/// docs/model.md's 0.05, and in one case of three the lengths given directly (Drillis & Contini's
 /// from the stature, each scaled by 0.85–1.15: another person's proportions).
 pub fn bodies() -> impl Strategy<Value = BodySpec> {
     (

@@ -1,4 +1,4 @@
-//! Case study 1 (the paper's Fig. 5) as MODEL.md reads it: a 50th-percentile male stoop lift,
+//! Case study 1 (the paper's Fig. 5) as docs/model.md reads it: a 50th-percentile male stoop lift,
 //! legs upright (θ1 = θ2 = 90°), arms hanging (−90°), 300 N in the hands, only the trunk angle
 //! moving from 0° (horizontal) to 80° along the Slote–Stone law; the compression at L5/S1
 //! statically and dynamically at trunk mean velocities of 25 and 40 deg/s, against the trunk

@@ -1,5 +1,5 @@
 //! Reproduction of the paper's published results. Case study 2, Table 3: the largest static
-//! load of five postures for the 50th-percentile male and female, as MODEL.md reads the
+//! load of five postures for the 50th-percentile male and female, as docs/model.md reads the
 //! scanned table, against the project's value under each trunk-split reading and both
 //! anthropometry sets. The paper's anthropometry is not given, so the ratios are findings, not
 //! targets: nothing here is tuned to them.
@@ -14,7 +14,7 @@ use sagittal_model::{
 };
 use serde::Serialize;
 
-/// One row of Table 3 (MODEL.md's reading): the six angles and the paper's loads, N.
+/// One row of Table 3 (docs/model.md's reading): the six angles and the paper's loads, N.
 pub struct Table3Row {
     pub posture: [f64; 6],
     pub male: f64,
@@ -177,7 +177,7 @@ pub fn table3_text(report: &Table3Report) -> String {
     );
     let _ = writeln!(
         s,
-        "50th-percentile bodies; every other choice at MODEL.md's default; limit Chaffin (5670 N male, 3394 N female)"
+        "50th-percentile bodies; every other choice at docs/model.md's default; limit Chaffin (5670 N male, 3394 N female)"
     );
     let _ = writeln!(s);
     let _ = write!(

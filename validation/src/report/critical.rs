@@ -41,7 +41,7 @@ impl From<Posture> for PostureAngles {
     }
 }
 
-/// The rules of MODEL.md's "Critical postures" for one posture, as `static --json` reports
+/// The rules of docs/model.md's "Critical postures" for one posture, as `static --json` reports
 /// them.
 #[derive(Debug, Serialize)]
 pub struct PostureChecksJson {

@@ -42,7 +42,7 @@ pub struct StaticReport {
     pub l5s1: L5S1Json,
     /// m above the floor.
     pub grip_height: f64,
-    /// MODEL.md's critical-posture rules for this posture (default clearance pairs).
+    /// docs/model.md's critical-posture rules for this posture (default clearance pairs).
     pub posture_checks: crate::report::critical::PostureChecksJson,
     #[serde(flatten)]
     pub max_load: Option<MaxLoadJson>,

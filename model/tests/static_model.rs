@@ -11,11 +11,12 @@
 
 use proptest::prelude::*;
 use sagittal_model::anthropometry::{Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::evaluation::evaluate;
 use sagittal_model::posture::{pelvic_rhythm, RANGES_OF_MOTION};
 use sagittal_model::units::{GRAVITY, KG_PER_LB};
 use sagittal_model::{
-    evaluate, evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion,
-    MaxLoad, Options, Posture, SafeLoadInterval, SegmentChoices, TrunkSplit, Vec2,
+    evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion, MaxLoad,
+    Options, Posture, SafeLoadInterval, SegmentChoices, TrunkSplit, Vec2,
 };
 
 const REL: f64 = 1e-9;
