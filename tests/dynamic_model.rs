@@ -7,12 +7,13 @@ use std::f64::consts::TAU;
 
 use proptest::prelude::*;
 use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
+use sagittal_model::evaluation::evaluate;
 use sagittal_model::motion::{cycloid_phase, AngleLaw, Cycloid};
 use sagittal_model::motion_analysis::analyse;
 use sagittal_model::units::GRAVITY;
 use sagittal_model::{
-    evaluate, evaluate_static, Body, Fault, Formulation, Kinematics, LinkMotion, MaxLoad, Motion,
-    Options, Posture, SegmentChoices, TrunkSplit, Vec2,
+    evaluate_static, Body, Fault, Formulation, Kinematics, LinkMotion, MaxLoad, Motion, Options,
+    Posture, SegmentChoices, TrunkSplit, Vec2,
 };
 use sagittal_validation::paper::fig5;
 

@@ -6,10 +6,11 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
+use sagittal_model::evaluation::evaluate;
 use sagittal_model::evaluation::{evaluate_into, evaluate_static_into};
 use sagittal_model::motion_analysis::summarise;
 use sagittal_model::{
-    evaluate, evaluate_static, Body, Motion, Options, Posture, Sampling, SegmentChoices, Vec2,
+    evaluate_static, Body, Motion, Options, Posture, Sampling, SegmentChoices, Vec2,
 };
 
 fn male50() -> Body {

@@ -12,7 +12,7 @@ use crate::links::{Joint, Link};
 use crate::posture::{check_range_of_motion, within_ranges_of_motion, Posture, TrunkSplit};
 use crate::safe_load::SafeLoadInterval;
 
-/// The readings and switches an evaluation runs under. `Default` is MODEL.md's defaults.
+/// The readings and switches an evaluation runs under. `Default` is docs/model.md's defaults.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Options {
     pub trunk_split: TrunkSplit,
@@ -20,7 +20,9 @@ pub struct Options {
     pub limit: CompressionLimit,
     /// Accept postures outside the ranges of motion.
     pub allow_any_posture: bool,
-    /// A seeded error, for showing that checks bite; `None` in every real use.
+    /// A seeded error, for showing that checks bite; `None` in every real use. Hidden from
+    /// the documentation: it is the test harness's switch, not a reading of the paper.
+    #[doc(hidden)]
     pub fault: Option<Fault>,
 }
 

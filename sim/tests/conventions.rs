@@ -5,7 +5,8 @@
 mod common;
 
 use common::*;
-use sagittal_model::{evaluate, JointLoads, LinkMotion, Options, Vec2};
+use sagittal_model::evaluation::evaluate;
+use sagittal_model::{JointLoads, LinkMotion, Options, Vec2};
 use sagittal_sim::{probe_body, ProbeKind, ProbeSettings};
 
 /// Largest joint-load difference relative to the largest load of its kind (forces, moments).
