@@ -147,10 +147,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         probe_settings(&args.probe, args.dt.as_deref(), args.iterations.as_deref())?;
     let body = inputs::body(&args.body, &args.choices, units)?;
     let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
-    options.formulation = match args.dynamics.formulation {
-        crate::cli::FormulationArg::NewtonEuler => sagittal_model::Formulation::NewtonEuler,
-        crate::cli::FormulationArg::Literal => sagittal_model::Formulation::Literal,
-    };
+    options.formulation = inputs::formulation(args.dynamics.formulation);
     let load = inputs::load(args.load.as_deref(), units)?;
     let pelvis_fraction = inputs::pelvis_fraction(&args.choices)?;
 
