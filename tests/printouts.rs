@@ -167,7 +167,7 @@ fn csv_values_carry_no_round_off_digits() {
 /// Spawns `sagittal args`, reads its first line and closes the pipe: the program must end
 /// with exit 0 and nothing on stderr.
 fn read_one_line_and_close(args: &[&str]) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sagittal"))
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
         .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
