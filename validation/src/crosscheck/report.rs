@@ -516,7 +516,16 @@ fn posture_plot(s: &CaseSeries) -> Result<String> {
         names
             .get(i)
             .filter(|n| marker_of(n) != Marker::Fy && marker_of(n) != Marker::Moment)
-            .map(|n| n.split('.').next().unwrap_or("").to_string())
+            .map(|n| match marker_of(n) {
+                // The joint under its Fx; another quantity (compression) by its own name.
+                Marker::Other => n
+                    .split_once('.')
+                    .map_or(n.as_str(), |x| x.1)
+                    .chars()
+                    .take(6)
+                    .collect(),
+                _ => n.split('.').next().unwrap_or("").to_string(),
+            })
             .unwrap_or_default()
     };
     svg((960, 520), |root| {
@@ -763,7 +772,8 @@ pub fn html(r: &ValidationReport, plots: &PlotData) -> Result<String> {
         let Some(w) = &sec.worst_case else { continue };
         let _ = writeln!(
             s,
-            "<h3>{}</h3><p>{}: relative error {:.2e} against {:.2e}. Reproduce with {} and {}.</p>",
+            "<h3>{}</h3><p>{}: relative error {:.2e} against {:.2e}. Reproduce with</p>\
+             <ul><li>the model: {}</li><li>the engine: {}</li></ul>",
             escape(sec.name),
             escape(&w.label),
             w.relative_error,
