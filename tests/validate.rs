@@ -90,7 +90,7 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     assert!(md.contains("Overall: PASS") && md.contains("Table 3"));
     // Case study 1 beside the project's values, in the summary and on the page.
     assert!(md.contains("Case study 1, Fig. 5") && md.contains("dynamic 40 deg/s"));
-    assert!(html.contains("Fig. 5 (case study 1)") && html.matches("<svg").count() >= 5);
+    assert!(html.contains("Case study 1, Fig. 5") && html.matches("<svg").count() >= 5);
 
     // Another seed draws other cases.
     let run_c = validate(&c, &["--seed", "8"]);
