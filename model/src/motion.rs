@@ -525,12 +525,9 @@ pub fn link_motion(input: &InputState, split: TrunkSplit, ratio: f64) -> LinkMot
     let [a1, a2, a8, a5, a6, a7] = input.alpha;
     let ((t3, w3, a3), (t4, w4, a4)) = match split {
         TrunkSplit::Rigid => ((t8, w8, a8), (t8, w8, a8)),
-        TrunkSplit::PelvicRhythm => crate::posture::pelvic_rhythm::trunk_link_states(
-            (t1, w1, a1),
-            (t2, w2, a2),
-            (t8, w8, a8),
-            ratio,
-        ),
+        TrunkSplit::PelvicRhythm => {
+            crate::posture::pelvic_rhythm::trunk_link_states((t8, w8, a8), ratio)
+        }
     };
     let angle: [f64; LINK_COUNT] = [0.0, t1, t2, t3, t4, t5, t6, t7];
     LinkMotion {

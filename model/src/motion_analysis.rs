@@ -3,7 +3,10 @@
 //! load by the paper's conservative rule: the kinematics of the motion done with no load (the
 //! fastest), the load added to the hands, and the largest load whose compression stays within
 //! the limit at every instant. Each instant's safe loads are an exact interval
-//! ([`crate::max_load`]); over the motion they intersect.
+//! ([`crate::safe_load`]); over the motion they intersect. [`continuous`] searches the whole
+//! time interval of the motion for the peak and the safe load, not only given instants.
+
+pub mod continuous;
 
 use crate::body::Body;
 use crate::error::ModelError;

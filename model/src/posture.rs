@@ -6,7 +6,8 @@
 //! positive, in degrees. θ8 is the trunk angle: the line from the hip to the shoulder.
 //! The paper computes θ3 (pelvis) and θ4 (torso) from θ8 and θ2 after Fisher (1967) and
 //! Freivalds et al. (1984), a rule that could not be recovered; [`TrunkSplit`] holds the two
-//! readings MODEL.md allows.
+//! readings docs/model.md allows, the second after Esola et al. (1996). The ranges of motion
+//! ([`RANGES_OF_MOTION`]) are the seven joints' and the trunk angle's, each with its source.
 
 use crate::error::{require_finite, ModelError};
 use crate::links::LINK_COUNT;
@@ -88,14 +89,15 @@ impl Posture {
     }
 }
 
-/// **Choice** (`trunk split`): how θ3 (pelvis) and θ4 (torso) follow from θ8 and the legs.
+/// **Choice** (`trunk split`): how θ3 (pelvis) and θ4 (torso) follow from θ8.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum TrunkSplit {
     /// θ3 = θ4 = θ8: both trunk links on the hip–shoulder line (default).
     #[default]
     Rigid,
-    /// The pelvis takes a share of the trunk's flexion that grows with knee flexion; θ4 is then
-    /// solved so that the hip–shoulder line still has angle θ8 exactly. See [`pelvic_rhythm`].
+    /// The trunk's flexion shared between the lumbar spine (at L5/S1) and the pelvis after
+    /// Esola et al. (1996); θ3 and θ4 are solved so that the hip–shoulder line keeps the angle
+    /// θ8 exactly. See [`pelvic_rhythm`].
     PelvicRhythm,
 }
 
@@ -111,87 +113,110 @@ impl TrunkSplit {
     pub fn trunk_link_angles(self, posture: &Posture, pelvis: f64, torso: f64) -> (f64, f64) {
         match self {
             TrunkSplit::Rigid => (posture.theta8, posture.theta8),
-            TrunkSplit::PelvicRhythm => pelvic_rhythm::trunk_link_angles(
-                posture.theta1,
-                posture.theta2,
-                posture.theta8,
-                pelvis / torso,
-            ),
+            TrunkSplit::PelvicRhythm => {
+                pelvic_rhythm::trunk_link_angles(posture.theta8, pelvis / torso)
+            }
         }
     }
 }
 
-/// The `pelvic-rhythm` trunk split.
+/// The `pelvic-rhythm` trunk split, after the lumbopelvic rhythm Esola et al. (1996, Spine
+/// 21:71–78) measured in standing forward bending.
 ///
-/// **Assumption** (no source recovered): the pelvis's share `p` of the trunk's flexion from
-/// upright (90° − θ8) grows linearly with knee flexion (θ2 − θ1) from [`P_STRAIGHT`](pelvic_rhythm::P_STRAIGHT) with
-/// straight knees to [`P_BENT`](pelvic_rhythm::P_BENT) at 160° of flexion, clamped outside that range. The lumbar
-/// spine takes the rest. The coefficients are chosen so that the L5/S1 angle θ4 − θ3 stays
-/// inside MODEL.md's −30° limit at a horizontal trunk: (1 − 0.75)·90°·(1 + Lp/Lt) ≈ 27°
-/// for the default lengths. Slackened hamstrings with bent knees let the pelvis rotate more,
-/// which is the direction of the rule, not its size.
+/// The trunk's flexion from upright, φ = 90° − θ8, is shared between the lumbar spine, lumped
+/// at L5/S1 (λ = θ3 − θ4, flexion positive), and the pelvis rotating about the hips. Esola's
+/// lumbar-to-hip ratios are 1.9 over the first 30° of trunk flexion, 0.9 from 30° to 60° and
+/// 0.4 from 60° to 90° ([`LUMBAR_TO_HIP`]); the lumbar share of each 30° is ratio / (1 +
+/// ratio), 0.655, 0.474 and 0.286, so λ(φ) is piecewise linear with those slopes
+/// ([`lumbar_flexion`]) and constant beyond 90° (Esola's total bend of 111° holds 41.6° of
+/// lumbar flexion; the three slopes give 42.5° at 90°). In extension (φ < 0) the lumbar spine
+/// takes all of it, λ = φ, and the L5/S1 range of motion bounds it.
+///
+/// θ3 and θ4 then satisfy θ3 − θ4 = λ with the hip→shoulder line at θ8 exactly: its
+/// component normal to the θ8 line vanishes, Lp·sin(θ3 − θ8) + Lt·sin(θ4 − θ8) = 0, whence
+/// θ3 − θ8 = a with tan a = sin λ / (Lp/Lt + cos λ).
+///
+/// The paper follows Fisher (1967), whose rule also depends on the knee; Esola's data are
+/// of straight-knee bending and have no knee dependence, so none is modelled.
+///
+/// Along a motion λ̇ = −λ′(φ)·ω8 jumps where φ crosses 30°, 60° and 90° (the slopes change):
+/// the rates of θ3 and θ4 are continuous within each piece only, and the accelerations are
+/// those within the piece (the impulse at a crossing is not modelled).
 pub mod pelvic_rhythm {
-    /// Pelvic share of trunk flexion with straight knees.
-    pub const P_STRAIGHT: f64 = 0.75;
-    /// Pelvic share of trunk flexion at 160° of knee flexion.
-    pub const P_BENT: f64 = 0.90;
-    /// Knee flexion, degrees, at which the share reaches [`P_BENT`].
-    pub const FULL_KNEE_FLEXION: f64 = 160.0;
+    /// Esola et al. (1996): lumbar-to-hip ratio of trunk flexion over each 30° of φ, from
+    /// upright (0–30°, 30–60°, 60–90°).
+    pub const LUMBAR_TO_HIP: [f64; 3] = [1.9, 0.9, 0.4];
+    /// The width of each of Esola's phases of trunk flexion, degrees.
+    pub const PHASE: f64 = 30.0;
 
-    /// The pelvic share for a knee flexion in degrees.
-    pub fn pelvic_share(knee_flexion: f64) -> f64 {
-        let t = (knee_flexion / FULL_KNEE_FLEXION).clamp(0.0, 1.0);
-        P_STRAIGHT + (P_BENT - P_STRAIGHT) * t
+    /// The lumbar share of trunk flexion (dλ/dφ) within each phase: ratio / (1 + ratio).
+    pub fn lumbar_share(phase: usize) -> f64 {
+        let r = LUMBAR_TO_HIP[phase];
+        r / (1.0 + r)
     }
 
-    /// (θ3, ω3, α3) and (θ4, ω4, α4) in radians from the states (angle, rate, acceleration,
-    /// radians) of θ1, θ2 and θ8: [`trunk_link_angles`] differentiated twice by the chain rule.
-    /// The pelvic share is linear in knee flexion inside its clamp, constant outside it.
+    /// λ(φ) and dλ/dφ, degrees and degrees per degree, for trunk flexion φ in degrees
+    /// (upright 0, forward positive): piecewise linear, λ = φ in extension, constant beyond
+    /// 90°. The slope returned at a joint between two pieces is the upper piece's.
+    pub fn lumbar_flexion(phi: f64) -> (f64, f64) {
+        if phi < 0.0 {
+            return (phi, 1.0);
+        }
+        let mut lambda = 0.0;
+        for k in 0..LUMBAR_TO_HIP.len() {
+            let lo = k as f64 * PHASE;
+            let share = lumbar_share(k);
+            if phi < lo + PHASE {
+                return (lambda + share * (phi - lo), share);
+            }
+            lambda += share * PHASE;
+        }
+        (lambda, 0.0)
+    }
+
+    /// a = θ3 − θ8 and its first two derivatives by λ, for lumbar flexion λ (radians) and
+    /// `ratio` = pelvis length / torso length: a = asin(sin λ / √(sin²λ + (ratio + cos λ)²)),
+    /// the angle whose tangent is sin λ / (ratio + cos λ) (|a| < 90° while ratio + cos λ > 0,
+    /// true for every λ in the L5/S1 range).
+    fn pelvis_offset(lambda: f64, ratio: f64) -> (f64, f64, f64) {
+        let (sin, cos) = crate::trig::sin_cos_one(lambda);
+        let d = ratio + cos;
+        let n2 = sin * sin + d * d; // = 1 + ratio² + 2·ratio·cos λ
+        let a = crate::trig::asin_one(sin / n2.sqrt());
+        // d(atan(N/D))/dλ = (N′D − ND′)/(N² + D²) with N = sin λ, D = ratio + cos λ.
+        let da = (1.0 + ratio * cos) / n2;
+        let dda = ratio * sin * (1.0 - ratio * ratio) / (n2 * n2);
+        (a, da, dda)
+    }
+
+    /// (θ3, ω3, α3) and (θ4, ω4, α4) in radians from θ8's state (angle, rate, acceleration,
+    /// radians): [`trunk_link_angles`] differentiated twice by the chain rule, within the
+    /// piece of λ(φ) that φ is in.
     pub fn trunk_link_states(
-        (t1, w1, a1): (f64, f64, f64),
-        (t2, w2, a2): (f64, f64, f64),
         (t8, w8, a8): (f64, f64, f64),
         ratio: f64,
     ) -> ((f64, f64, f64), (f64, f64, f64)) {
-        use std::f64::consts::FRAC_PI_2;
-        let knee = (t2 - t1).to_degrees();
-        let p = pelvic_share(knee);
-        // dp/d(knee flexion in radians), zero where the share is clamped.
-        let slope = if (0.0..=FULL_KNEE_FLEXION).contains(&knee) {
-            (P_BENT - P_STRAIGHT) / FULL_KNEE_FLEXION * 180.0 / std::f64::consts::PI
-        } else {
-            0.0
-        };
-        let (dp, ddp) = (slope * (w2 - w1), slope * (a2 - a1));
-        let flexion = FRAC_PI_2 - t8;
-        let t3 = FRAC_PI_2 - p * flexion;
-        let w3 = -dp * flexion + p * w8;
-        let a3 = -ddp * flexion + 2.0 * dp * w8 + p * a8;
-        // θ4 = θ8 − ψ, ψ = asin(s), s = r·sin φ, φ = θ3 − θ8.
-        let (phi, dphi, ddphi) = (t3 - t8, w3 - w8, a3 - a8);
-        let (sin, cos) = crate::trig::sin_cos_one(phi);
-        let s = ratio * sin;
-        let ds = ratio * cos * dphi;
-        let dds = ratio * (cos * ddphi - sin * dphi * dphi);
-        let c = (1.0 - s * s).sqrt();
-        let psi = crate::trig::asin_one(s);
-        let dpsi = ds / c;
-        let ddpsi = dds / c + s * ds * ds / (c * c * c);
-        ((t3, w3, a3), (t8 - psi, w8 - dpsi, a8 - ddpsi))
+        let phi = std::f64::consts::FRAC_PI_2 - t8;
+        let (lambda_deg, slope) = lumbar_flexion(phi.to_degrees());
+        let lambda = lambda_deg.to_radians();
+        // φ̇ = −ω8, φ̈ = −α8; λ is linear in φ within a piece.
+        let (dl, ddl) = (-slope * w8, -slope * a8);
+        let (a, da, dda) = pelvis_offset(lambda, ratio);
+        let t3 = t8 + a;
+        let w3 = w8 + da * dl;
+        let a3 = a8 + dda * dl * dl + da * ddl;
+        ((t3, w3, a3), (t3 - lambda, w3 - dl, a3 - ddl))
     }
 
-    /// (θ3, θ4) in degrees. `ratio` is pelvis length over torso length (< 1). θ4 makes the
-    /// component of hip→shoulder normal to the θ8 line vanish:
-    /// Lp·sin(θ3 − θ8) + Lt·sin(θ4 − θ8) = 0.
-    pub fn trunk_link_angles(theta1: f64, theta2: f64, theta8: f64, ratio: f64) -> (f64, f64) {
-        let p = pelvic_share(theta2 - theta1);
-        let theta3 = 90.0 - p * (90.0 - theta8);
+    /// (θ3, θ4) in degrees for trunk angle θ8 (degrees); `ratio` is pelvis length over torso
+    /// length.
+    pub fn trunk_link_angles(theta8: f64, ratio: f64) -> (f64, f64) {
+        let (lambda, _) = lumbar_flexion(90.0 - theta8);
         // Call-free sine and arcsine (see `trig::sin_cos_one`): this runs inside every
         // evaluation's posture resolution.
-        let sin = crate::trig::sin_cos_one((theta3 - theta8).to_radians()).0;
-        let s = (ratio * sin).clamp(-1.0, 1.0);
-        let theta4 = theta8 - crate::trig::asin_one(s).to_degrees();
-        (theta3, theta4)
+        let a = pelvis_offset(lambda.to_radians(), ratio).0.to_degrees();
+        let theta3 = theta8 + a;
+        (theta3, theta3 - lambda)
     }
 }
 
@@ -203,104 +228,134 @@ pub struct JointRange {
     pub definition: &'static str,
     pub min: f64,
     pub max: f64,
+    /// Where the limits come from.
+    pub source: &'static str,
 }
 
-/// MODEL.md's ranges of motion, in joint order. **Assumption**: MODEL.md gives them as
-/// program defaults without a source; they are broad adult ranges (ankle, knee, hip, L5/S1,
-/// shoulder, elbow, wrist), to be replaced by measured ones where a study has them.
-pub const RANGES_OF_MOTION: [JointRange; 7] = [
+/// How many ranges of motion a posture is checked against: seven joints and the trunk.
+pub const RANGE_COUNT: usize = 8;
+
+/// The ranges of motion of docs/model.md ("Ranges of motion"), indexed as
+/// [`joint_angles`] returns the angles: the seven joints in chain order, then the trunk.
+///
+/// Sources of the normal ranges they are built from: hip flexion 0–125°, hyperextension
+/// 0–15/30°; knee flexion 0–130/140°; ankle dorsiflexion 0–20° (passive), plantarflexion
+/// 0–45/50°; shoulder flexion 0–180°, extension 0–50°; elbow flexion 0–145/160°; wrist flexion
+/// 0–80/90°, extension 0–70° (the Merck Manual's "Normal values for range of motion of
+/// joints"; the US Veterans Affairs normal ranges); lumbar flexion 40–72° and extension 6–29°
+/// over the adult age range (Troke et al. 2005, Clin Rehabil 19:371–379); total forward
+/// bending from upright 111° on average (Esola et al. 1996, Spine 21:71–78). Each entry's
+/// `source` says how its limits follow from these.
+pub const RANGES_OF_MOTION: [JointRange; RANGE_COUNT] = [
     JointRange {
         joint: "ankle",
         definition: "theta1",
-        min: 45.0,
-        max: 130.0,
+        min: 50.0,
+        max: 110.0,
+        source: "dorsiflexion at most 40° under body weight (deep squat; 20° passive, Merck), \
+                 the shank leaning back at most 20°",
     },
     JointRange {
         joint: "knee",
         definition: "theta2 - theta1",
         min: 0.0,
-        max: 160.0,
+        max: 140.0,
+        source: "knee flexion 0–140° (Merck; VA)",
     },
     JointRange {
         joint: "hip",
         definition: "theta2 - theta8",
         min: -30.0,
         max: 160.0,
+        source: "hip flexion 125° plus lumbar flexion, hyperextension 15° plus lumbar \
+                 extension (Merck; Troke 2005): the hip–shoulder line carries the lumbar spine \
+                 under the rigid split",
     },
     JointRange {
         joint: "l5s1",
-        definition: "theta4 - theta3",
-        min: -30.0,
-        max: 45.0,
+        definition: "theta3 - theta4",
+        min: -25.0,
+        max: 60.0,
+        source: "lumbar flexion at most 60°, extension at most 25° (Troke 2005); flexion \
+                 positive, zero under the rigid split",
     },
     JointRange {
         joint: "shoulder",
         definition: "theta5 - theta4 + 180",
-        min: -60.0,
+        min: -50.0,
         max: 180.0,
+        source: "shoulder flexion 180°, extension 50° (Merck; VA)",
     },
     JointRange {
         joint: "elbow",
         definition: "theta6 - theta5",
         min: 0.0,
-        max: 150.0,
+        max: 145.0,
+        source: "elbow flexion 0–145° (Merck; VA)",
     },
     JointRange {
         joint: "wrist",
         definition: "theta7 - theta6",
-        min: -80.0,
+        min: -70.0,
         max: 80.0,
+        source: "wrist extension 70°, flexion 80° (Merck; VA)",
+    },
+    JointRange {
+        joint: "trunk",
+        definition: "theta8",
+        min: -20.0,
+        max: 110.0,
+        source: "forward bending at most 111° from upright (Esola 1996), leaning back at \
+                 most 20°",
     },
 ];
 
-/// The seven relative joint angles of [`RANGES_OF_MOTION`], degrees, from the link angles
-/// (chain order, degrees) and θ8. Plain differences: no wrapping, so inputs are expected on
-/// the conventional branch (legs and trunk near 90°, arms hanging at −90°).
-pub fn joint_angles(link_angles: &[f64; LINK_COUNT], theta8: f64) -> [f64; 7] {
+/// Index of each range in [`RANGES_OF_MOTION`] and [`joint_angles`].
+pub mod range_index {
+    pub const ANKLE: usize = 0;
+    pub const KNEE: usize = 1;
+    pub const HIP: usize = 2;
+    pub const L5S1: usize = 3;
+    pub const SHOULDER: usize = 4;
+    pub const ELBOW: usize = 5;
+    pub const WRIST: usize = 6;
+    pub const TRUNK: usize = 7;
+}
+
+/// The relative angles of [`RANGES_OF_MOTION`], degrees, from the link angles (chain order,
+/// degrees) and θ8. Plain differences: no wrapping, so inputs are expected on the
+/// conventional branch (legs and trunk near 90°, arms hanging at −90°).
+pub fn joint_angles(link_angles: &[f64; LINK_COUNT], theta8: f64) -> [f64; RANGE_COUNT] {
     let [_, t1, t2, t3, t4, t5, t6, t7] = *link_angles;
     [
         t1,
         t2 - t1,
         t2 - theta8,
-        t4 - t3,
+        t3 - t4,
         t5 - t4 + 180.0,
         t6 - t5,
         t7 - t6,
+        theta8,
     ]
 }
 
-/// Whether every joint is within its range of motion (a NaN angle is not): the same test as
-/// [`range_of_motion_violation`], eight lanes at once and without a branch per joint, for the
-/// evaluation's happy path; the scalar search then names the joint when one is out.
+/// Whether every joint and the trunk are within their ranges of motion (a NaN angle is not):
+/// the same test as [`range_of_motion_violation`], eight lanes at once and without a branch
+/// per joint, for the evaluation's happy path; the scalar search then names the joint when
+/// one is out.
 #[inline]
 pub fn within_ranges_of_motion(link_angles: &[f64; LINK_COUNT], theta8: f64) -> bool {
     use wide::f64x4;
-    const R: [JointRange; 7] = RANGES_OF_MOTION;
-    // The eighth lane is padding: 0 within (−∞, ∞).
-    const MIN: [f64; 8] = [
-        R[0].min,
-        R[1].min,
-        R[2].min,
-        R[3].min,
-        R[4].min,
-        R[5].min,
-        R[6].min,
-        f64::NEG_INFINITY,
+    const R: [JointRange; RANGE_COUNT] = RANGES_OF_MOTION;
+    const MIN: [f64; RANGE_COUNT] = [
+        R[0].min, R[1].min, R[2].min, R[3].min, R[4].min, R[5].min, R[6].min, R[7].min,
     ];
-    const MAX: [f64; 8] = [
-        R[0].max,
-        R[1].max,
-        R[2].max,
-        R[3].max,
-        R[4].max,
-        R[5].max,
-        R[6].max,
-        f64::INFINITY,
+    const MAX: [f64; RANGE_COUNT] = [
+        R[0].max, R[1].max, R[2].max, R[3].max, R[4].max, R[5].max, R[6].max, R[7].max,
     ];
     let a = joint_angles(link_angles, theta8);
-    let lo = f64x4::new([a[0], a[1], a[2], a[3]]);
-    let hi = f64x4::new([a[4], a[5], a[6], 0.0]);
-    let lanes = |v: [f64; 8], k: usize| f64x4::new([v[k], v[k + 1], v[k + 2], v[k + 3]]);
+    let lanes = |v: [f64; RANGE_COUNT], k: usize| f64x4::new([v[k], v[k + 1], v[k + 2], v[k + 3]]);
+    let (lo, hi) = (lanes(a, 0), lanes(a, 4));
     let inside = lo.simd_ge(lanes(MIN, 0))
         & lo.simd_le(lanes(MAX, 0))
         & hi.simd_ge(lanes(MIN, 4))
@@ -349,14 +404,19 @@ mod tests {
     #[test]
     fn range_screen_agrees_with_the_scalar_search() {
         // Link angles from joint angles: θ1, θ2, θ8 (= θ3 under the rigid split), then the
-        // arm chain, each relative angle put at `value` for the joint being probed.
-        let inside = [90.0, 20.0, 0.0, 0.0, 0.0, 30.0, 0.0];
-        let link_angles = |joint: [f64; 7]| {
+        // arm chain. θ8 follows from the hip angle, except when the trunk range itself is
+        // probed; the inside point keeps the hip inside its range either way.
+        let inside = [90.0, 20.0, 30.0, 0.0, 0.0, 30.0, 0.0, 80.0];
+        let link_angles = |joint: [f64; RANGE_COUNT], trunk_probed: bool| {
             let t1 = joint[0];
             let t2 = t1 + joint[1];
-            let t8 = t2 - joint[2];
+            let t8 = if trunk_probed {
+                joint[7]
+            } else {
+                t2 - joint[2]
+            };
             let t3 = t8;
-            let t4 = t3 + joint[3];
+            let t4 = t3 - joint[3];
             let t5 = joint[4] + t4 - 180.0;
             let t6 = t5 + joint[5];
             let t7 = t6 + joint[6];
@@ -368,7 +428,7 @@ mod tests {
                 for offset in [-1e-9, 0.0, 1e-9, f64::NAN] {
                     let mut joint = inside;
                     joint[k] = edge + offset;
-                    let (angles, theta8) = link_angles(joint);
+                    let (angles, theta8) = link_angles(joint, k == range_index::TRUNK);
                     let screen = within_ranges_of_motion(&angles, theta8);
                     let search = range_of_motion_violation(&angles, theta8).is_none();
                     assert_eq!(screen, search, "{} at {}", range.joint, joint[k]);
@@ -376,8 +436,76 @@ mod tests {
                 }
             }
         }
-        let (angles, theta8) = link_angles(inside);
+        let (angles, theta8) = link_angles(inside, false);
         assert!(within_ranges_of_motion(&angles, theta8));
-        assert_eq!(probes, 7 * 2 * 4);
+        assert_eq!(probes, RANGE_COUNT * 2 * 4);
+    }
+
+    /// Esola's ratios give the slopes docs/model.md states to three places, λ is continuous
+    /// at each phase's end, and the split keeps the hip–shoulder line at θ8 with θ3 − θ4 = λ.
+    /// A wrong share, a missing phase or a wrong sign in the offset fails one of these.
+    #[test]
+    fn pelvic_rhythm_is_esolas_and_keeps_the_trunk_line() {
+        let shares: Vec<f64> = (0..3).map(pelvic_rhythm::lumbar_share).collect();
+        for (share, stated) in shares.iter().zip([0.655, 0.474, 0.286]) {
+            assert!((share - stated).abs() < 5e-4, "{share} against {stated}");
+        }
+        let lambda = |phi: f64| pelvic_rhythm::lumbar_flexion(phi).0;
+        assert_eq!(lambda(0.0), 0.0);
+        assert_eq!(lambda(-15.0), -15.0);
+        for end in [30.0, 60.0, 90.0] {
+            assert!((lambda(end - 1e-9) - lambda(end)).abs() < 1e-8);
+        }
+        assert_eq!(lambda(90.0), lambda(111.0));
+        assert!((lambda(30.0) - 30.0 * shares[0]).abs() < 1e-12);
+        let ratio = 0.05 / 0.238;
+        for theta8 in [-20.0, 0.0, 15.0, 45.0, 75.0, 90.0, 110.0] {
+            let (t3, t4) = pelvic_rhythm::trunk_link_angles(theta8, ratio);
+            assert!(((t3 - t4) - lambda(90.0 - theta8)).abs() < 1e-12);
+            // The hip→shoulder vector's direction, lengths in the ratio.
+            let (x, y) = (
+                ratio * t3.to_radians().cos() + t4.to_radians().cos(),
+                ratio * t3.to_radians().sin() + t4.to_radians().sin(),
+            );
+            assert!(
+                (y.atan2(x).to_degrees() - theta8).abs() < 1e-9,
+                "θ8 = {theta8}"
+            );
+        }
+    }
+
+    /// The rates and accelerations of θ3 and θ4 are the derivatives of their angles: central
+    /// differences along a trunk moving as θ8(t) = θ8₀ + ω·t + ½·α·t², within one phase of
+    /// the rhythm. Step 1e-4 s: the central difference's error is O(h²) ≈ 1e-8 of the
+    /// third derivative, far below the 1e-6 asserted; a dropped chain-rule term is of the
+    /// order of the rates themselves.
+    #[test]
+    fn pelvic_rhythm_rates_are_the_angles_derivatives() {
+        let ratio = 0.05 / 0.238;
+        let (w, al) = (0.8, -1.5);
+        for start in [20f64, 50.0, 70.0, 100.0] {
+            let t8 = |t: f64| start.to_radians() + w * t + 0.5 * al * t * t;
+            let states = |t: f64| pelvic_rhythm::trunk_link_states((t8(t), w + al * t, al), ratio);
+            let h = 1e-4;
+            let (p, q) = states(0.0);
+            let (pp, qp) = (states(h), states(-h));
+            let (p2, q2) = (states(2.0 * h), states(-2.0 * h));
+            for (now, plus, minus, plus2, minus2) in
+                [(p, pp.0, qp.0, p2.0, q2.0), (q, pp.1, qp.1, p2.1, q2.1)]
+            {
+                let rate = (plus.0 - minus.0) / (2.0 * h);
+                let acc = (plus2.0 - 2.0 * now.0 + minus2.0) / (4.0 * h * h);
+                assert!(
+                    (rate - now.1).abs() < 1e-6,
+                    "rate at θ8 {start}: {rate} {}",
+                    now.1
+                );
+                assert!(
+                    (acc - now.2).abs() < 1e-4,
+                    "acc at θ8 {start}: {acc} {}",
+                    now.2
+                );
+            }
+        }
     }
 }

@@ -6,16 +6,23 @@
 //! [`crate::posture::joint_angles`], so the grid is the set `evaluate_static` accepts.
 
 use crate::error::ModelError;
-use crate::posture::{JointRange, Posture, RANGES_OF_MOTION};
+use crate::posture::{range_index, JointRange, Posture, RANGES_OF_MOTION};
 
 /// The increment of each input angle, degrees, in input order θ1, θ2, θ8, θ5, θ6, θ7.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Increments(pub [f64; 6]);
 
-/// The joint whose range of motion bounds each input angle's sweep, in input order: θ1 the
-/// ankle, θ2 the knee (from θ1), θ8 the hip (from θ2), θ5 the shoulder (from θ4), θ6 the elbow,
+/// The range of motion whose span bounds each input angle's increment, in input order: θ1
+/// the ankle, θ2 the knee (from θ1), θ8 the trunk, θ5 the shoulder (from θ4), θ6 the elbow,
 /// θ7 the wrist.
-pub const BOUNDING_JOINT: [usize; 6] = [0, 1, 2, 4, 5, 6];
+pub const BOUNDING_JOINT: [usize; 6] = [
+    range_index::ANKLE,
+    range_index::KNEE,
+    range_index::TRUNK,
+    range_index::SHOULDER,
+    range_index::ELBOW,
+    range_index::WRIST,
+];
 
 /// The default increment, degrees (MODEL.md).
 pub const DEFAULT_INCREMENT: f64 = 5.0;
@@ -101,6 +108,12 @@ pub fn index_range(
     (first, last)
 }
 
+/// The limits of range `j` of [`RANGES_OF_MOTION`], degrees.
+#[inline]
+pub fn range_limits(j: usize) -> (f64, f64) {
+    (RANGES_OF_MOTION[j].min, RANGES_OF_MOTION[j].max)
+}
+
 /// Whether `angle` lies in joint `j`'s range of motion, as
 /// [`crate::posture::range_of_motion_violation`] tests it.
 #[inline]
@@ -116,19 +129,19 @@ mod tests {
     #[test]
     fn index_range_is_exactly_the_multiples_inside() {
         let inc = Increments::uniform(5.0).unwrap();
-        // θ1 from 45° to 130°: indices 9 to 26.
+        // θ1 from 50° to 110°: indices 10 to 22.
         assert_eq!(
-            index_range(&inc, 0, 45.0, 130.0, |t| in_range(0, t)),
-            (9, 26)
+            index_range(&inc, 0, 50.0, 110.0, |t| in_range(0, t)),
+            (10, 22)
         );
         let inc = Increments::new([7.0, 5.0, 5.0, 5.0, 5.0, 5.0]).unwrap();
-        // Multiples of 7 from 49 to 126.
+        // Multiples of 7 from 56 to 105.
         assert_eq!(
-            index_range(&inc, 0, 45.0, 130.0, |t| in_range(0, t)),
-            (7, 18)
+            index_range(&inc, 0, 50.0, 110.0, |t| in_range(0, t)),
+            (8, 15)
         );
         // Nothing inside: empty.
-        let (f, l) = index_range(&inc, 0, 45.0, 130.0, |_| false);
+        let (f, l) = index_range(&inc, 0, 50.0, 110.0, |_| false);
         assert!(f > l);
     }
 
@@ -137,10 +150,11 @@ mod tests {
         assert!(Increments::uniform(0.0).is_err());
         assert!(Increments::uniform(-5.0).is_err());
         assert!(Increments::uniform(f64::NAN).is_err());
-        assert!(Increments::uniform(85.0).is_ok());
-        let e = Increments::uniform(86.0).unwrap_err();
+        // The narrowest span bounding a step is the ankle's, 60°.
+        assert!(Increments::uniform(60.0).is_ok());
+        let e = Increments::uniform(61.0).unwrap_err();
         assert_eq!(e.field, "step.theta1");
-        let e = Increments::new([5.0, 5.0, 5.0, 5.0, 151.0, 5.0]).unwrap_err();
+        let e = Increments::new([5.0, 5.0, 5.0, 5.0, 146.0, 5.0]).unwrap_err();
         assert_eq!(e.field, "step.theta6");
     }
 }

@@ -11,8 +11,9 @@
 //! and finishes the sums. The largest safe load is the closed form of
 //! [`SafeLoadInterval`]. Subtrees whose every posture fails a rule that does not depend on the
 //! inner angles (a joint below the floor, two trunk links overlapping, a grip that cannot reach
-//! the range) are counted, not visited. The (θ1, θ2) pairs are spread over the cores with
-//! rayon; each worker keeps one accumulator per band, so memory does not grow with the grid.
+//! the range or cannot come forward of L5/S1) are counted, not visited. The (θ1, θ2) pairs are
+//! spread over the cores with rayon; each worker keeps one accumulator per band, so memory
+//! does not grow with the grid.
 //!
 //! The figures equal the static model's up to rounding (summation order differs); positions
 //! and grip heights are computed with the same operations as [`crate::kinematics`], bit for
@@ -24,16 +25,18 @@ use rayon::prelude::*;
 
 use crate::body::Body;
 use crate::compression::ERECTOR_SPINAE_LEVER_ARM;
+use crate::critical::checks::{grip_in_front, point_above_floor};
 use crate::critical::clearance::{
     capsules_intersect_fast, point_segment_distance, ClearancePairs, AMBIGUITY,
     CAPSULE_RADIUS_FRACTION,
 };
-use crate::critical::grid::{in_range, index_range, posture_of, GridKey, Increments};
+use crate::critical::grid::{in_range, index_range, posture_of, range_limits, GridKey, Increments};
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
 use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
 use crate::kinematics::{direction, Vec2};
 use crate::links::{Link, LINK_COUNT};
+use crate::posture::range_index::{ANKLE, ELBOW, HIP, KNEE, L5S1, SHOULDER, TRUNK, WRIST};
 use crate::posture::Posture;
 use crate::safe_load::SafeLoadInterval;
 use crate::units::GRAVITY;
@@ -421,11 +424,15 @@ pub fn sweep(
     };
 
     // Work units: the (θ1, θ2) pairs of the grid.
-    let (k1_first, k1_last) = index_range(&inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
+    let (ankle_min, ankle_max) = range_limits(ANKLE);
+    let (k1_first, k1_last) = index_range(&inc, 0, ankle_min, ankle_max, |t1| in_range(ANKLE, t1));
+    let (knee_min, knee_max) = range_limits(KNEE);
     let mut units = Vec::new();
     for k1 in k1_first..=k1_last {
         let t1 = inc.angle(0, k1);
-        let (f, l) = index_range(&inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
+        let (f, l) = index_range(&inc, 1, t1 + knee_min, t1 + knee_max, |t2| {
+            in_range(KNEE, t2 - t1)
+        });
         units.extend((f..=l).map(|k2| (k1, k2)));
     }
     let total = units.len() as u64;
@@ -490,15 +497,20 @@ pub fn sweep(
 /// The grid indices of θ5 for torso angle θ4 (shoulder range of motion).
 #[inline]
 fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
-    index_range(inc, 3, t4 - 240.0, t4, |t5| in_range(4, t5 - t4 + 180.0))
+    let (lo, hi) = range_limits(SHOULDER);
+    index_range(inc, 3, t4 - 180.0 + lo, t4 - 180.0 + hi, |t5| {
+        in_range(SHOULDER, t5 - t4 + 180.0)
+    })
 }
 #[inline]
 fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
-    index_range(inc, 4, t5, t5 + 150.0, |t6| in_range(5, t6 - t5))
+    let (lo, hi) = range_limits(ELBOW);
+    index_range(inc, 4, t5 + lo, t5 + hi, |t6| in_range(ELBOW, t6 - t5))
 }
 #[inline]
 fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
-    index_range(inc, 5, t6 - 80.0, t6 + 80.0, |t7| in_range(6, t7 - t6))
+    let (lo, hi) = range_limits(WRIST);
+    index_range(inc, 5, t6 + lo, t6 + hi, |t7| in_range(WRIST, t7 - t6))
 }
 
 #[inline]
@@ -548,7 +560,16 @@ fn sweep_legs(
     let sx_legs = f.mass[0] * f.foot_com_x + f.mass[1] * com1.x + f.mass[2] * com2.x;
     let legs_above_floor = knee.y >= f.floor_y && hip.y >= f.floor_y;
 
-    let (f8, l8) = index_range(inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8));
+    // θ8 within the trunk's range and the hip's (θ2 − θ8).
+    let (hip_min, hip_max) = range_limits(HIP);
+    let (trunk_min, trunk_max) = range_limits(TRUNK);
+    let (f8, l8) = index_range(
+        inc,
+        2,
+        (t2 - hip_max).max(trunk_min),
+        (t2 - hip_min).min(trunk_max),
+        |t8| in_range(HIP, t2 - t8) && in_range(TRUNK, t8),
+    );
     for k8 in f8..=l8 {
         let t8 = inc.angle(2, k8);
         let trunk = Posture {
@@ -560,7 +581,7 @@ fn sweep_legs(
         let (t3, t4) = options
             .trunk_split
             .trunk_link_angles(&trunk, l.pelvis, l.torso);
-        if !in_range(3, t4 - t3) {
+        if !in_range(L5S1, t3 - t4) {
             continue; // not a grid posture: L5/S1 out of its range of motion
         }
         let d3 = direction(t3.to_radians());
@@ -673,9 +694,12 @@ fn sweep_arm(
             let n7 = span((f7, l7));
             acc.considered += n7;
             let wrist_h = height_above_floor(wrist.y, f.ankle_height);
-            if wrist.y < f.floor_y
+            // The grip is within its distance of the wrist: if even straight ahead it is not
+            // forward of L5/S1, no hand angle makes this a lift. (The slack covers rounding.)
+            if !point_above_floor(wrist.y, f.floor_y)
                 || wrist_h + f.to_grip + 1e-9 < f.grip_low
                 || wrist_h - f.to_grip - 1e-9 > f.grip_high
+                || !grip_in_front(wrist.x + f.to_grip + 1e-9, l5s1.x)
                 || f.pairs
                     .iter()
                     .any(|&(i, j)| j == forearm && !f.pair_clear(i, j, seg))
@@ -707,7 +731,11 @@ fn sweep_arm(
                 let d7 = f.dir(2, k7);
                 let grip = wrist + f.to_grip * d7;
                 let h = height_above_floor(grip.y, f.ankle_height);
-                if !(h >= f.grip_low && h <= f.grip_high) || grip.y < f.floor_y {
+                if !(h >= f.grip_low && h <= f.grip_high) || !grip_in_front(grip.x, l5s1.x) {
+                    continue;
+                }
+                let fingertip = wrist + f.length[hand] * d7;
+                if !point_above_floor(fingertip.y, f.floor_y) {
                     continue;
                 }
                 let sx = sx6 + hand_and_load * grip.x;
@@ -715,7 +743,7 @@ fn sweep_arm(
                     continue;
                 }
                 if n_near > 0 {
-                    seg[hand] = (wrist, wrist + f.length[hand] * d7);
+                    seg[hand] = (wrist, fingertip);
                     if near[..n_near].iter().any(|&i| !f.pair_clear(i, hand, seg)) {
                         continue;
                     }

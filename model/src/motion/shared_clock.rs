@@ -120,8 +120,7 @@ impl SharedClock {
 #[inline(never)]
 fn split_trunk(m: &mut LinkMotion, ratio: f64) {
     let state = |i: usize| (m.angle[i], m.omega[i], m.alpha[i]);
-    let (pelvis, torso) =
-        crate::posture::pelvic_rhythm::trunk_link_states(state(1), state(2), state(3), ratio);
+    let (pelvis, torso) = crate::posture::pelvic_rhythm::trunk_link_states(state(3), ratio);
     (m.angle[3], m.omega[3], m.alpha[3]) = pelvis;
     (m.angle[4], m.omega[4], m.alpha[4]) = torso;
 }
