@@ -319,6 +319,103 @@ fn reported_postures_reevaluate_to_the_reported_figures() {
 }
 
 /// The smallest `x` in [a, b] with `pred(x)` true, for `pred` false at `a` and true at `b`.
+/// The reported postures of every band of each of the six ranges at 10° (the rules are the
+/// same at any increment; 10° keeps the six sweeps to about a second), as `(range, band's
+/// low end, role, posture)` with the role "worst", "most favourable" or "safe in every".
+fn reported_postures(load: f64) -> Vec<(LiftRange, f64, &'static str, Posture)> {
+    let b = body(Sex::Male);
+    let options = Options::default();
+    let mut out = Vec::new();
+    for range in LiftRange::ALL {
+        let spec = SweepSpec::new(
+            range,
+            Increments::uniform(10.0).unwrap(),
+            0.05,
+            Some(load),
+            ClearancePairs::LateralArms,
+            0,
+        )
+        .unwrap();
+        let r = sweep(&b, &options, &spec, &|_, _| {}).unwrap();
+        for band in &r.bands {
+            for (role, x) in [
+                ("worst", band.worst),
+                ("most favourable", band.best),
+                ("safe in every", band.safe_in_every),
+            ] {
+                if let Some(x) = x {
+                    out.push((range, band.band.low, role, x.posture));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Lifts only: in every band of each of the six ranges, the worst, the most favourable and
+/// the safe-in-every postures re-evaluate through the static model with every posture check
+/// true — the load in front of L5/S1 and the whole hand above the floor included. (Under
+/// the earlier rules the most favourable posture of every floor–knuckle band at 200 N had the
+/// grip behind L5/S1 and the hand through the floor.) The worst and the safe-in-every
+/// postures have an extensor L5/S1 moment; for the most favourable ones see the next test.
+#[test]
+fn every_band_of_every_range_reports_lifts_that_pass_every_check() {
+    let b = body(Sex::Male);
+    let options = Options::default();
+    let load = 200.0;
+    let reported = reported_postures(load);
+    for range in LiftRange::ALL {
+        assert!(
+            reported.iter().any(|r| r.0 == range),
+            "{range:?}: no posture reported"
+        );
+    }
+    for (range, low, role, p) in reported {
+        let e = evaluate_static(&b, &p, load, &options).unwrap();
+        let angles = resolve_posture(&b, &p, &options).unwrap();
+        let c = posture_checks(
+            &b,
+            &e.kinematics,
+            &angles,
+            p.theta8,
+            load,
+            ClearancePairs::LateralArms,
+        );
+        assert!(c.all(), "{range:?} band {low:.2} {role} {p:?}: {c:?}");
+        if role != "most favourable" {
+            assert!(
+                !e.l5s1.flexor_moment,
+                "{range:?} band {low:.2} {role} {p:?}: flexor moment {}",
+                e.l5s1.moment
+            );
+        }
+    }
+}
+
+/// The rules of docs/model.md do not yet make every most favourable posture extensor: in
+/// the bands near reach height of floor–reach, knuckle–reach and shoulder–reach the most
+/// favourable posture leans back 20° (θ8 = 110°, the trunk range's limit) with the arm
+/// raised, the grip just forward of L5/S1, and at 200 N its L5/S1 moment is flexor (about
+/// −16 N·m): the erector spinae are slack, the compression is the axial force alone and the
+/// safe load comes out near 5.6 kN. The lift rule (grip forward of L5/S1) passes it. Ignored
+/// until the model says which rule excludes it (an extensor moment at the load, say); run
+/// with `--ignored` to see it fail.
+#[test]
+#[ignore = "docs/model.md's lift rule admits leaning-back overhead postures with a flexor moment"]
+fn no_reported_posture_has_a_flexor_moment() {
+    let b = body(Sex::Male);
+    let options = Options::default();
+    let load = 200.0;
+    for (range, low, role, p) in reported_postures(load) {
+        let e = evaluate_static(&b, &p, load, &options).unwrap();
+        assert!(
+            !e.l5s1.flexor_moment,
+            "{range:?} band {low:.2} {role} {p:?}: flexor moment {}",
+            e.l5s1.moment
+        );
+    }
+}
+
 fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
     assert!(!pred(a) && pred(b));
     for _ in 0..200 {
@@ -392,7 +489,7 @@ fn balance_rule_just_inside_and_just_outside_toe_and_heel() {
 }
 
 #[test]
-fn floor_rule_for_the_grip_and_for_a_joint() {
+fn floor_rule_for_the_whole_hand_and_for_a_joint() {
     let b = body(Sex::Male);
     let o = Options::default();
     let floor = -b.anthropometry.ankle_height;
@@ -405,13 +502,16 @@ fn floor_rule_for_the_grip_and_for_a_joint() {
         theta6: t5,
         theta7: t7,
     };
-    // The hand pointing down: the grip is the lowest point; find where it meets the floor.
-    let grip_above = |t5: f64| kinematics(&b, &squat(t5, t5), &o).grip.y >= floor;
-    let edge = bisect(-90.0, -10.0, grip_above);
+    // The hand pointing down: its distal end is the lowest point; find where it meets the
+    // floor. Just past that edge the grip is still above the floor, so a rule that tested the
+    // grip only would pass the posture: the whole hand must be above it.
+    let tip_above = |t5: f64| kinematics(&b, &squat(t5, t5), &o).fingertip.y >= floor;
+    let edge = bisect(-90.0, -10.0, tip_above);
     let inside = kinematics(&b, &squat(edge + 1e-7, edge + 1e-7), &o);
     let outside = kinematics(&b, &squat(edge - 1e-7, edge - 1e-7), &o);
     assert!(is_above_floor(&inside) && !is_above_floor(&outside));
-    assert!(outside.grip.y < floor && outside.grip.y > floor - 1e-6);
+    assert!(outside.fingertip.y < floor && outside.fingertip.y > floor - 1e-6);
+    assert!(outside.grip.y > floor + 0.01, "grip at {}", outside.grip.y);
     // The hand pointing up: the wrist, a joint, goes below the floor while the grip stays
     // above it, and that fails the rule too.
     let wrist_above = |t5: f64| {

@@ -141,10 +141,10 @@ proptest! {
     /// a vectorised sine) against the law-by-law reference (`input_state`, libm). Same laws,
     /// so the two differ only by rounding: the sine and cosine (within 4 ulps of libm,
     /// `trig`'s tests), a fused multiply-add and the rounded 1/2π, each a few ulps of the
-    /// quantity's scale — 8 ulps bounds their sum. The pelvic-rhythm split passes those
-    /// inputs through θ4 = θ8 − asin(r·sin φ) and its derivatives, whose 1/cos ψ factors are
-    /// at most (1 − r²)^(−3/2) ≈ 1.07 for this body's r = pelvis/torso = 0.21, in products of
-    /// up to three rounded inputs in α: 32 ulps. (Observed: within 2 ulps of scale either
+    /// quantity's scale — 8 ulps bounds their sum. The pelvic-rhythm split passes θ8's
+    /// state through the lumbar flexion λ and a = asin(sin λ / √(1 + r² + 2r·cos λ)) with its
+    /// two derivatives, factors near 1 for this body's r = pelvis/torso = 0.21, in products
+    /// of up to three rounded inputs in α: 32 ulps. (Observed: within 2 ulps of scale either
     /// way, `PROPTEST_CASES=100000` with the bound set to 2 ulps.) Times run from before the
     /// start to after the end, where the phase is clamped.
     #[test]

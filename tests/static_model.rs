@@ -11,7 +11,7 @@
 
 use proptest::prelude::*;
 use sagittal_model::anthropometry::{Anthropometry, Percentile, PresetSet, Sex};
-use sagittal_model::posture::{pelvic_rhythm, RANGES_OF_MOTION};
+use sagittal_model::posture::{pelvic_rhythm, range_index, RANGES_OF_MOTION};
 use sagittal_model::units::{GRAVITY, KG_PER_LB};
 use sagittal_model::{
     evaluate, evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion,
@@ -220,24 +220,10 @@ fn seeded_faults_are_caught_by_the_closed_forms() {
 }
 
 /// Postures with every joint inside its range of motion (checked, not assumed).
+/// Postures inside the ranges of motion (the validation crate's strategy: the ranges as the
+/// model states them, the trunk included).
 fn postures_within_rom() -> impl Strategy<Value = Posture> {
-    (
-        45.0..130.0f64,
-        0.0..160.0f64,
-        -30.0..160.0f64,
-        -60.0..180.0f64,
-        0.0..150.0f64,
-        -80.0..80.0f64,
-    )
-        .prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
-            let theta1 = ankle;
-            let theta2 = theta1 + knee;
-            let theta8 = theta2 - hip;
-            let theta5 = shoulder + theta8 - 180.0;
-            let theta6 = theta5 + elbow;
-            let theta7 = theta6 + wrist;
-            posture([theta1, theta2, theta8, theta5, theta6, theta7])
-        })
+    sagittal_validation::strategies::postures()
 }
 
 proptest! {
@@ -330,14 +316,22 @@ fn pelvic_rhythm_is_the_identity_upright_and_splits_flexion_otherwise() {
     assert_eq!((up[3], up[4]), (90.0, 90.0));
     let stoop = posture([90.0, 90.0, 0.0, -90.0, -90.0, -90.0]);
     let a = stoop.link_angles(TrunkSplit::PelvicRhythm, l.pelvis, l.torso);
-    let expected_pelvis = 90.0 - pelvic_rhythm::P_STRAIGHT * 90.0;
-    assert!((a[3] - expected_pelvis).abs() < 1e-12);
-    assert!(a[4] < 0.0 && a[4] > -20.0, "torso at {}", a[4]);
-    let l5s1 = &RANGES_OF_MOTION[3];
+    // Trunk horizontal: 90° of flexion, of which Esola's rhythm puts λ(90°) ≈ 42.5° in the
+    // lumbar spine; the pelvis is then less inclined than the hip–shoulder line, the torso more.
+    let lumbar = pelvic_rhythm::lumbar_flexion(90.0).0;
+    assert!((a[3] - a[4] - lumbar).abs() < 1e-12);
+    assert!((42.0..43.0).contains(&lumbar), "λ(90°) = {lumbar}");
     assert!(
-        a[4] - a[3] >= l5s1.min,
+        a[3] > 0.0 && a[4] < 0.0 && a[4] > -20.0,
+        "pelvis {} torso {}",
+        a[3],
+        a[4]
+    );
+    let l5s1 = &RANGES_OF_MOTION[range_index::L5S1];
+    assert!(
+        (l5s1.min..=l5s1.max).contains(&(a[3] - a[4])),
         "lumbar flexion {} past its range",
-        a[4] - a[3]
+        a[3] - a[4]
     );
 }
 
@@ -467,4 +461,31 @@ fn bad_model_inputs_are_errors_naming_the_field() {
     )
     .unwrap_err();
     assert_eq!(err.field, "percentile");
+}
+
+/// Every posture of the paper's Table 3 and of case study 1 (the stoop lift, trunk 0° to
+/// 80°, every degree) lies inside the ranges of motion, under either trunk split: the ranges
+/// admit the paper's own postures (row 3's knee, 140°, on its limit). A range narrower than
+/// docs/model.md's, or a wrongly signed L5/S1 angle under the pelvic rhythm, refuses one.
+#[test]
+fn table3_and_case_study_1_postures_are_inside_the_ranges_of_motion() {
+    use sagittal_model::posture::{range_of_motion_violation, within_ranges_of_motion};
+    use sagittal_validation::reproduce::{fig5, TABLE3};
+    let body = male50();
+    let l = body.anthropometry.lengths;
+    let mut postures: Vec<Posture> = TABLE3.iter().map(|r| posture(r.posture)).collect();
+    postures.extend((0..=80).map(|a| fig5::stoop(a as f64)));
+    for split in [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm] {
+        for p in &postures {
+            let angles = p.link_angles(split, l.pelvis, l.torso);
+            assert!(
+                within_ranges_of_motion(&angles, p.theta8),
+                "{p:?} under {split:?}: {:?}",
+                range_of_motion_violation(&angles, p.theta8)
+            );
+        }
+    }
+    // Row 3's knee is on the limit: 200° − 60° = 140°.
+    let knee = &RANGES_OF_MOTION[range_index::KNEE];
+    assert_eq!(TABLE3[2].posture[1] - TABLE3[2].posture[0], knee.max);
 }

@@ -130,7 +130,8 @@ impl TrunkSplit {
 /// ratio), 0.655, 0.474 and 0.286, so λ(φ) is piecewise linear with those slopes
 /// ([`lumbar_flexion`]) and constant beyond 90° (Esola's total bend of 111° holds 41.6° of
 /// lumbar flexion; the three slopes give 42.5° at 90°). In extension (φ < 0) the lumbar spine
-/// takes all of it, λ = φ, and the L5/S1 range of motion bounds it.
+/// takes all of it, λ = φ, within its range of motion (−25°): past that, which only a posture
+/// allowed outside the trunk's range reaches, the pelvis takes the rest.
 ///
 /// θ3 and θ4 then satisfy θ3 − θ4 = λ with the hip→shoulder line at θ8 exactly: its
 /// component normal to the θ8 line vanishes, Lp·sin(θ3 − θ8) + Lt·sin(θ4 − θ8) = 0, whence
@@ -156,11 +157,20 @@ pub mod pelvic_rhythm {
     }
 
     /// λ(φ) and dλ/dφ, degrees and degrees per degree, for trunk flexion φ in degrees
-    /// (upright 0, forward positive): piecewise linear, λ = φ in extension, constant beyond
-    /// 90°. The slope returned at a joint between two pieces is the upper piece's.
+    /// (upright 0, forward positive): piecewise linear, λ = φ in extension down to the L5/S1
+    /// range's limit, constant beyond 90° of flexion. The slope returned at a joint between
+    /// two pieces is the upper piece's.
     pub fn lumbar_flexion(phi: f64) -> (f64, f64) {
         if phi < 0.0 {
-            return (phi, 1.0);
+            // The lumbar spine takes all of the extension as far as its range of motion goes
+            // (never reached inside the trunk's range, whose −20° is within L5/S1's −25°); a
+            // posture allowed past it leans back with the pelvis.
+            let extension_limit = super::RANGES_OF_MOTION[super::range_index::L5S1].min;
+            return if phi >= extension_limit {
+                (phi, 1.0)
+            } else {
+                (extension_limit, 0.0)
+            };
         }
         let mut lambda = 0.0;
         for k in 0..LUMBAR_TO_HIP.len() {

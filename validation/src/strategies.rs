@@ -280,6 +280,16 @@ pub fn bodies() -> impl Strategy<Value = BodySpec> {
         })
 }
 
+/// `theta8` moved to the nearest angle inside both the trunk's range and the hip's (θ2 − θ8)
+/// for this θ2 (never empty: θ2 − 160 ≤ 90 and θ2 + 30 ≥ 80 for every θ2 the knee allows).
+pub fn within_trunk_range(theta2: f64, theta8: f64) -> f64 {
+    let (hip, trunk) = (&RANGES_OF_MOTION[2], &RANGES_OF_MOTION[7]);
+    theta8.clamp(
+        (theta2 - hip.max).max(trunk.min),
+        (theta2 - hip.min).min(trunk.max),
+    )
+}
+
 /// Postures whose relative joint angles lie inside [`RANGES_OF_MOTION`] (all but L5/S1, which
 /// the trunk split sets), the absolute angles built from them as the chain adds them up. The
 /// shoulder angle is built on the trunk line θ8, which is the torso with the rigid split; the
@@ -290,7 +300,7 @@ pub fn postures() -> impl Strategy<Value = Posture> {
     (r(0), r(1), r(2), r(4), r(5), r(6)).prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
         let theta1 = ankle;
         let theta2 = theta1 + knee;
-        let theta8 = theta2 - hip;
+        let theta8 = within_trunk_range(theta2, theta2 - hip);
         let theta5 = shoulder + theta8 - 180.0;
         let theta6 = theta5 + elbow;
         let theta7 = theta6 + wrist;
