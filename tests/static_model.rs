@@ -223,7 +223,7 @@ fn seeded_faults_are_caught_by_the_closed_forms() {
 /// Postures inside the ranges of motion (the validation crate's strategy: the ranges as the
 /// model states them, the trunk included).
 fn postures_within_rom() -> impl Strategy<Value = Posture> {
-    sagittal_validation::strategies::postures()
+    sagittal_validation::crosscheck::strategies::postures()
 }
 
 proptest! {
@@ -470,7 +470,7 @@ fn bad_model_inputs_are_errors_naming_the_field() {
 #[test]
 fn table3_and_case_study_1_postures_are_inside_the_ranges_of_motion() {
     use sagittal_model::posture::{range_of_motion_violation, within_ranges_of_motion};
-    use sagittal_validation::reproduce::{fig5, TABLE3};
+    use sagittal_validation::paper::{fig5, TABLE3};
     let body = male50();
     let l = body.anthropometry.lengths;
     let mut postures: Vec<Posture> = TABLE3.iter().map(|r| posture(r.posture)).collect();

@@ -332,6 +332,19 @@ pub mod range_index {
     pub const TRUNK: usize = 7;
 }
 
+/// The trunk angles θ8, degrees, inside both the trunk's range and the hip's (θ2 − θ8) for
+/// this θ2: never empty for a θ2 the ankle and knee allow (θ2 − 160 ≤ 90 and θ2 + 30 ≥ 80).
+pub fn trunk_angle_limits(theta2: f64) -> (f64, f64) {
+    let (hip, trunk) = (
+        &RANGES_OF_MOTION[range_index::HIP],
+        &RANGES_OF_MOTION[range_index::TRUNK],
+    );
+    (
+        (theta2 - hip.max).max(trunk.min),
+        (theta2 - hip.min).min(trunk.max),
+    )
+}
+
 /// The relative angles of [`RANGES_OF_MOTION`], degrees, from the link angles (chain order,
 /// degrees) and θ8. Plain differences: no wrapping, so inputs are expected on the
 /// conventional branch (legs and trunk near 90°, arms hanging at −90°).

@@ -14,7 +14,7 @@ use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use sagittal_model::anthropometry::fractions;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::motion_analysis::link_motions;
-use sagittal_model::posture::RANGES_OF_MOTION;
+use sagittal_model::posture::{trunk_angle_limits, RANGES_OF_MOTION};
 use sagittal_model::{
     Anthropometry, Body, CompressionLimit, Gyration, LinkLengths, LinkMotion, MassResidual,
     ModelError, Motion, Options, Posture, Sampling, SegmentChoices, Sex, TrunkMassSplit,
@@ -280,14 +280,11 @@ pub fn bodies() -> impl Strategy<Value = BodySpec> {
         })
 }
 
-/// `theta8` moved to the nearest angle inside both the trunk's range and the hip's (θ2 − θ8)
-/// for this θ2 (never empty: θ2 − 160 ≤ 90 and θ2 + 30 ≥ 80 for every θ2 the knee allows).
+/// `theta8` moved to the nearest angle inside both the trunk's range and the hip's for this
+/// θ2 (see [`trunk_angle_limits`]).
 pub fn within_trunk_range(theta2: f64, theta8: f64) -> f64 {
-    let (hip, trunk) = (&RANGES_OF_MOTION[2], &RANGES_OF_MOTION[7]);
-    theta8.clamp(
-        (theta2 - hip.max).max(trunk.min),
-        (theta2 - hip.min).min(trunk.max),
-    )
+    let (lo, hi) = trunk_angle_limits(theta2);
+    theta8.clamp(lo, hi)
 }
 
 /// Postures whose relative joint angles lie inside [`RANGES_OF_MOTION`] (all but L5/S1, which

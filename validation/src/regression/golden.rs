@@ -106,7 +106,8 @@ fn quasi_random_posture(k: u64, offset: usize) -> Posture {
         (rel[0], rel[1], rel[2], rel[3], rel[4], rel[5]);
     let t1 = ankle;
     let t2 = t1 + knee;
-    let t8 = crate::strategies::within_trunk_range(t2, t2 - hip);
+    let (lo, hi) = sagittal_model::posture::trunk_angle_limits(t2);
+    let t8 = (t2 - hip).clamp(lo, hi);
     let t5 = shoulder + t8 - 180.0;
     let t6 = t5 + elbow;
     Posture {
