@@ -32,7 +32,7 @@ fn dynamic_json_has_samples_with_link_rates_joints_and_l5s1() {
     let mut args = vec!["dynamic", "--load", "300", "--samples", "9", "--json"];
     args.extend_from_slice(&STOOP);
     let v = json(&args);
-    assert_eq!(v["schema"], "sagittal/dynamic/1");
+    assert_eq!(v["schema"], "sagittal/dynamic/2");
     let samples = v["samples"].as_array().unwrap();
     assert_eq!(samples.len(), 9);
     assert_eq!(samples[0]["t"].as_f64(), Some(0.0));
@@ -375,4 +375,150 @@ fn bad_motion_input_names_the_option_or_the_line_and_column() {
     assert!(err.contains("column theta2"));
     rejected(&["max-load", "--dynamic", "--posture", "90,90,90,-90,-90,-90"]);
     rejected(&["max-load"]);
+}
+
+/// The peak and the largest safe load come from the whole motion: the printed instants
+/// (`--samples`, `--step`) change neither. Two instants (the start and the end, where the
+/// stoop's accelerations vanish) and 500 give the same figures to the last bit, and the
+/// JSON says how they were found. A report that took them from the printed instants would
+/// give a higher safe load at 2 (5 instants gave 404.3 N against 394.9 N at 1 ms).
+#[test]
+fn the_safe_load_and_peak_do_not_depend_on_the_printed_instants() {
+    let stoop = [
+        "--from",
+        "90,90,0,-90,-90,-90",
+        "--to",
+        "90,90,80,-90,-90,-90",
+        "--duration",
+        "2",
+    ];
+    let run = |command: &str, samples: &str| {
+        let mut args = vec![command, "--samples", samples, "--json"];
+        if command == "max-load" {
+            args.push("--dynamic");
+        } else {
+            args.extend(["--load", "300"]);
+        }
+        args.extend_from_slice(&stoop);
+        json(&args)
+    };
+    let (few, many) = (run("max-load", "2"), run("max-load", "500"));
+    assert_eq!(few["samples"].as_array().unwrap().len(), 2);
+    assert_eq!(few["max_load"], many["max_load"]);
+    let w = few["max_load"].as_f64().unwrap();
+    assert!((394.0..396.0).contains(&w), "largest safe load {w}");
+    assert_eq!(
+        few["max_load_search"]["limited_at_t"],
+        many["max_load_search"]["limited_at_t"]
+    );
+    let (few, many) = (run("dynamic", "2"), run("dynamic", "500"));
+    assert_eq!(few["peak"]["compression"], many["peak"]["compression"]);
+    assert_eq!(few["peak"]["t"], many["peak"]["t"]);
+    let found_by = &few["peak"]["found_by"];
+    assert_eq!(
+        found_by["method"],
+        "dense sampling + golden-section refinement"
+    );
+    assert!(found_by["dense_instants"].as_u64().unwrap() >= 4097);
+    // The peak lies between the two printed instants, above both.
+    let peak = few["peak"]["compression"].as_f64().unwrap();
+    for s in few["samples"].as_array().unwrap() {
+        assert!(s["l5s1"]["compression"].as_f64().unwrap() < peak);
+    }
+}
+
+/// With a motion file and neither `--samples` nor `--step`, the printed instants are the
+/// file's own timestamps (unevenly spaced here); `--samples` still chooses others.
+#[test]
+fn a_motion_file_prints_its_own_timestamps_by_default() {
+    let dir = tempfile::tempdir().unwrap();
+    let times = [0.0, 0.3, 0.45, 1.1, 1.6, 2.0, 2.7];
+    let mut csv = String::from("t,theta1,theta2,theta8,theta5,theta6,theta7\n");
+    for &t in &times {
+        let s: f64 = t / 2.7;
+        let angle = 80.0 * (s - (std::f64::consts::TAU * s).sin() / std::f64::consts::TAU);
+        csv.push_str(&format!("{t},90,90,{angle},-90,-90,-90\n"));
+    }
+    let path = file(&dir, "uneven.csv", &csv);
+    let v = json(&["dynamic", "--load", "200", "--motion", &path, "--json"]);
+    let printed: Vec<f64> = v["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["t"].as_f64().unwrap())
+        .collect();
+    assert_eq!(printed, times);
+    let v = json(&[
+        "dynamic",
+        "--load",
+        "200",
+        "--motion",
+        &path,
+        "--samples",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(v["samples"].as_array().unwrap().len(), 3);
+}
+
+/// Every failed posture check is said in a `note:` line: `static` (a posture that is not
+/// balanced: the case that used to print only "within the limit"), `max-load` on a posture,
+/// and `dynamic` with the instants it fails at.
+#[test]
+fn failed_posture_checks_are_said_in_notes() {
+    let text = |args: &[&str]| {
+        let out = sagittal()
+            .args(args)
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        String::from_utf8(out).unwrap()
+    };
+    let st = text(&["static", "--posture", "90,90,0,0,0,0", "--load", "140"]);
+    assert!(
+        st.contains("note: posture check failed: not balanced"),
+        "{st}"
+    );
+    let ml = text(&["max-load", "--posture", "90,90,0,0,0,0"]);
+    assert!(
+        ml.contains("note: posture check failed: not balanced"),
+        "{ml}"
+    );
+    // The load behind L5/S1: the arms swung back.
+    let behind = text(&[
+        "static",
+        "--posture",
+        "90,90,45,-150,-145,-140",
+        "--load",
+        "200",
+    ]);
+    assert!(
+        behind.contains("note: posture check failed: load behind L5/S1"),
+        "{behind}"
+    );
+    let balanced = text(&[
+        "static",
+        "--posture",
+        "90,90,90,-90,-90,-90",
+        "--load",
+        "100",
+    ]);
+    assert!(!balanced.contains("posture check failed"), "{balanced}");
+    let dy = text(&[
+        "dynamic",
+        "--load",
+        "300",
+        "--from",
+        "90,90,0,-90,-90,-90",
+        "--to",
+        "90,90,80,-90,-90,-90",
+        "--duration",
+        "2",
+    ]);
+    assert!(
+        dy.contains("note: posture check failed: not balanced") && dy.contains("printed instants"),
+        "{dy}"
+    );
 }

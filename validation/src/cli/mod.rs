@@ -221,7 +221,9 @@ pub struct MotionArgs {
     #[arg(long, value_name = "P", allow_hyphen_values = true)]
     pub smoothing: Option<String>,
 
-    /// Number of instants, evenly from start to end inclusive (default 5).
+    /// Number of instants printed, evenly from start to end inclusive (default 5; with
+    /// --motion, the file's own timestamps). The peak and the largest safe load are searched
+    /// over the whole motion whatever this is.
     #[arg(
         long,
         value_name = "N",
@@ -230,7 +232,7 @@ pub struct MotionArgs {
     )]
     pub samples: Option<String>,
 
-    /// Time between instants, s (the end is always included).
+    /// Time between printed instants, s (the end is always included).
     #[arg(long, value_name = "DT", allow_hyphen_values = true)]
     pub step: Option<String>,
 }

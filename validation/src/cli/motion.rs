@@ -17,6 +17,9 @@ pub const COLUMNS: [&str; 7] = [
     "t", "theta1", "theta2", "theta8", "theta5", "theta6", "theta7",
 ];
 
+/// The instants printed for a from–to motion when neither `--samples` nor `--step` is given.
+pub const DEFAULT_SAMPLES: usize = 5;
+
 /// A motion with where it came from.
 pub struct MotionInput {
     pub motion: Motion,
@@ -24,12 +27,16 @@ pub struct MotionInput {
     pub form: &'static str,
     /// Present for a fitted motion.
     pub residual: Option<FitResidual>,
-    /// The instants to evaluate.
+    /// The instants to print: `--samples` or `--step`, else the file's own timestamps for a
+    /// motion file and [`DEFAULT_SAMPLES`] for a from–to motion. (The peak and the safe load
+    /// are searched over the whole motion whatever these are.)
     pub times: Vec<f64>,
 }
 
 /// The motion and its sampling from the command line.
 pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
+    // With a motion file, the instants printed default to the file's own timestamps.
+    let mut file_times = None;
     let (motion, form, residual) = match (&args.from, &args.to, &args.motion) {
         (Some(from), Some(to), None) => {
             let from = posture(from).map_err(|e| rename(e, "--posture", "--from"))?;
@@ -62,6 +69,7 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
                 ));
             }
             let samples = read_samples(path)?;
+            file_times = Some(samples.iter().map(|s| s.t).collect::<Vec<f64>>());
             let fit = match args.motion_fit {
                 MotionFitArg::SloteStone => MotionFit::SloteStone,
                 MotionFitArg::Spline => MotionFit::Spline {
@@ -96,14 +104,17 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
             Sampling::Samples(n)
         }
         (None, Some(dt)) => Sampling::Step(parse_number("--step", dt)?),
-        _ => Sampling::Samples(5),
+        _ => Sampling::Samples(DEFAULT_SAMPLES),
     };
-    let times = motion
-        .sample_times(sampling)
-        .map_err(|e| match e.field.as_str() {
-            "samples" => rename(e, "samples", "--samples"),
-            _ => rename(e, "step", "--step"),
-        })?;
+    let times = match file_times {
+        Some(times) if args.samples.is_none() && args.step.is_none() => times,
+        _ => motion
+            .sample_times(sampling)
+            .map_err(|e| match e.field.as_str() {
+                "samples" => rename(e, "samples", "--samples"),
+                _ => rename(e, "step", "--step"),
+            })?,
+    };
     Ok(MotionInput {
         motion,
         form,

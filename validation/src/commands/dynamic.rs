@@ -1,11 +1,13 @@
 //! `sagittal dynamic` (menu option 1) and `max-load --dynamic` (menu option 2): the model along
-//! a motion, the safe load over it where asked, the printout, the CSV and the plot.
+//! a motion at the printed instants, the peak and (where asked) the safe load searched over
+//! the whole motion, the printout, the CSV and the plot.
 
 use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use sagittal_model::motion_analysis::analyse;
+use sagittal_model::motion_analysis::continuous::summarise_continuous;
 use sagittal_model::MaxLoad;
 
 use crate::cli::inputs::{self, with_posture_hint};
@@ -50,18 +52,22 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
     let motion = motion_input::motion(args.motion)?;
     let mut analysis = analyse(&body, &motion.motion, &motion.times, given_load, &options)
         .map_err(with_posture_hint)?;
-    let (max_load, min_safe_load) = if command == "max-load" {
-        let safe = analysis.safe_loads;
+    // The peak and the safe loads come from the whole motion, not from the printed instants.
+    let mut search = summarise_continuous(&body, &motion.motion, given_load, &options)?;
+    let (max_load, min_safe_load, safe_load_search) = if command == "max-load" {
+        let safe = search.safe_loads;
         let max = safe.max_load();
         let at = match max {
             MaxLoad::Largest(w) => w,
             _ => safe.smallest_above_zero().unwrap_or(0.0),
         };
-        // The joint loads shown are those with the largest safe load in the hands.
+        let limited_by = search;
+        // The joint loads and the peak shown are those with the largest safe load in the hands.
         analysis = analyse(&body, &motion.motion, &motion.times, at, &options)?;
-        (Some(max), safe.smallest_above_zero())
+        search = summarise_continuous(&body, &motion.motion, at, &options)?;
+        (Some(max), safe.smallest_above_zero(), Some(limited_by))
     } else {
-        (None, None)
+        (None, None, None)
     };
     let case = DynamicCase {
         command,
@@ -73,7 +79,10 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         residual: motion.residual,
         start_time: motion.motion.start_time(),
         duration: motion.motion.duration(),
+        motion: &motion.motion,
         analysis: &analysis,
+        search: Some(search),
+        safe_load_search,
         max_load,
         min_safe_load,
     };

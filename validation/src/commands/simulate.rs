@@ -237,7 +237,11 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         residual: motion.residual,
         start_time: motion.motion.start_time(),
         duration: motion.motion.duration(),
+        motion: &motion.motion,
         analysis: &analysis,
+        // The probe's peak is that of its instants: the model's search would not be the probe's.
+        search: None,
+        safe_load_search: None,
         max_load: None,
         min_safe_load: None,
     };

@@ -7,9 +7,10 @@ use std::path::Path;
 
 use anyhow::Result;
 use plotters::prelude::*;
-use sagittal_model::critical::checks::posture_checks;
+use sagittal_model::critical::checks::{posture_checks, PostureChecks};
 use sagittal_model::critical::range::height_above_floor;
 use sagittal_model::critical::{ClearancePairs, Extreme, SweepResult};
+use sagittal_model::posture::range_of_motion_violation;
 use sagittal_model::{evaluate_static, Body, Evaluation, Kinematics, Link, Options, Posture};
 use serde::Serialize;
 
@@ -41,24 +42,39 @@ impl From<Posture> for PostureAngles {
     }
 }
 
-/// The rules of MODEL.md's "Critical postures" for one posture, as `static --json` reports
-/// them.
+/// The rules of docs/model.md's "Critical postures" for one posture, as `static --json`
+/// reports them.
 #[derive(Debug, Serialize)]
 pub struct PostureChecksJson {
     pub within_rom: bool,
     pub balanced: bool,
     pub links_clear: bool,
+    /// Every point of every link, the hand's distal end included, at or above the floor.
     pub above_floor: bool,
+    /// The grip forward of L5/S1: a lift.
+    pub load_in_front: bool,
 }
 
-/// `grip_height` (m above the floor) and `posture_checks` of a static evaluation, under the
-/// default clearance pairs.
+impl From<PostureChecks> for PostureChecksJson {
+    fn from(c: PostureChecks) -> Self {
+        PostureChecksJson {
+            within_rom: c.within_rom,
+            balanced: c.balanced,
+            links_clear: c.links_clear,
+            above_floor: c.above_floor,
+            load_in_front: c.load_in_front,
+        }
+    }
+}
+
+/// `grip_height` (m above the floor) and the posture checks of a static evaluation (or of
+/// one instant of a motion, taken as a posture), under the default clearance pairs.
 pub fn static_checks(
     body: &Body,
     evaluation: &Evaluation,
     link_angles: &[f64; 8],
     theta8: f64,
-) -> (f64, PostureChecksJson) {
+) -> (f64, PostureChecks) {
     let k = &evaluation.kinematics;
     let c = posture_checks(
         body,
@@ -70,13 +86,23 @@ pub fn static_checks(
     );
     (
         height_above_floor(k.grip.y, body.anthropometry.ankle_height),
-        PostureChecksJson {
-            within_rom: c.within_rom,
-            balanced: c.balanced,
-            links_clear: c.links_clear,
-            above_floor: c.above_floor,
-        },
+        c,
     )
+}
+
+/// What a failed check says in a printout's `note:` line; a range of motion names the first
+/// joint outside its range (only a posture allowed outside them reaches a report).
+pub fn check_failures(c: &PostureChecks, link_angles: &[f64; 8], theta8: f64) -> Vec<String> {
+    let mut out: Vec<String> = c.failures().into_iter().map(String::from).collect();
+    if !c.within_rom {
+        if let Some((r, a)) = range_of_motion_violation(link_angles, theta8) {
+            out[0] = format!(
+                "outside a range of motion: {} angle {} = {a:.2}° (range {}° to {}°)",
+                r.joint, r.definition, r.min, r.max
+            );
+        }
+    }
+    out
 }
 
 #[derive(Debug, Serialize)]

@@ -6,8 +6,9 @@
 use std::fmt::Write as _;
 
 use sagittal_model::motion::FitResidual;
+use sagittal_model::motion_analysis::continuous::{ContinuousSummary, Extremum, SearchMethod};
 use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
-use sagittal_model::{Body, Joint, Link, MaxLoad, Options, Posture};
+use sagittal_model::{Body, Joint, Link, MaxLoad, Motion, Options, Posture};
 use serde::Serialize;
 
 use crate::report::static_case::{
@@ -16,7 +17,7 @@ use crate::report::static_case::{
 use crate::units::Units;
 
 /// The JSON schema identifier of the dynamic report.
-pub const SCHEMA: &str = "sagittal/dynamic/1";
+pub const SCHEMA: &str = "sagittal/dynamic/2";
 
 /// Everything a dynamic run produced.
 pub struct DynamicCase<'a> {
@@ -29,7 +30,14 @@ pub struct DynamicCase<'a> {
     pub residual: Option<FitResidual>,
     pub start_time: f64,
     pub duration: f64,
+    pub motion: &'a Motion,
+    /// The printed instants.
     pub analysis: &'a DynamicAnalysis,
+    /// The peak over the whole motion, at the load shown; `None` where the loads are a
+    /// probe's (`simulate`), whose peak is that of the printed instants.
+    pub search: Option<ContinuousSummary>,
+    /// For `max-load`: the search that found the safe loads (at the load given).
+    pub safe_load_search: Option<ContinuousSummary>,
     pub max_load: Option<MaxLoad>,
     pub min_safe_load: Option<f64>,
 }
@@ -45,10 +53,14 @@ pub struct DynamicReport {
     pub links: Vec<LinkJson>,
     /// The load, its point at the first instant.
     pub load: LoadJson,
+    /// The printed instants.
     pub samples: Vec<SampleJson>,
+    /// The peak over the whole motion (not only the printed instants).
     pub peak: PeakJson,
     #[serde(flatten)]
     pub max_load: Option<MaxLoadJson>,
+    /// For `max-load`: where the largest safe load is limited and how it was found.
+    pub max_load_search: Option<SafeLoadSearchJson>,
     pub messages: Vec<String>,
 }
 
@@ -100,11 +112,71 @@ pub struct PeakJson {
     /// N
     pub compression: f64,
     pub within_limit: bool,
+    /// How the peak was found over the whole motion; null where it is the printed instants'
+    /// (a probe's loads, `simulate`).
+    pub found_by: Option<SearchJson>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct SafeLoadSearchJson {
+    /// s: the instant whose safe interval has the smallest upper end.
+    pub limited_at_t: f64,
+    pub found_by: SearchJson,
+}
+
+/// The search over the whole motion ([`sagittal_model::motion_analysis::continuous`]).
+#[derive(Debug, Serialize)]
+pub struct SearchJson {
+    /// `dense sampling + golden-section refinement`.
+    pub method: &'static str,
+    /// Instants of the dense sampling, the ends included.
+    pub dense_instants: usize,
+    /// s: the bracket width the refinement stops at.
+    pub tolerance: f64,
+    pub brackets: usize,
+    pub evaluations: usize,
+    pub description: String,
+}
+
+impl From<&SearchMethod> for SearchJson {
+    fn from(m: &SearchMethod) -> Self {
+        SearchJson {
+            method: "dense sampling + golden-section refinement",
+            dense_instants: m.dense_instants,
+            tolerance: m.tolerance,
+            brackets: m.brackets,
+            evaluations: m.evaluations,
+            description: m.describe(),
+        }
+    }
 }
 
 impl DynamicCase<'_> {
     fn instants(&self) -> &[Instant] {
         &self.analysis.instants
+    }
+
+    /// The peak: over the whole motion where it was searched, else of the printed instants.
+    fn peak(&self) -> Extremum {
+        match &self.search {
+            Some(search) => search.peak,
+            None => {
+                let i = self.analysis.peak_instant();
+                Extremum {
+                    t: i.t,
+                    value: i.evaluation.l5s1.compression,
+                }
+            }
+        }
+    }
+
+    /// "over the whole motion" or "of the printed instants", as the peak is.
+    fn peak_scope(&self) -> &'static str {
+        if self.search.is_some() {
+            "over the whole motion"
+        } else {
+            "of the printed instants"
+        }
     }
 
     /// The first instant as a static case: the body, choices and segment table the dynamic
@@ -132,19 +204,30 @@ impl DynamicCase<'_> {
             .iter()
             .filter(|i| !i.evaluation.l5s1.within_limit)
             .collect();
-        if let (Some(first), Some(last)) = (over.first(), over.last()) {
-            let peak = self.analysis.peak_instant();
+        let peak = self.peak();
+        let limit = self.instants()[0].evaluation.l5s1.limit;
+        if peak.value > limit {
+            let printed = match (over.first(), over.last()) {
+                (Some(first), Some(last)) => format!(
+                    "over at {} of {} printed instants (t = {:.3} s to {:.3} s)",
+                    over.len(),
+                    self.instants().len(),
+                    first.t,
+                    last.t
+                ),
+                _ => format!(
+                    "between the printed instants (none of the {} is over)",
+                    self.instants().len()
+                ),
+            };
             out.push(format!(
-                "OVER THE LIMIT at {} of {} instants (t = {:.3} s to {:.3} s): peak compression \
-                 {:.0} {} at t = {:.3} s against the limit {:.0} {}",
-                over.len(),
-                self.instants().len(),
-                first.t,
-                last.t,
-                f.to_user(peak.evaluation.l5s1.compression),
+                "OVER THE LIMIT: peak compression {:.0} {} at t = {:.3} s {} against the limit \
+                 {:.0} {}; {printed}",
+                f.to_user(peak.value),
                 f.symbol,
                 peak.t,
-                f.to_user(peak.evaluation.l5s1.limit),
+                self.peak_scope(),
+                f.to_user(limit),
                 f.symbol
             ));
         }
@@ -174,12 +257,54 @@ impl DynamicCase<'_> {
                 f.symbol
             ));
         }
+        out.extend(self.check_notes());
         out
+    }
+
+    /// Each posture check that fails at a printed instant, with the instants it fails at.
+    fn check_notes(&self) -> Vec<String> {
+        let mut failed: Vec<(String, Vec<f64>)> = Vec::new();
+        for i in self.instants() {
+            let angles = i.motion.angle.map(f64::to_degrees);
+            let theta8 = self.motion.posture_at(i.t).theta8;
+            let (_, checks) =
+                crate::report::critical::static_checks(self.body, &i.evaluation, &angles, theta8);
+            for failure in crate::report::critical::check_failures(&checks, &angles, theta8) {
+                // A range of motion names its joint and angle; group by the check alone.
+                let key = failure.split(':').next().unwrap_or_default().to_string();
+                match failed.iter_mut().find(|(k, _)| *k == key) {
+                    Some((_, times)) => times.push(i.t),
+                    None => failed.push((key, vec![i.t])),
+                }
+            }
+        }
+        failed
+            .into_iter()
+            .map(|(check, times)| {
+                // A few instants are listed; many are given by their first and last.
+                let at = if times.len() <= 6 {
+                    let at: Vec<String> = times.iter().map(|t| format!("{t:.3}")).collect();
+                    format!("t = {} s", at.join(", "))
+                } else {
+                    format!(
+                        "the first at t = {:.3} s, the last at t = {:.3} s",
+                        times[0],
+                        times[times.len() - 1]
+                    )
+                };
+                format!(
+                    "posture check failed: {check} at {} of {} printed instants ({at})",
+                    times.len(),
+                    self.instants().len()
+                )
+            })
+            .collect()
     }
 
     pub fn to_json(&self) -> DynamicReport {
         let static_like = self.first_instant().to_json();
-        let peak = self.analysis.peak_instant();
+        let peak = self.peak();
+        let limit = self.instants()[0].evaluation.l5s1.limit;
         DynamicReport {
             schema: SCHEMA,
             command: self.command,
@@ -227,12 +352,17 @@ impl DynamicCase<'_> {
                 .collect(),
             peak: PeakJson {
                 t: peak.t,
-                compression: peak.evaluation.l5s1.compression,
-                within_limit: peak.evaluation.l5s1.within_limit,
+                compression: peak.value,
+                within_limit: peak.value <= limit,
+                found_by: self.search.as_ref().map(|s| SearchJson::from(&s.method)),
             },
             max_load: self
                 .max_load
                 .map(|m| MaxLoadJson::new(m, self.min_safe_load)),
+            max_load_search: self.safe_load_search.map(|s| SafeLoadSearchJson {
+                limited_at_t: s.safe_load_limited_at.t,
+                found_by: SearchJson::from(&s.method),
+            }),
             messages: self.messages(Units::Si),
         }
     }
@@ -334,14 +464,15 @@ impl DynamicCase<'_> {
                 }
             );
         }
-        let peak = self.analysis.peak_instant();
+        let peak = self.peak();
         let _ = writeln!(
             s,
-            "\nPeak compression {:.1} {} at t = {:.4} s (limit {:.0} {})",
-            force.to_user(peak.evaluation.l5s1.compression),
+            "\nPeak compression {:.1} {} at t = {:.4} s {} (limit {:.0} {})",
+            force.to_user(peak.value),
             force.symbol,
             peak.t,
-            force.to_user(peak.evaluation.l5s1.limit),
+            self.peak_scope(),
+            force.to_user(first.evaluation.l5s1.limit),
             force.symbol
         );
         if let Some(m) = self.max_load {
@@ -350,7 +481,20 @@ impl DynamicCase<'_> {
                 MaxLoad::Unlimited => "unlimited".into(),
                 MaxLoad::NoneSafe => "none (no load is safe at every instant)".into(),
             };
-            let _ = writeln!(s, "Largest safe load over the motion: {text}");
+            let at = match (m, self.safe_load_search) {
+                (MaxLoad::Largest(_), Some(search)) => {
+                    format!(", limited at t = {:.4} s", search.safe_load_limited_at.t)
+                }
+                _ => String::new(),
+            };
+            let _ = writeln!(s, "Largest safe load over the motion: {text}{at}");
+        }
+        if let Some(search) = &self.search {
+            let _ = writeln!(
+                s,
+                "Searched over the whole motion: {}",
+                search.method.describe()
+            );
         }
         for msg in self.messages(units) {
             let _ = writeln!(s, "note: {msg}");

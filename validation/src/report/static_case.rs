@@ -248,6 +248,17 @@ impl StaticCase<'_> {
                 f.symbol
             ));
         }
+        let (_, checks) = crate::report::critical::static_checks(
+            self.body,
+            &self.evaluation,
+            &self.link_angles,
+            self.posture.theta8,
+        );
+        for failure in
+            crate::report::critical::check_failures(&checks, &self.link_angles, self.posture.theta8)
+        {
+            out.push(format!("posture check failed: {failure}"));
+        }
         out
     }
 
@@ -262,6 +273,7 @@ impl StaticCase<'_> {
         };
         let (grip_height, posture_checks) =
             crate::report::critical::static_checks(body, e, &self.link_angles, self.posture.theta8);
+        let posture_checks = posture_checks.into();
         StaticReport {
             schema: SCHEMA,
             command: self.command,
