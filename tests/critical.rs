@@ -12,7 +12,9 @@
 
 use std::process::Command;
 
-use sagittal_model::critical::checks::{is_above_floor, is_balanced, links_clear, posture_checks};
+use sagittal_model::critical::checks::{
+    is_above_floor, is_balanced, links_clear, posture_checks, PostureChecks,
+};
 use sagittal_model::critical::clearance::{
     capsules_intersect, capsules_intersect_fast, AMBIGUITY, CAPSULE_RADIUS_FRACTION,
 };
@@ -754,7 +756,7 @@ fn cli_critical_postures_reevaluate_through_static() {
             let c = s["l5s1"]["compression"].as_f64().unwrap();
             assert!(close(c, w["compression"].as_f64().unwrap(), 1e-9), "{p}");
             assert_eq!(s["grip_height"], w["grip_height"], "{p}");
-            for check in ["within_rom", "balanced", "links_clear", "above_floor"] {
+            for check in PostureChecks::NAMES {
                 assert_eq!(s["posture_checks"][check], true, "{p} {check}");
             }
             if let Some(w) = w["max_load"].as_f64() {
@@ -783,7 +785,7 @@ fn static_json_reports_grip_height_and_posture_checks() {
     let b = body(Sex::Male);
     let heights = ReferenceHeights::of(&b);
     assert_eq!(s["grip_height"].as_f64().unwrap(), heights.knuckle);
-    for check in ["within_rom", "balanced", "links_clear", "above_floor"] {
+    for check in PostureChecks::NAMES {
         assert_eq!(s["posture_checks"][check], true, "{check}");
     }
     // Outside the ranges of motion (accepted on request) and leaning far forward.
@@ -808,6 +810,25 @@ fn static_json_reports_grip_height_and_posture_checks() {
     ]);
     assert_eq!(s["posture_checks"]["within_rom"], true);
     assert_eq!(s["posture_checks"]["balanced"], false);
+    assert_eq!(s["posture_checks"]["load_in_front"], true);
+    // The arms swung back between the legs: the grip behind L5/S1, not a lift.
+    let s = json(&[
+        "static",
+        "--posture",
+        "90,90,45,-150,-145,-140",
+        "--load",
+        "200",
+        "--json",
+    ]);
+    assert_eq!(s["posture_checks"]["load_in_front"], false);
+    assert_eq!(s["posture_checks"]["balanced"], true);
+    let notes = s["messages"].as_array().unwrap();
+    assert!(
+        notes
+            .iter()
+            .any(|m| m.as_str().unwrap().contains("load behind L5/S1")),
+        "{notes:?}"
+    );
 }
 
 #[test]
