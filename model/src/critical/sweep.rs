@@ -731,7 +731,7 @@ fn sweep_arm(
                 let d7 = f.dir(2, k7);
                 let grip = wrist + f.to_grip * d7;
                 let h = height_above_floor(grip.y, f.ankle_height);
-                if !(h >= f.grip_low && h <= f.grip_high) || !grip_in_front(grip.x, l5s1.x) {
+                if !(h >= f.grip_low && h <= f.grip_high && grip_in_front(grip.x, l5s1.x)) {
                     continue;
                 }
                 let fingertip = wrist + f.length[hand] * d7;

@@ -104,7 +104,7 @@ fn maximise(
         // start) and no rise out of it. The ends bracket with their one neighbour.
         let rises_in = i == 0 || samples[i] > samples[i - 1];
         let falls_out = i == n - 1 || samples[i] >= samples[i + 1];
-        if !(rises_in && falls_out) || !samples[i].is_finite() {
+        if !(rises_in && falls_out && samples[i].is_finite()) {
             continue;
         }
         let (a, b) = (times[i.saturating_sub(1)], times[(i + 1).min(n - 1)]);
