@@ -341,13 +341,13 @@ fn bad_input_is_one_line_naming_the_field_with_exit_code_2() {
                 "wrist",
                 "theta7 - theta6",
                 "210.00",
-                "-80",
+                "-70",
                 "--allow-any-posture",
             ],
         ),
         (
             vec!["static", "--posture", "140,140,140,-90,-90,-90"],
-            &["ankle", "140.00", "45° to 130°"],
+            &["ankle", "140.00", "50° to 110°"],
         ),
         (
             vec!["static", "--weight", "nan", "--stature", "1.7"],

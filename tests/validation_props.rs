@@ -31,7 +31,7 @@ use sagittal_sim::{ProbeKind, ProbeSettings};
 use sagittal_validation::crosscheck::compare::{compare_case, dt_sweep};
 use sagittal_validation::crosscheck::metrics::{fitted_order, CaseSeries};
 use sagittal_validation::crosscheck::strategies::{
-    motion_cases_every, short_motions, static_cases, CaseSpec,
+    motion_cases_every, smooth_short_motions, static_cases, CaseSpec,
 };
 
 /// The inverse probe's tolerance, relative (see the file's doc).
@@ -133,13 +133,15 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(cases(2)))]
 
+    // Motions with continuous link rates (see `smooth_short_motions`): both tests bound the
+    // discrepancy by its first-order term in dt, which a jump in a rate does not have.
     #[test]
-    fn model_matches_the_constraint_probe_along_motions(case in short_motions()) {
+    fn model_matches_the_constraint_probe_along_motions(case in smooth_short_motions()) {
         check_constraint_at_fixed_dt(&case)?;
     }
 
     #[test]
-    fn the_constraint_discrepancy_is_first_order_in_dt(case in short_motions()) {
+    fn the_constraint_discrepancy_is_first_order_in_dt(case in smooth_short_motions()) {
         let dts = [4e-3, 2e-3, 1e-3];
         let errors = constraint_errors(&case, &[1, 2, 4]);
         let p = fitted_order(&dts, &errors).expect("positive errors");

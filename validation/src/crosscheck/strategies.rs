@@ -404,6 +404,18 @@ pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
         )
 }
 
+/// [`short_motions`] whose link rates are continuous: under the rigid trunk split. The
+/// pelvic rhythm's lumbar flexion λ(φ) is piecewise linear (Esola et al. 1996), so where the
+/// trunk crosses 30°, 60° or 90° of flexion the rates of θ3 and θ4 jump and the model's
+/// accelerations omit the impulse: a test of a probe's convergence order in dt needs a motion
+/// without such jumps.
+pub fn smooth_short_motions() -> impl Strategy<Value = CaseSpec> {
+    short_motions().prop_map(|case| CaseSpec {
+        trunk_split: TrunkSplit::Rigid,
+        ..case
+    })
+}
+
 pub fn sample<S: Strategy>(strategy: S, n: usize, seed: u64) -> Vec<S::Value> {
     let mut bytes = [0u8; 32];
     bytes[..8].copy_from_slice(&seed.to_le_bytes());

@@ -38,7 +38,8 @@ use crate::crosscheck::metrics::{
     channel_stats, convergence, CaseSeries, ChannelStats, Convergence,
 };
 use crate::crosscheck::strategies::{
-    motion_cases_every, sample, short_motions, static_cases, BodySpec, CaseJson, CaseSpec, Shape,
+    motion_cases_every, sample, smooth_short_motions, static_cases, BodySpec, CaseJson, CaseSpec,
+    Shape,
 };
 use crate::paper::{self, Table3Report, TABLE3};
 
@@ -307,8 +308,10 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
     let mut constraint_motion = vec![case_study_1(40.0, 0.004)];
     constraint_motion.extend(random(
         "random short motion",
+        // Continuous link rates (see `smooth_short_motions`): the section's bound is first
+        // order in dt.
         sample(
-            short_motions(),
+            smooth_short_motions(),
             config.constraint_motions(),
             seed.wrapping_add(3),
         ),
