@@ -3,11 +3,12 @@
 //! whose L5/S1 compression reaches the limit are reported, with the worst and most favourable
 //! posture in each band of hand height.
 //!
-//! MODEL.md, "Critical postures", fixes what the paper leaves open: the six [`range`]s and
+//! docs/model.md, "Critical postures", fixes what the paper leaves open: the six [`range`]s and
 //! their reference heights, the [`grid`] of postures (each input angle an integer multiple of
 //! its increment, within the ranges of motion) and the filters a posture must pass to be kept
-//! ([`checks`]: balance, floor, clearance of the links drawn as capsules of [`clearance`]
-//! thickness). [`sweep`](mod@sweep) is the exhaustive, parallel sweep.
+//! ([`checks`]: balance, every point of every link above the floor, the grip forward of
+//! L5/S1 so that the posture is a lift, clearance of the links drawn as capsules of
+//! [`clearance`] thickness). [`sweep`](mod@sweep) is the exhaustive, parallel sweep.
 
 pub mod checks;
 pub mod clearance;
