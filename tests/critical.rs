@@ -50,11 +50,10 @@ fn kinematics(body: &Body, posture: &Posture, options: &Options) -> Kinematics {
         .kinematics
 }
 
+/// Equal to `rel` of the larger magnitude, or to `rel` absolutely near zero (approx's
+/// relative comparison; two equal infinities, the sweep's "every load" and "none", are equal).
 fn close(a: f64, b: f64, rel: f64) -> bool {
-    if a.is_infinite() || b.is_infinite() {
-        return a == b;
-    }
-    (a - b).abs() <= rel * (1.0 + a.abs().max(b.abs()))
+    approx::relative_eq!(a, b, epsilon = rel, max_relative = rel)
 }
 
 /// The largest safe load as the sweep encodes it: +∞ every load, −∞ none.
@@ -664,7 +663,7 @@ fn sweep_is_the_same_whatever_the_thread_split() {
 }
 
 fn sagittal(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_sagittal"))
+    Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
         .args(args)
         .output()
         .unwrap()
@@ -848,4 +847,35 @@ fn reference_heights_are_ordered_and_from_the_standing_body() {
         assert!(lo < hi, "{}", r.name());
         assert_eq!(LiftRange::from_name(r.name()).unwrap(), r);
     }
+}
+
+/// Every posture of the paper's Table 3 and of case study 1 (the stoop lift, trunk 0° to
+/// 80°, every degree) lies inside the ranges of motion, under either trunk split: the ranges
+/// admit the paper's own postures (row 3's knee, 140°, on its limit). A range narrower than
+/// docs/model.md's, or a wrongly signed L5/S1 angle under the pelvic rhythm, refuses one.
+#[test]
+fn table3_and_case_study_1_postures_are_inside_the_ranges_of_motion() {
+    use sagittal_model::posture::{range_of_motion_violation, within_ranges_of_motion};
+    use sagittal_validation::paper::{fig5, TABLE3};
+    let body = body(Sex::Male);
+    let l = body.anthropometry.lengths;
+    let mut postures: Vec<Posture> = TABLE3
+        .iter()
+        .map(|r| Posture::from_array(r.posture).unwrap())
+        .collect();
+    postures.extend((0..=80).map(|a| fig5::stoop(a as f64)));
+    for split in [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm] {
+        for p in &postures {
+            let angles = p.link_angles(split, l.pelvis, l.torso);
+            assert!(
+                within_ranges_of_motion(&angles, p.theta8),
+                "{p:?} under {split:?}: {:?}",
+                range_of_motion_violation(&angles, p.theta8)
+            );
+        }
+    }
+    // Row 3's knee is on the limit: 200° − 60° = 140°.
+    let knee =
+        &sagittal_model::posture::RANGES_OF_MOTION[sagittal_model::posture::range_index::KNEE];
+    assert_eq!(TABLE3[2].posture[1] - TABLE3[2].posture[0], knee.max);
 }

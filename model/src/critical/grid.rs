@@ -1,4 +1,4 @@
-//! The grid of postures (MODEL.md, "Critical postures"): every posture whose six input angles
+//! The grid of postures (docs/model.md, "Critical postures"): every posture whose six input angles
 //! are integer multiples of their increments and whose joint angles lie in the ranges of
 //! motion, so that two programs sweeping the same range at the same increments consider the
 //! same postures. An angle is `k · increment` degrees for an integer `k`, computed as exactly
@@ -24,7 +24,7 @@ pub const BOUNDING_JOINT: [usize; 6] = [
     range_index::WRIST,
 ];
 
-/// The default increment, degrees (MODEL.md).
+/// The default increment, degrees (docs/model.md).
 pub const DEFAULT_INCREMENT: f64 = 5.0;
 
 impl Default for Increments {

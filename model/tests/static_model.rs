@@ -11,11 +11,12 @@
 
 use proptest::prelude::*;
 use sagittal_model::anthropometry::{Anthropometry, Percentile, PresetSet, Sex};
+use sagittal_model::evaluation::evaluate;
 use sagittal_model::posture::{pelvic_rhythm, range_index, RANGES_OF_MOTION};
 use sagittal_model::units::{GRAVITY, KG_PER_LB};
 use sagittal_model::{
-    evaluate, evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion,
-    MaxLoad, Options, Posture, SafeLoadInterval, SegmentChoices, TrunkSplit, Vec2,
+    evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion, MaxLoad,
+    Options, Posture, SafeLoadInterval, SegmentChoices, TrunkSplit, Vec2,
 };
 
 const REL: f64 = 1e-9;
@@ -220,10 +221,28 @@ fn seeded_faults_are_caught_by_the_closed_forms() {
 }
 
 /// Postures with every joint inside its range of motion (checked, not assumed).
-/// Postures inside the ranges of motion (the validation crate's strategy: the ranges as the
-/// model states them, the trunk included).
+/// Postures inside the ranges of motion, the absolute angles built from the relative ones
+/// as the chain adds them up, θ8 kept inside the trunk's range for its θ2.
 fn postures_within_rom() -> impl Strategy<Value = Posture> {
-    sagittal_validation::crosscheck::strategies::postures()
+    let r = |i: usize| RANGES_OF_MOTION[i].min..=RANGES_OF_MOTION[i].max;
+    (
+        r(range_index::ANKLE),
+        r(range_index::KNEE),
+        r(range_index::HIP),
+        r(range_index::SHOULDER),
+        r(range_index::ELBOW),
+        r(range_index::WRIST),
+    )
+        .prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
+            let theta1 = ankle;
+            let theta2 = theta1 + knee;
+            let (lo, hi) = sagittal_model::posture::trunk_angle_limits(theta2);
+            let theta8 = (theta2 - hip).clamp(lo, hi);
+            let theta5 = shoulder + theta8 - 180.0;
+            let theta6 = theta5 + elbow;
+            let theta7 = theta6 + wrist;
+            posture([theta1, theta2, theta8, theta5, theta6, theta7])
+        })
 }
 
 proptest! {
@@ -461,31 +480,4 @@ fn bad_model_inputs_are_errors_naming_the_field() {
     )
     .unwrap_err();
     assert_eq!(err.field, "percentile");
-}
-
-/// Every posture of the paper's Table 3 and of case study 1 (the stoop lift, trunk 0° to
-/// 80°, every degree) lies inside the ranges of motion, under either trunk split: the ranges
-/// admit the paper's own postures (row 3's knee, 140°, on its limit). A range narrower than
-/// docs/model.md's, or a wrongly signed L5/S1 angle under the pelvic rhythm, refuses one.
-#[test]
-fn table3_and_case_study_1_postures_are_inside_the_ranges_of_motion() {
-    use sagittal_model::posture::{range_of_motion_violation, within_ranges_of_motion};
-    use sagittal_validation::paper::{fig5, TABLE3};
-    let body = male50();
-    let l = body.anthropometry.lengths;
-    let mut postures: Vec<Posture> = TABLE3.iter().map(|r| posture(r.posture)).collect();
-    postures.extend((0..=80).map(|a| fig5::stoop(a as f64)));
-    for split in [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm] {
-        for p in &postures {
-            let angles = p.link_angles(split, l.pelvis, l.torso);
-            assert!(
-                within_ranges_of_motion(&angles, p.theta8),
-                "{p:?} under {split:?}: {:?}",
-                range_of_motion_violation(&angles, p.theta8)
-            );
-        }
-    }
-    // Row 3's knee is on the limit: 200° − 60° = 140°.
-    let knee = &RANGES_OF_MOTION[range_index::KNEE];
-    assert_eq!(TABLE3[2].posture[1] - TABLE3[2].posture[0], knee.max);
 }
