@@ -126,12 +126,13 @@ impl TrunkSplit {
 /// The trunk's flexion from upright, φ = 90° − θ8, is shared between the lumbar spine, lumped
 /// at L5/S1 (λ = θ3 − θ4, flexion positive), and the pelvis rotating about the hips. Esola's
 /// lumbar-to-hip ratios are 1.9 over the first 30° of trunk flexion, 0.9 from 30° to 60° and
-/// 0.4 from 60° to 90° ([`LUMBAR_TO_HIP`]); the lumbar share of each 30° is ratio / (1 +
-/// ratio), 0.655, 0.474 and 0.286, so λ(φ) is piecewise linear with those slopes
-/// ([`lumbar_flexion`]) and constant beyond 90° (Esola's total bend of 111° holds 41.6° of
-/// lumbar flexion; the three slopes give 42.5° at 90°). In extension (φ < 0) the lumbar spine
-/// takes all of it, λ = φ, within its range of motion (−25°): past that, which only a posture
-/// allowed outside the trunk's range reaches, the pelvis takes the rest.
+/// 0.4 from 60° to 90° ([`LUMBAR_TO_HIP`](pelvic_rhythm::LUMBAR_TO_HIP)); the lumbar share of
+/// each 30° is ratio / (1 + ratio), 0.655, 0.474 and 0.286, so λ(φ) is piecewise linear with
+/// those slopes ([`lumbar_flexion`](pelvic_rhythm::lumbar_flexion)) and constant beyond 90°
+/// (Esola's total bend of 111° holds 41.6° of lumbar flexion; the three slopes give 42.5° at
+/// 90°). In extension (φ < 0) the lumbar spine takes all of it, λ = φ, within its range of
+/// motion (−25°): past that, which only a posture allowed outside the trunk's range reaches,
+/// the pelvis takes the rest.
 ///
 /// θ3 and θ4 then satisfy θ3 − θ4 = λ with the hip→shoulder line at θ8 exactly: its
 /// component normal to the θ8 line vanishes, Lp·sin(θ3 − θ8) + Lt·sin(θ4 − θ8) = 0, whence
