@@ -92,10 +92,29 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     assert!(md.contains("Case study 1, Fig. 5") && md.contains("dynamic 40 deg/s"));
     assert!(html.contains("Fig. 5 (case study 1)") && html.matches("<svg").count() >= 5);
 
-    // Another seed draws other cases.
+    // Another seed draws other cases. Written through a symbolic link to `a`, an earlier
+    // report: the report there is replaced whole, the link stays a link.
+    std::os::unix::fs::symlink(&a, &c).unwrap();
     let run_c = validate(&c, &["--seed", "8"]);
-    assert_eq!(run_c.status.code(), Some(0));
-    assert!(std::fs::read(c.join("report.json")).unwrap() != ja);
+    assert_eq!(
+        run_c.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run_c.stderr)
+    );
+    assert!(std::fs::symlink_metadata(&c)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::read(a.join("report.json")).unwrap() != ja);
+    let mut left: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["a", "b", "c"], "a temporary was left behind");
+    let marker = std::fs::read_to_string(a.join(".sagittal-report")).unwrap();
+    assert!(marker.starts_with("sagittal validate report\n") && marker.contains("report.json"));
 }
 
 #[test]

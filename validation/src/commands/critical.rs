@@ -4,12 +4,13 @@
 use std::io::Write;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use sagittal_model::critical::{sweep, LiftRange, SweepSpec};
 use sagittal_model::ModelError;
 
 use crate::cli::critical::{band, increments, CriticalArgs};
 use crate::cli::inputs;
+use crate::files::OutputFile;
 use crate::progress::progress_bar;
 use crate::report::critical::{to_json, to_text, write_plot};
 use crate::units::Units;
@@ -17,6 +18,11 @@ use crate::units::Units;
 /// Runs `critical`.
 pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.output.units.into();
+    let plot = args
+        .plot
+        .as_deref()
+        .map(|path| OutputFile::create("--plot", path))
+        .transpose()?;
     let range = LiftRange::from_name(&args.range)?;
     let increments = increments(&args.step)?;
     let band = band(&args.band, units)?;
@@ -47,9 +53,8 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
-    if let Some(path) = &args.plot {
-        write_plot(path, &body, &options, &result)
-            .with_context(|| format!("--plot {}", path.display()))?;
+    if let Some(plot) = plot {
+        plot.write_with(|temp| write_plot(temp, &body, &options, &result))?;
     }
     if args.output.json {
         serde_json::to_writer_pretty(&mut *out, &to_json(&body, &options, &result, elapsed))?;

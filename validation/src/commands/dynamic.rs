@@ -4,14 +4,14 @@
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use sagittal_model::motion_analysis::analyse;
 use sagittal_model::MaxLoad;
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
 use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, MotionArgs, OutputArgs};
-use crate::files::check_writable;
+use crate::files::{check_distinct, OutputFile};
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::figure::write_motion_plot;
 use crate::units::Units;
@@ -31,18 +31,32 @@ pub(crate) struct DynamicInputs<'a> {
 
 pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.output.units.into();
-    for (option, path) in [("--csv", args.csv), ("--plot", args.plot)] {
-        if let Some(path) = path {
-            check_writable(
-                if command == "max-load" {
-                    "--figure"
-                } else {
-                    option
-                },
-                path,
-            )?;
-        }
-    }
+    // max-load --dynamic calls its plot --figure.
+    let plot_option = if command == "max-load" {
+        "--figure"
+    } else {
+        "--plot"
+    };
+    let inputs: Vec<(&str, &Path)> = args
+        .motion
+        .motion
+        .as_deref()
+        .map(|p| ("--motion", p))
+        .into_iter()
+        .collect();
+    let outputs: Vec<(&str, &Path)> = [("--csv", args.csv), (plot_option, args.plot)]
+        .into_iter()
+        .filter_map(|(o, p)| p.map(|p| (o, p)))
+        .collect();
+    check_distinct(&inputs, &outputs)?;
+    let csv = args
+        .csv
+        .map(|path| OutputFile::create("--csv", path))
+        .transpose()?;
+    let plot = args
+        .plot
+        .map(|path| OutputFile::create(plot_option, path))
+        .transpose()?;
     let body = inputs::body(args.body, args.choices, units)?;
     let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
     options.formulation = inputs::formulation(args.formulation);
@@ -77,14 +91,11 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         max_load,
         min_safe_load,
     };
-    if let Some(path) = args.csv {
-        let file =
-            std::fs::File::create(path).with_context(|| format!("--csv {}", path.display()))?;
-        case.write_csv(file)
-            .with_context(|| format!("--csv {}", path.display()))?;
+    if let Some(csv) = csv {
+        csv.write_with(|temp| Ok(case.write_csv(std::fs::File::create(temp)?)?))?;
     }
-    if let Some(path) = args.plot {
-        write_motion_plot(path, &analysis).with_context(|| format!("{}", path.display()))?;
+    if let Some(plot) = plot {
+        plot.write_with(|temp| write_motion_plot(temp, &analysis))?;
     }
     if args.output.json {
         serde_json::to_writer_pretty(&mut *out, &case.to_json())?;

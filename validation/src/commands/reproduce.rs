@@ -5,7 +5,7 @@ use std::io::Write;
 use anyhow::Result;
 
 use crate::cli::ReproduceWhat;
-use crate::files::check_writable;
+use crate::files::OutputFile;
 use crate::paper;
 use crate::report::figure::write_fig5_plot;
 
@@ -22,12 +22,13 @@ pub(crate) fn run(what: ReproduceWhat, out: &mut dyn Write) -> Result<()> {
             Ok(())
         }
         ReproduceWhat::Fig5 { json, plot } => {
-            if let Some(path) = &plot {
-                check_writable("--plot", path)?;
-            }
+            let plot = plot
+                .as_deref()
+                .map(|path| OutputFile::create("--plot", path))
+                .transpose()?;
             let report = paper::fig5::report()?;
-            if let Some(path) = &plot {
-                write_fig5_plot(path, &report)?;
+            if let Some(plot) = plot {
+                plot.write_with(|temp| write_fig5_plot(temp, &report))?;
             }
             if json {
                 serde_json::to_writer_pretty(&mut *out, &report)?;

@@ -4,13 +4,13 @@
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::{evaluate_static, MaxLoad};
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, OutputArgs};
-use crate::files::check_writable;
+use crate::files::OutputFile;
 use crate::report::figure::write_stick_figure;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -29,9 +29,10 @@ pub(crate) struct StaticInputs<'a> {
 
 pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.output.units.into();
-    if let Some(path) = args.figure {
-        check_writable("--figure", path)?;
-    }
+    let figure = args
+        .figure
+        .map(|path| OutputFile::create("--figure", path))
+        .transpose()?;
     let body = inputs::body(args.body, args.choices, units)?;
     let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
     if let Some(f) = args.formulation {
@@ -71,7 +72,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
         min_safe_load,
     };
 
-    if let Some(path) = args.figure {
+    if let Some(figure) = figure {
         let l = &case.evaluation.l5s1;
         let caption = format!(
             "L5/S1 compression {:.0} N, limit {:.0} N ({})",
@@ -79,13 +80,14 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
             l.limit,
             if l.within_limit { "within" } else { "over" }
         );
-        write_stick_figure(
-            path,
-            &case.evaluation.kinematics,
-            case.evaluation.load,
-            &caption,
-        )
-        .with_context(|| format!("--figure {}", path.display()))?;
+        figure.write_with(|temp| {
+            write_stick_figure(
+                temp,
+                &case.evaluation.kinematics,
+                case.evaluation.load,
+                &caption,
+            )
+        })?;
     }
 
     if args.output.json {

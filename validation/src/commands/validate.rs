@@ -10,7 +10,7 @@ use crate::cli::validate::ValidateArgs;
 use crate::crosscheck::report::{html, markdown, summary};
 use crate::crosscheck::suite::{run_suite, SuiteConfig, SuiteOptions};
 use crate::error::Finding;
-use crate::files::{check_out, write_report};
+use crate::files::ReportDir;
 
 /// `sagittal validate`.
 pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
@@ -21,7 +21,8 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
         faults: args.faults,
         inject_fault: args.inject_fault.clone(),
     })?;
-    check_out(&args.out)?;
+    // Refused before the run: an --out that holds anything but an earlier report.
+    let report_dir = ReportDir::prepare(&args.out)?;
     let started = Instant::now();
     let mut timing = Vec::new();
     let (report, plots) = run_suite(&config, &mut timing)?;
@@ -34,15 +35,12 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
     }))?;
     let md = markdown(&report);
     let html = html(&report, &plots)?;
-    write_report(
-        &args.out,
-        &[
-            ("report.json", json),
-            ("report.md", md.into_bytes()),
-            ("index.html", html.into_bytes()),
-            ("timing.json", timing_json),
-        ],
-    )?;
+    report_dir.commit(&[
+        ("report.json", json),
+        ("report.md", md.into_bytes()),
+        ("index.html", html.into_bytes()),
+        ("timing.json", timing_json),
+    ])?;
     write!(out, "{}", summary(&report))?;
     writeln!(
         out,

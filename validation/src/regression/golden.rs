@@ -22,6 +22,7 @@ use sagittal_model::{
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
+use crate::files::{write_all, OutputFile};
 use crate::paper::{fig5, TABLE3};
 
 pub const SCHEMA: &str = "sagittal/golden/1";
@@ -416,11 +417,13 @@ pub fn check_schema(value: &Value, path: &Path) -> Result<(), ModelError> {
 /// and more).
 pub const TOLERANCE: f64 = 1e-9;
 
-/// Writes the golden files into `dir` (each through a temporary name, then renamed) and
+/// Writes the golden files into `dir` as one set (every file written under a temporary name
+/// before the first is renamed into place, so a failure leaves the earlier set whole) and
 /// returns, per file, what changed beyond [`TOLERANCE`] against what was there.
 pub fn update(dir: &Path) -> Result<Vec<(String, Vec<Change>)>> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut report = Vec::new();
+    let mut outputs = Vec::new();
     for (name, file) in compute()? {
         let path = dir.join(&name);
         let new = serde_json::to_value(&file)?;
@@ -436,11 +439,13 @@ pub fn update(dir: &Path) -> Result<Vec<(String, Vec<Change>)>> {
                 max_rel: f64::INFINITY,
             }],
         };
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, serde_json::to_string_pretty(&file)? + "\n")
-            .with_context(|| format!("writing {}", tmp.display()))?;
-        std::fs::rename(&tmp, &path).with_context(|| format!("writing {}", path.display()))?;
+        let output = OutputFile::create("golden file", &path)?;
+        outputs.push((
+            output,
+            (serde_json::to_string_pretty(&file)? + "\n").into_bytes(),
+        ));
         report.push((name, changes));
     }
+    write_all(outputs)?;
     Ok(report)
 }

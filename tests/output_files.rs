@@ -1,0 +1,224 @@
+//! Output that never destroys what it does not own: `validate --out` replaces only an earlier
+//! report of the program (its marker file), refuses anything else before the run, and leaves
+//! the earlier report and no temporary behind when interrupted; every other output file is
+//! put in place by a rename, refused when it names an input or another output, and a failed
+//! write is an error. (Replacing an earlier report through a symbolic link is in
+//! `validate.rs`, which runs the suite to the end.)
+
+mod support;
+
+use std::path::Path;
+use std::process::Stdio;
+use std::time::{Duration, Instant};
+
+use support::{rejected, sagittal};
+
+/// The file names in `dir`, sorted.
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// An earlier report as the program writes it: the marker listing its one file.
+fn earlier_report(dir: &Path) {
+    std::fs::create_dir_all(dir).unwrap();
+    std::fs::write(dir.join("report.json"), "earlier").unwrap();
+    std::fs::write(
+        dir.join(".sagittal-report"),
+        "sagittal validate report\nreport.json\n",
+    )
+    .unwrap();
+}
+
+#[test]
+fn validate_refuses_a_directory_holding_anything_but_its_report() {
+    let root = tempfile::tempdir().unwrap();
+    // The issue's reproduction: a file of the user's beside a subdirectory of the user's.
+    let out = root.path().join("a");
+    std::fs::create_dir_all(out.join("b")).unwrap();
+    std::fs::write(out.join("other.txt"), "p").unwrap();
+    std::fs::write(out.join("b/precious.txt"), "q").unwrap();
+    let stderr = rejected(&["validate", "--cases", "2", "--out", out.to_str().unwrap()]);
+    assert!(
+        stderr.contains("--out") && stderr.contains(out.to_str().unwrap()),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_to_string(out.join("other.txt")).unwrap(), "p");
+    assert_eq!(
+        std::fs::read_to_string(out.join("b/precious.txt")).unwrap(),
+        "q"
+    );
+    // An earlier report with a file of the user's added is the user's too.
+    let report = root.path().join("r");
+    earlier_report(&report);
+    std::fs::write(report.join("notes.md"), "mine").unwrap();
+    let stderr = rejected(&["validate", "--out", report.to_str().unwrap()]);
+    assert!(stderr.contains("notes.md"), "{stderr}");
+    // So is a report directory without the marker (an older program's, or a look-alike).
+    let plain = root.path().join("plain");
+    std::fs::create_dir(&plain).unwrap();
+    std::fs::write(plain.join("report.json"), "{}").unwrap();
+    rejected(&["validate", "--out", plain.to_str().unwrap()]);
+    // Nothing was created beside them: no temporary left by a refusal.
+    assert_eq!(names(root.path()), ["a", "plain", "r"]);
+}
+
+#[test]
+fn validate_refuses_an_unwritable_out_before_the_run() {
+    // A directory under /proc cannot be created: refused when the command starts (a
+    // temporary directory is made beside --out first), not after the suite has run.
+    let stderr = rejected(&["validate", "--cases", "2", "--out", "/proc/sagittal-report"]);
+    assert!(stderr.contains("--out"), "{stderr}");
+}
+
+/// Starts `validate` on an earlier report, waits for its temporary directory to appear (the
+/// run is under way), delivers `signal`, and checks that the earlier report is whole and no
+/// temporary is left.
+fn interrupted(signal: libc::c_int) {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("r");
+    earlier_report(&out);
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal"))
+        .args(["validate", "--cases", "2", "--out"])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    while names(root.path()).len() < 2 {
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "no temporary report directory appeared beside --out"
+        );
+        assert!(child.try_wait().unwrap().is_none(), "validate ended early");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // SAFETY: sending a signal to the child this test started and has not yet reaped.
+    assert_eq!(unsafe { libc::kill(child.id() as libc::pid_t, signal) }, 0);
+    let output = child.wait_with_output().unwrap();
+    assert_eq!(output.status.code(), Some(130), "signal {signal}");
+    let stderr = String::from_utf8(output.stderr).unwrap();
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    assert_eq!(names(root.path()), ["r"], "a temporary was left behind");
+    assert_eq!(names(&out), [".sagittal-report", "report.json"]);
+    assert_eq!(
+        std::fs::read_to_string(out.join("report.json")).unwrap(),
+        "earlier"
+    );
+}
+
+#[test]
+fn an_interrupted_validate_leaves_the_earlier_report_and_no_temporary() {
+    interrupted(libc::SIGINT);
+    interrupted(libc::SIGTERM);
+}
+
+#[test]
+fn an_output_over_an_input_or_another_output_is_refused() {
+    let root = tempfile::tempdir().unwrap();
+    let motion = root.path().join("m.csv");
+    std::fs::write(&motion, "the user's motion").unwrap();
+    let m = motion.to_str().unwrap();
+    let stderr = rejected(&["dynamic", "--motion", m, "--csv", m]);
+    assert!(
+        stderr.contains("--csv") && stderr.contains("--motion"),
+        "{stderr}"
+    );
+    // The same file by another spelling.
+    let dotted = root.path().join(".").join("m.csv");
+    rejected(&["dynamic", "--motion", m, "--plot", dotted.to_str().unwrap()]);
+    assert_eq!(
+        std::fs::read_to_string(&motion).unwrap(),
+        "the user's motion"
+    );
+    let x = root.path().join("x");
+    let x = x.to_str().unwrap();
+    let stderr = rejected(&[
+        "dynamic",
+        "--from",
+        "90,90,90,-90,-90,-90",
+        "--to",
+        "90,90,20,-90,-90,-90",
+        "--csv",
+        x,
+        "--plot",
+        x,
+    ]);
+    assert!(
+        stderr.contains("--plot") && stderr.contains("--csv"),
+        "{stderr}"
+    );
+    assert_eq!(names(root.path()), ["m.csv"]);
+}
+
+#[test]
+fn outputs_are_replaced_whole_through_links_and_leave_no_temporary() {
+    let root = tempfile::tempdir().unwrap();
+    let real = root.path().join("real.csv");
+    std::fs::write(&real, "old").unwrap();
+    let link = root.path().join("link.csv");
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    sagittal()
+        .args([
+            "dynamic",
+            "--from",
+            "90,90,90,-90,-90,-90",
+            "--to",
+            "90,90,20,-90,-90,-90",
+            "--duration",
+            "1",
+            "--csv",
+        ])
+        .arg(&link)
+        .assert()
+        .success();
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::read_to_string(&real).unwrap().starts_with("t,"));
+    assert_eq!(names(root.path()), ["link.csv", "real.csv"]);
+}
+
+#[test]
+fn a_failed_figure_write_is_an_error() {
+    // /dev/full takes no bytes: every write to it fails with "no space left on device".
+    if !Path::new("/dev/full").exists() {
+        return;
+    }
+    for args in [
+        vec![
+            "static",
+            "--posture",
+            "90,90,90,-90,-90,-90",
+            "--figure",
+            "/dev/full",
+        ],
+        vec![
+            "max-load",
+            "--posture",
+            "90,90,90,-90,-90,-90",
+            "--figure",
+            "/dev/full",
+        ],
+    ] {
+        let stderr = rejected(&args);
+        assert!(stderr.contains("--figure"), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn golden_update_writes_the_set_whole_or_not_at_all() {
+    // The last file of the set (in name order) cannot be written: a directory stands in its
+    // place. Nothing of the set may be written before the failure.
+    let root = tempfile::tempdir().unwrap();
+    std::fs::create_dir(root.path().join("table3.json")).unwrap();
+    let stderr = rejected(&["golden", "--update", "--dir", root.path().to_str().unwrap()]);
+    assert!(stderr.contains("table3.json"), "{stderr}");
+    assert_eq!(names(root.path()), ["table3.json"]);
+}
