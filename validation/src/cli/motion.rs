@@ -11,6 +11,7 @@ use serde::Deserialize;
 
 use crate::cli::inputs::{parse_number, posture, InputError};
 use crate::cli::{MotionArgs, MotionFitArg};
+use crate::limits::{self, MAX_INSTANTS, MAX_MOTION_BYTES, MAX_MOTION_ROWS};
 
 /// The column names of a motion file, in order.
 pub const COLUMNS: [&str; 7] = [
@@ -93,9 +94,19 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
                     "a whole number of instants, at least 2",
                 )
             })?;
+            limits::check("--samples", n, "instants", n as f64, MAX_INSTANTS)?;
             Sampling::Samples(n)
         }
-        (None, Some(dt)) => Sampling::Step(parse_number("--step", dt)?),
+        (None, Some(text)) => {
+            let dt = parse_number("--step", text)?;
+            // The instants a step implies, the end included; a step that is not a positive
+            // number is the model's to refuse.
+            if dt > 0.0 {
+                let instants = (motion.duration() / dt).ceil() + 1.0;
+                limits::check("--step", dt, "instants", instants, MAX_INSTANTS)?;
+            }
+            Sampling::Step(dt)
+        }
         _ => Sampling::Samples(5),
     };
     let times = motion
@@ -134,8 +145,9 @@ struct JsonSample {
 /// Reads sampled postures from a CSV or (by its `.json` extension) JSON file.
 pub fn read_samples(path: &Path) -> Result<Vec<PostureSample>, InputError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| ModelError::new("--motion", &name, format!("a readable file ({e})")))?;
+    let bytes = limits::read_bounded("--motion", path, MAX_MOTION_BYTES)?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| ModelError::new("--motion", &name, format!("a UTF-8 text file ({e})")))?;
     let samples = if path
         .extension()
         .is_some_and(|x| x.eq_ignore_ascii_case("json"))
@@ -147,6 +159,7 @@ pub fn read_samples(path: &Path) -> Result<Vec<PostureSample>, InputError> {
                 "a JSON array of {t, theta1, theta2, theta8, theta5, theta6, theta7} objects",
             )
         })?;
+        check_rows(rows.len(), &name)?;
         let labels: Vec<String> = (1..=rows.len())
             .map(|i| format!("--motion {name} sample {i}"))
             .collect();
@@ -222,10 +235,23 @@ fn read_csv(text: &str, name: &str) -> Result<Located, InputError> {
             };
         }
         let at = format!("--motion {name} line {line}");
+        check_rows(samples.len() + 1, &name)?;
         samples.push(sample(&values, &at)?);
         labels.push(at);
     }
     Ok((samples, labels))
+}
+
+/// Refuses a motion file of more than [`MAX_MOTION_ROWS`] samples.
+fn check_rows(rows: usize, name: &str) -> Result<(), InputError> {
+    if rows <= MAX_MOTION_ROWS {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        format!("--motion {name}"),
+        format!("{rows} or more samples"),
+        format!("at most {MAX_MOTION_ROWS} samples"),
+    ))
 }
 
 fn sample(values: &[f64; 7], at: &str) -> Result<PostureSample, InputError> {

@@ -9,6 +9,7 @@ use sagittal_sim::{ProbeKind, ProbeSettings, SimError};
 
 use crate::cli::inputs::parse_number;
 use crate::cli::{BodyArgs, ChoiceArgs, DynamicChoiceArgs, MotionArgs, OutputArgs};
+use crate::limits::{self, MAX_ITERATIONS, MAX_PROBE_STEPS};
 
 /// Options of `simulate`: those of `static` and `dynamic`, and the probe's.
 #[derive(Debug, Args)]
@@ -82,6 +83,29 @@ pub fn option_error(e: SimError) -> ModelError {
     }
 }
 
+/// Refuses a probe run whose steps of `settings.dt` over the instants `times` exceed
+/// [`MAX_PROBE_STEPS`]; the inverse probe takes no such steps.
+pub fn check_probe_steps(
+    kind: ProbeKind,
+    settings: &ProbeSettings,
+    times: &[f64],
+) -> Result<(), ModelError> {
+    if kind == ProbeKind::Inverse {
+        return Ok(());
+    }
+    let steps: f64 = times
+        .windows(2)
+        .map(|w| ((w[1] - w[0]) / settings.dt).ceil().max(1.0))
+        .sum();
+    limits::check(
+        "--dt",
+        settings.dt,
+        "rapier steps over the motion",
+        steps,
+        MAX_PROBE_STEPS,
+    )
+}
+
 /// The probe and its settings from the command line, checked.
 pub fn probe_settings(
     probe: &str,
@@ -101,6 +125,13 @@ pub fn probe_settings(
                 "a whole number of solver iterations, 1 or more",
             )
         })?;
+        limits::check(
+            "--iterations",
+            settings.iterations,
+            "solver iterations",
+            settings.iterations as f64,
+            MAX_ITERATIONS,
+        )?;
     }
     let settings = settings.validate().map_err(option_error)?;
     Ok((kind, settings))

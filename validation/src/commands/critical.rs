@@ -5,12 +5,15 @@ use std::io::Write;
 use std::time::Instant;
 
 use anyhow::Result;
-use sagittal_model::critical::{sweep, LiftRange, SweepSpec};
+use sagittal_model::critical::grid::BOUNDING_JOINT;
+use sagittal_model::critical::{sweep, Increments, LiftRange, SweepSpec};
+use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::ModelError;
 
 use crate::cli::critical::{band, increments, CriticalArgs};
 use crate::cli::inputs;
 use crate::files::OutputFile;
+use crate::limits::{self, MAX_CRITICAL_POSTURES};
 use crate::progress::progress_bar;
 use crate::report::critical::{to_json, to_text, write_plot};
 use crate::units::Units;
@@ -25,6 +28,14 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
         .transpose()?;
     let range = LiftRange::from_name(&args.range)?;
     let increments = increments(&args.step)?;
+    let postures = grid_postures(&increments);
+    limits::check(
+        "--step",
+        &args.step,
+        "grid postures",
+        postures,
+        MAX_CRITICAL_POSTURES,
+    )?;
     let band = band(&args.band, units)?;
     let load = match &args.load {
         Some(text) => Some(inputs::load(Some(text), units)?),
@@ -50,6 +61,14 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
         bar.set_position(done);
     })
     .map_err(|e| rename_field(e, units))?;
+    if result.considered == 0 {
+        return Err(ModelError::new(
+            "--step",
+            &args.step,
+            "increments that put at least one posture of the grid in the ranges of motion",
+        )
+        .into());
+    }
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
@@ -63,6 +82,20 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
         write!(out, "{}", to_text(&body, &options, &result, elapsed, units))?;
     }
     Ok(())
+}
+
+/// An upper estimate of the grid's size: each input angle's values over the span of the range
+/// of motion that bounds it, multiplied (the grid steps each angle relative to the one before
+/// it, so the product counts it to within the rounding at the ends).
+fn grid_postures(increments: &Increments) -> f64 {
+    BOUNDING_JOINT
+        .iter()
+        .zip(increments.0)
+        .map(|(&joint, step)| {
+            let r = &RANGES_OF_MOTION[joint];
+            ((r.max - r.min) / step).floor() + 1.0
+        })
+        .product()
 }
 
 fn rename_field(e: ModelError, units: Units) -> ModelError {

@@ -30,7 +30,7 @@ use serde::Serialize;
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
-use crate::cli::simulate::{option_error, probe_settings, SimulateArgs};
+use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, SimulateArgs};
 use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
 use crate::report::dynamic_case::DynamicCase;
@@ -196,6 +196,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         .into());
     }
     let motion = motion_input::motion(m)?;
+    check_probe_steps(kind, &settings, &motion.times)?;
     let states =
         link_motions(&body, &motion.motion, &motion.times, &options).map_err(with_posture_hint)?;
     // The samples' own trajectory, so the constraint probe's targets between samples are exact.

@@ -11,6 +11,7 @@ use crate::crosscheck::report::{html, markdown, summary};
 use crate::crosscheck::suite::{run_suite, SuiteConfig, SuiteOptions};
 use crate::error::Finding;
 use crate::files::ReportDir;
+use crate::limits::{self, MAX_CASES};
 
 /// `sagittal validate`.
 pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
@@ -21,6 +22,14 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
         faults: args.faults,
         inject_fault: args.inject_fault.clone(),
     })?;
+    let static_cases = config.cases as f64 * if config.thorough { 5.0 } else { 1.0 };
+    limits::check(
+        "--cases",
+        config.cases,
+        "random static cases (five times --cases with --thorough)",
+        static_cases,
+        MAX_CASES,
+    )?;
     // Refused before the run: an --out that holds anything but an earlier report.
     let report_dir = ReportDir::prepare(&args.out)?;
     let started = Instant::now();

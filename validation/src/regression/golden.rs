@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 use crate::files::{write_all, OutputFile};
+use crate::limits::{read_bounded, MAX_DIFF_BYTES};
 use crate::paper::{fig5, TABLE3};
 
 pub const SCHEMA: &str = "sagittal/golden/1";
@@ -362,8 +363,14 @@ pub fn check_same_schema(a: &Value, b: &Value, where_: &str) -> Result<(), Model
     Ok(())
 }
 
-/// Reads a JSON file, or every `*.json` of a directory as one object keyed by file name.
+/// Reads a JSON file, or every `*.json` of a directory as one object keyed by file name, of
+/// at most [`MAX_DIFF_BYTES`] in all.
 pub fn read_json(path: &Path) -> Result<Value> {
+    let mut budget = MAX_DIFF_BYTES;
+    read_json_within(path, &mut budget)
+}
+
+fn read_json_within(path: &Path, budget: &mut u64) -> Result<Value> {
     if path.is_dir() {
         let mut map = serde_json::Map::new();
         let mut entries: Vec<_> = std::fs::read_dir(path)
@@ -377,17 +384,14 @@ pub fn read_json(path: &Path) -> Result<Value> {
                 .file_name()
                 .map(|n| n.to_string_lossy().to_string())
                 .unwrap_or_default();
-            map.insert(name, read_json(&p)?);
+            map.insert(name, read_json_within(&p, budget)?);
         }
         return Ok(Value::Object(map));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        ModelError::new(
-            "file",
-            path.display(),
-            format!("a readable JSON file ({e})"),
-        )
-    })?;
+    let bytes = read_bounded("file", path, *budget)?;
+    *budget -= bytes.len() as u64;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| ModelError::new("file", path.display(), format!("a UTF-8 JSON file ({e})")))?;
     serde_json::from_str(&text).map_err(|e| {
         ModelError::new(
             format!("{} line {} column {}", path.display(), e.line(), e.column()),

@@ -1,0 +1,122 @@
+//! The largest sizes a user may ask for, each checked before anything is allocated or run,
+//! with the estimate of what was asked in the message: memory and time stay bounded on every
+//! input (README, "Limits"). Each limit is argued from what one unit costs.
+
+use std::fs;
+use std::io::Read;
+use std::path::Path;
+
+use sagittal_model::ModelError;
+
+/// Instants of a motion (`--samples`, or the instants a `--step` implies). One instant's
+/// analysis is about 1.2 kB (12 GB were measured for 10^7), so 10^5 is about 120 MB — a 2 s
+/// lift at 50 kHz, far finer than any motion capture.
+pub const MAX_INSTANTS: f64 = 1e5;
+
+/// Random static cases of `validate --cases` (a tenth as many motions; five times both with
+/// `--thorough`). 20,000 took 0.6 s for the static probe section; 10^5 bounds the run to
+/// minutes and its case list to tens of MB.
+pub const MAX_CASES: f64 = 1e5;
+
+/// Grid postures of a `critical` sweep: about 2.7 × 10^8 are considered per second
+/// (BENCHMARKS.md), so 10^11 is about six minutes on two cores; the 5° default grid of the
+/// largest range is 1.2 × 10^9.
+pub const MAX_CRITICAL_POSTURES: f64 = 1e11;
+
+/// Solver iterations per probe step (`simulate --iterations`): `validate` uses 16,000; ten
+/// times that still converges no better, and the work grows linearly with it.
+pub const MAX_ITERATIONS: f64 = 1e5;
+
+/// rapier steps a probe run takes (`simulate --dt` on a motion, replay and constraint
+/// probes): 10^6 steps of the constraint probe at its default 1,000 iterations are about an
+/// hour; the inverse probe takes no steps of `--dt`.
+pub const MAX_PROBE_STEPS: f64 = 1e6;
+
+/// Bytes of a motion file: 16 MiB holds 10^5 rows of seven numbers at 20 digits each.
+pub const MAX_MOTION_BYTES: u64 = 16 << 20;
+
+/// Rows of a motion file: the spline fit is linear in the rows, the Slote–Stone fit reads two;
+/// 10^5 rows is 100 s of capture at 1 kHz.
+pub const MAX_MOTION_ROWS: usize = 100_000;
+
+/// Bytes of the JSON `diff` reads (a file, or a directory's files together): the golden set
+/// is 250 kB and a validate report a few MB; parsed JSON takes several times its bytes.
+pub const MAX_DIFF_BYTES: u64 = 64 << 20;
+
+/// Refuses `estimate` units of `what` above `limit`, naming `option` and its `value`. A
+/// non-finite estimate (an overflowing product) is above every limit.
+pub fn check(
+    option: &str,
+    value: impl std::fmt::Display,
+    what: &str,
+    estimate: f64,
+    limit: f64,
+) -> Result<(), ModelError> {
+    if estimate <= limit {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        option,
+        value,
+        format!("at most {limit:.0e} {what} (this would be {estimate:.2e})"),
+    ))
+}
+
+/// Reads a regular file of at most `limit` bytes: a FIFO, device or directory is refused
+/// before it is opened (reading one could block for ever or never end), and a file that
+/// grows while read is cut at the limit and refused.
+pub fn read_bounded(option: &str, path: &Path, limit: u64) -> Result<Vec<u8>, ModelError> {
+    let refuse = |expected: String| ModelError::new(option, path.display(), expected);
+    let meta = fs::metadata(path).map_err(|e| refuse(format!("a readable file ({e})")))?;
+    if !meta.is_file() {
+        return Err(refuse(
+            "a regular file (not a directory, FIFO or device)".into(),
+        ));
+    }
+    let too_big = |bytes: u64| {
+        refuse(format!(
+            "a file of at most {limit} bytes (this one has {bytes} or more)"
+        ))
+    };
+    if meta.len() > limit {
+        return Err(too_big(meta.len()));
+    }
+    let file = fs::File::open(path).map_err(|e| refuse(format!("a readable file ({e})")))?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| refuse(format!("a readable file ({e})")))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_big(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_message_gives_the_estimate_and_the_limit() {
+        let e = check("--samples", "4294967296", "instants", 4294967296.0, 1e5).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid --samples: got 4294967296, expected at most 1e5 instants (this would be \
+             4.29e9)"
+        );
+        assert!(check("--samples", 5, "instants", 1e5, 1e5).is_ok());
+        assert!(check("--step", 0, "instants", f64::INFINITY, 1e5).is_err());
+        assert!(check("--step", 0, "instants", f64::NAN, 1e5).is_err());
+    }
+
+    #[test]
+    fn a_file_over_the_limit_or_not_regular_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("m.csv");
+        fs::write(&path, "0123456789").unwrap();
+        assert_eq!(read_bounded("--motion", &path, 10).unwrap().len(), 10);
+        assert!(read_bounded("--motion", &path, 9).is_err());
+        assert!(read_bounded("--motion", dir.path(), 9).is_err());
+        assert!(read_bounded("--motion", Path::new("/dev/zero"), 9).is_err());
+    }
+}
