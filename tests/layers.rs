@@ -20,7 +20,7 @@ const LAYERS: [(&str, &[&str]); 6] = [
     ),
 ];
 
-const SUPPORT: [&str; 5] = ["units", "error", "files", "limits", "progress"];
+const SUPPORT: [&str; 6] = ["units", "error", "files", "finite", "limits", "progress"];
 
 fn src() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../validation/src")

@@ -4,7 +4,7 @@
 //!
 //! Layers, each a folder, each depending only on those listed before it (ARCHITECTURE.md;
 //! `tests/layers.rs` enforces it):
-//! - support: [`units`], [`error`], [`files`], [`limits`], [`progress`] — leaves every layer may use;
+//! - support: [`units`], [`error`], [`files`], [`finite`], [`limits`], [`progress`] — leaves every layer may use;
 //! - [`cli`] — clap structs and strings → the model's inputs; [`paper`] — Table 3 and Fig. 5;
 //! - [`report`] — data → JSON, text, CSV, SVG;
 //! - [`regression`] — the golden files and the channel diff; [`crosscheck`] — the harness
@@ -16,6 +16,7 @@ pub mod commands;
 pub mod crosscheck;
 pub mod error;
 pub mod files;
+pub mod finite;
 pub mod limits;
 pub mod paper;
 pub mod progress;

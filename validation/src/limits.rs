@@ -43,6 +43,36 @@ pub const MAX_MOTION_ROWS: usize = 100_000;
 /// is 250 kB and a validate report a few MB; parsed JSON takes several times its bytes.
 pub const MAX_DIFF_BYTES: u64 = 64 << 20;
 
+/// The largest magnitude of an input angle, degrees, even with `--allow-any-posture`: two
+/// turns either way hold every direction, and the vectorised sine loses its accuracy (and
+/// then its finiteness) far beyond.
+pub const MAX_ANGLE_DEG: f64 = 720.0;
+
+/// The largest load and compression limit, N: 10^6 N (a hundred tonnes-force) is far above
+/// any lift, and keeps every moment and compression of the model many orders of magnitude
+/// inside f64's range.
+pub const MAX_FORCE_N: f64 = 1e6;
+
+/// The range of a movement time, s (`--duration`, the time `--mean-velocity` implies, or a
+/// motion file's first to last sample): accelerations grow as 1/T², so below a millisecond
+/// the joint loads of a lift are meaningless, and beyond 10^4 s a lift is static.
+pub const DURATION_RANGE_S: (f64, f64) = (1e-3, 1e4);
+
+/// The shortest spacing of a motion file's samples, s: a 1 MHz capture; closer samples make
+/// the finite differences of the fit overflow.
+pub const MIN_SAMPLE_SPACING_S: f64 = 1e-6;
+
+/// A number as a message shows it: as Rust prints it when that is short, else in scientific
+/// notation (1e308 is not echoed as 309 digits).
+pub fn shown(v: f64) -> String {
+    let plain = v.to_string();
+    if plain.len() <= 12 {
+        plain
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Refuses `estimate` units of `what` above `limit`, naming `option` and its `value`. A
 /// non-finite estimate (an overflowing product) is above every limit.
 pub fn check(

@@ -7,6 +7,7 @@ use clap::error::ErrorKind;
 use clap::Parser;
 use sagittal_validation::cli::Cli;
 use sagittal_validation::commands::run;
+use sagittal_validation::error::one_line;
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -25,7 +26,7 @@ fn main() -> ExitCode {
                     .take_while(|l| !l.trim().is_empty())
                     .map(str::trim)
                     .collect();
-                eprintln!("{} (see --help)", message.join(" "));
+                eprintln!("{} (see --help)", one_line(&message.join(" ")));
                 return ExitCode::from(2);
             }
         },
@@ -38,7 +39,7 @@ fn main() -> ExitCode {
             // input with 2.
             let code = sagittal_validation::error::exit_code(&e);
             let kind = if code == 1 { "finding" } else { "error" };
-            eprintln!("{kind}: {e:#}");
+            eprintln!("{kind}: {}", one_line(&format!("{e:#}")));
             ExitCode::from(code)
         }
     }

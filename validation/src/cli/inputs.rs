@@ -11,6 +11,7 @@ use crate::cli::{
     AnthropometryArg, BodyArgs, ChoiceArgs, FormulationArg, GyrationArg, MassResidualArg, SexArg,
     TrunkSplitArg, UnitsArg,
 };
+use crate::limits::{shown, MAX_ANGLE_DEG, MAX_FORCE_N};
 use crate::units::Units;
 
 /// An input error: always exit code 2.
@@ -144,6 +145,7 @@ pub fn options(
                     "chaffin, niosh-action, niosh-maximum or a force greater than 0",
                 )
             })?;
+            check_force("--limit", units.force().from_user(v), v, units)?;
             CompressionLimit::new_newtons(units.force().from_user(v))
                 .map_err(|_| ModelError::new("--limit", v, "a force greater than 0"))?
         }
@@ -225,7 +227,38 @@ fn rename(e: ModelError, units: Units) -> ModelError {
 /// The posture from `--posture`.
 pub fn posture(text: &str) -> Result<Posture, InputError> {
     let values = parse_list("--posture", text, &Posture::NAMES)?;
+    for (name, &v) in Posture::NAMES.iter().zip(&values) {
+        check_angle(&format!("--posture {name}"), v)?;
+    }
     Posture::from_array(values)
+}
+
+/// Refuses an input angle beyond [`MAX_ANGLE_DEG`] either way, `--allow-any-posture` or not.
+pub fn check_angle(field: &str, degrees: f64) -> Result<(), InputError> {
+    if degrees.abs() <= MAX_ANGLE_DEG {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        field,
+        shown(degrees),
+        format!("an angle from -{MAX_ANGLE_DEG}° to {MAX_ANGLE_DEG}° (two turns either way hold every direction)"),
+    ))
+}
+
+/// Refuses a force (N) above [`MAX_FORCE_N`]; `given` is the value in the user's units.
+fn check_force(field: &str, newtons: f64, given: f64, units: Units) -> Result<(), InputError> {
+    if newtons <= MAX_FORCE_N {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        field,
+        crate::limits::shown(given),
+        format!(
+            "a force of at most {:.0} {}",
+            units.force().to_user(MAX_FORCE_N),
+            units.force().symbol
+        ),
+    ))
 }
 
 /// The load from `--load`, N.
@@ -239,7 +272,9 @@ pub fn load(text: Option<&str>, units: Units) -> Result<f64, InputError> {
             format!("a weight of 0 {} or more", units.force().symbol),
         ));
     }
-    Ok(units.force().from_user(v))
+    let newtons = units.force().from_user(v);
+    check_force("--load", newtons, v, units)?;
+    Ok(newtons)
 }
 
 /// Adds the way out to a range-of-motion error.

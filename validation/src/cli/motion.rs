@@ -9,9 +9,12 @@ use sagittal_model::motion::{FitResidual, Motion, MotionFit, PostureSample, Samp
 use sagittal_model::{ModelError, Posture};
 use serde::Deserialize;
 
-use crate::cli::inputs::{parse_number, posture, InputError};
+use crate::cli::inputs::{check_angle, parse_number, posture, InputError};
 use crate::cli::{MotionArgs, MotionFitArg};
-use crate::limits::{self, MAX_INSTANTS, MAX_MOTION_BYTES, MAX_MOTION_ROWS};
+use crate::limits::{
+    self, shown, DURATION_RANGE_S, MAX_INSTANTS, MAX_MOTION_BYTES, MAX_MOTION_ROWS,
+    MIN_SAMPLE_SPACING_S,
+};
 
 /// The column names of a motion file, in order.
 pub const COLUMNS: [&str; 7] = [
@@ -36,14 +39,31 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
             let from = posture(from).map_err(|e| rename(e, "--posture", "--from"))?;
             let to = posture(to).map_err(|e| rename(e, "--posture", "--to"))?;
             let motion = match (&args.duration, &args.mean_velocity) {
-                (Some(d), None) => Motion::slote_stone(&from, &to, parse_number("--duration", d)?)
-                    .map_err(|e| rename(e, "duration", "--duration"))?,
-                (None, Some(v)) => Motion::with_mean_trunk_velocity(
-                    &from,
-                    &to,
-                    parse_number("--mean-velocity", v)?,
-                )
-                .map_err(|e| rename(e, "mean_velocity", "--mean-velocity"))?,
+                (Some(d), None) => {
+                    let duration = parse_number("--duration", d)?;
+                    check_duration("--duration", shown(duration), duration)?;
+                    Motion::slote_stone(&from, &to, duration)
+                        .map_err(|e| rename(e, "duration", "--duration"))?
+                }
+                (None, Some(v)) => {
+                    let velocity = parse_number("--mean-velocity", v)?;
+                    let motion = Motion::with_mean_trunk_velocity(&from, &to, velocity).map_err(
+                        |e| match e.field.as_str() {
+                            // The time it implies is out of f64's range (a velocity of 5e-324).
+                            "duration" => check_duration(
+                                "--mean-velocity",
+                                shown(velocity),
+                                e.value.parse().unwrap_or(f64::INFINITY),
+                            )
+                            .err()
+                            .unwrap_or(e),
+                            _ => rename(e, "mean_velocity", "--mean-velocity"),
+                        },
+                    )?;
+                    // The time it implies: |Δθ8| / the velocity.
+                    check_duration("--mean-velocity", shown(velocity), motion.duration())?;
+                    motion
+                }
                 _ => {
                     return Err(ModelError::new(
                         "--from/--to",
@@ -73,6 +93,12 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
                         .transpose()?,
                 },
             };
+            let span = samples[samples.len() - 1].t - samples[0].t;
+            check_duration(
+                &format!("--motion {}", path.display()),
+                format!("samples over {} s", shown(span)),
+                span,
+            )?;
             let (motion, residual) =
                 Motion::fit(&samples, fit).map_err(|e| rename(e, "smoothing", "--smoothing"))?;
             (motion, "samples", Some(residual))
@@ -103,7 +129,7 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
             // number is the model's to refuse.
             if dt > 0.0 {
                 let instants = (motion.duration() / dt).ceil() + 1.0;
-                limits::check("--step", dt, "instants", instants, MAX_INSTANTS)?;
+                limits::check("--step", shown(dt), "instants", instants, MAX_INSTANTS)?;
             }
             Sampling::Step(dt)
         }
@@ -121,6 +147,23 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
         residual,
         times,
     })
+}
+
+/// Refuses a movement time outside [`DURATION_RANGE_S`]; `value` is what the user gave.
+fn check_duration(
+    field: &str,
+    value: impl std::fmt::Display,
+    duration: f64,
+) -> Result<(), InputError> {
+    let (low, high) = DURATION_RANGE_S;
+    if (low..=high).contains(&duration) {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        field,
+        value,
+        format!("a movement time from {low} s to {high:.0} s (this gives {duration:.3e} s)"),
+    ))
 }
 
 fn rename(e: ModelError, from: &str, to: &str) -> ModelError {
@@ -262,6 +305,9 @@ fn sample(values: &[f64; 7], at: &str) -> Result<PostureSample, InputError> {
             "a finite number",
         ));
     }
+    for (k, &v) in values.iter().enumerate().skip(1) {
+        check_angle(&format!("{at} {}", COLUMNS[k]), v)?;
+    }
     let posture = Posture::from_array([
         values[1], values[2], values[3], values[4], values[5], values[6],
     ])?;
@@ -280,11 +326,14 @@ fn check_order(samples: &[PostureSample], labels: &[String], name: &str) -> Resu
         ));
     }
     for (i, pair) in samples.windows(2).enumerate() {
-        if pair[1].t <= pair[0].t {
+        if pair[1].t - pair[0].t < MIN_SAMPLE_SPACING_S {
             return Err(ModelError::new(
                 format!("{} t", labels[i + 1]),
-                pair[1].t,
-                format!("a time after the previous sample's {} s", pair[0].t),
+                shown(pair[1].t),
+                format!(
+                    "a time at least {MIN_SAMPLE_SPACING_S} s after the previous sample's {} s",
+                    shown(pair[0].t)
+                ),
             ));
         }
     }

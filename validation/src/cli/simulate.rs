@@ -99,7 +99,7 @@ pub fn check_probe_steps(
         .sum();
     limits::check(
         "--dt",
-        settings.dt,
+        limits::shown(settings.dt),
         "rapier steps over the motion",
         steps,
         MAX_PROBE_STEPS,

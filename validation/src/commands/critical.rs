@@ -13,6 +13,7 @@ use sagittal_model::ModelError;
 use crate::cli::critical::{band, increments, CriticalArgs};
 use crate::cli::inputs;
 use crate::files::OutputFile;
+use crate::finite::check_output;
 use crate::limits::{self, MAX_CRITICAL_POSTURES};
 use crate::progress::progress_bar;
 use crate::report::critical::{to_json, to_text, write_plot};
@@ -72,11 +73,13 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
+    let document = to_json(&body, &options, &result, elapsed);
+    check_output(&document)?;
     if let Some(plot) = plot {
         plot.write_with(|temp| write_plot(temp, &body, &options, &result))?;
     }
     if args.output.json {
-        serde_json::to_writer_pretty(&mut *out, &to_json(&body, &options, &result, elapsed))?;
+        serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {
         write!(out, "{}", to_text(&body, &options, &result, elapsed, units))?;

@@ -12,6 +12,7 @@ use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
 use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, MotionArgs, OutputArgs};
 use crate::files::{check_distinct, OutputFile};
+use crate::finite::check_output;
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::figure::write_motion_plot;
 use crate::units::Units;
@@ -91,6 +92,8 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         max_load,
         min_safe_load,
     };
+    let document = case.to_json();
+    check_output(&document)?;
     if let Some(csv) = csv {
         csv.write_with(|temp| Ok(case.write_csv(std::fs::File::create(temp)?)?))?;
     }
@@ -98,7 +101,7 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         plot.write_with(|temp| write_motion_plot(temp, &analysis))?;
     }
     if args.output.json {
-        serde_json::to_writer_pretty(&mut *out, &case.to_json())?;
+        serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {
         write!(out, "{}", case.to_text(units))?;

@@ -21,6 +21,10 @@ pub(crate) fn print_changes(
             writeln!(out, "{what}: written (it was not there)")?;
             continue;
         }
+        if let Some(why) = &c.unmatched {
+            writeln!(out, "{what}: {} {why}", c.path)?;
+            continue;
+        }
         writeln!(
             out,
             "{what}: {} moved by {:.3e} ({:.3e} of its scale)",

@@ -6,6 +6,7 @@ use anyhow::Result;
 
 use crate::cli::ReproduceWhat;
 use crate::files::OutputFile;
+use crate::finite::check_output;
 use crate::paper;
 use crate::report::figure::write_fig5_plot;
 
@@ -13,6 +14,7 @@ pub(crate) fn run(what: ReproduceWhat, out: &mut dyn Write) -> Result<()> {
     match what {
         ReproduceWhat::Table3 { json } => {
             let report = paper::table3()?;
+            check_output(&report)?;
             if json {
                 serde_json::to_writer_pretty(&mut *out, &report)?;
                 writeln!(out)?;
@@ -27,6 +29,7 @@ pub(crate) fn run(what: ReproduceWhat, out: &mut dyn Write) -> Result<()> {
                 .map(|path| OutputFile::create("--plot", path))
                 .transpose()?;
             let report = paper::fig5::report()?;
+            check_output(&report)?;
             if let Some(plot) = plot {
                 plot.write_with(|temp| write_fig5_plot(temp, &report))?;
             }

@@ -33,6 +33,7 @@ use crate::cli::motion as motion_input;
 use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, SimulateArgs};
 use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
+use crate::finite::check_output;
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -57,11 +58,17 @@ fn write_simulated<R: Serialize>(
     text: impl FnOnce() -> String,
     probe: ProbeJson,
 ) -> Result<()> {
+    let document = Simulated {
+        report: report(),
+        probe,
+    };
+    check_output(&document)?;
+    let probe = document.probe;
     if json {
         serde_json::to_writer_pretty(
             &mut *out,
             &Simulated {
-                report: report(),
+                report: document.report,
                 probe,
             },
         )?;

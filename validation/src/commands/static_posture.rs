@@ -11,6 +11,7 @@ use sagittal_model::{evaluate_static, MaxLoad};
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, OutputArgs};
 use crate::files::OutputFile;
+use crate::finite::check_output;
 use crate::report::figure::write_stick_figure;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -72,6 +73,8 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
         min_safe_load,
     };
 
+    let document = case.to_json();
+    check_output(&document)?;
     if let Some(figure) = figure {
         let l = &case.evaluation.l5s1;
         let caption = format!(
@@ -91,7 +94,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
     }
 
     if args.output.json {
-        serde_json::to_writer_pretty(&mut *out, &case.to_json())?;
+        serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {
         write!(out, "{}", case.to_text(units))?;

@@ -256,6 +256,11 @@ pub struct Change {
     pub max_abs: f64,
     /// The same relative to the channel's scale (its largest magnitude, at least 1).
     pub max_rel: f64,
+    /// Why the channel cannot be compared number by number, when it cannot: missing (or not
+    /// a number) on one side, or of other lengths. Its `max_abs` and `max_rel` are then
+    /// infinite and not printed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unmatched: Option<String>,
 }
 
 /// Every numeric leaf of a JSON value, by path (`cases.male-rigid.ankle.fx`), arrays kept whole.
@@ -315,24 +320,40 @@ pub fn compare(old: &Value, new: &Value, tolerance: f64) -> Vec<Change> {
                         path: path.clone(),
                         max_abs,
                         max_rel,
+                        unmatched: None,
                     });
                 }
             }
-            _ => changes.push(Change {
-                path: path.clone(),
-                max_abs: f64::INFINITY,
-                max_rel: f64::INFINITY,
-            }),
+            Some(y) => changes.push(unmatched(
+                path,
+                format!(
+                    "has {} values in the earlier, {} in the later",
+                    x.len(),
+                    y.len()
+                ),
+            )),
+            None => changes.push(unmatched(
+                path,
+                "is missing or not a number in the later".into(),
+            )),
         }
     }
     for path in b.keys().filter(|p| !a.contains_key(*p)) {
-        changes.push(Change {
-            path: path.clone(),
-            max_abs: f64::INFINITY,
-            max_rel: f64::INFINITY,
-        });
+        changes.push(unmatched(
+            path,
+            "is missing or not a number in the earlier".into(),
+        ));
     }
     changes
+}
+
+fn unmatched(path: &str, why: String) -> Change {
+    Change {
+        path: path.to_string(),
+        max_abs: f64::INFINITY,
+        max_rel: f64::INFINITY,
+        unmatched: Some(why),
+    }
 }
 
 /// Refuses to compare documents of different schemas: at the top and in every file of a
@@ -377,7 +398,17 @@ fn read_json_within(path: &Path, budget: &mut u64) -> Result<Value> {
             .with_context(|| format!("reading {}", path.display()))?
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| p.extension().is_some_and(|x| x == "json"))
+            // A validate report's wall times differ on every run: not a channel of the model.
+            .filter(|p| p.file_name().is_none_or(|n| n != "timing.json"))
             .collect();
+        if entries.is_empty() {
+            return Err(ModelError::new(
+                "file",
+                path.display(),
+                "a JSON file, or a directory holding JSON files (this one holds none)",
+            )
+            .into());
+        }
         entries.sort();
         for p in entries {
             let name = p
@@ -437,11 +468,7 @@ pub fn update(dir: &Path) -> Result<Vec<(String, Vec<Change>)>> {
                 &new,
                 TOLERANCE,
             ),
-            Err(_) => vec![Change {
-                path: "(new file)".into(),
-                max_abs: f64::INFINITY,
-                max_rel: f64::INFINITY,
-            }],
+            Err(_) => vec![unmatched("(new file)", "was not there".into())],
         };
         let output = OutputFile::create("golden file", &path)?;
         outputs.push((
