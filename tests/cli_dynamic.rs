@@ -244,7 +244,8 @@ fn bad_motion_input_names_the_option_or_the_line_and_column() {
                 "--duration",
                 "0",
             ],
-            vec!["--duration", "greater than 0"],
+            // Held to the range where the accelerations stay finite (README, "Limits").
+            vec!["--duration", "a movement time from 0.001 s"],
         ),
         (
             vec![

@@ -73,8 +73,9 @@ mod tests {
         );
         let long = "9".repeat(100_000);
         let line = one_line(&format!("invalid --cases: got '{long}', expected"));
+        // The word is the value with its quotes and the comma after it.
         assert!(
-            line.len() < 200 && line.contains("(100002 characters)"),
+            line.len() < 200 && line.contains("(100003 characters)"),
             "{line}"
         );
         assert!(!line.contains('\n'));

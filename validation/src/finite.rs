@@ -71,10 +71,14 @@ impl Walker {
         if v.is_finite() {
             Ok(())
         } else {
-            Err(Found(Some(NonFinite {
-                path: self.path.join("."),
-                value: v,
-            })))
+            let mut path = String::new();
+            for segment in self.path.iter().filter(|s| !s.is_empty()) {
+                if !path.is_empty() && !segment.starts_with('[') {
+                    path.push('.');
+                }
+                path.push_str(segment);
+            }
+            Err(Found(Some(NonFinite { path, value: v })))
         }
     }
 
@@ -326,13 +330,13 @@ mod tests {
 
     #[test]
     fn the_first_non_finite_number_is_found_with_its_path() {
-        #[derive(Serialize)]
+        #[derive(serde::Serialize)]
         struct Instant {
             t: f64,
             loads: Vec<f64>,
             note: Option<f64>,
         }
-        #[derive(Serialize)]
+        #[derive(serde::Serialize)]
         struct Doc {
             schema: &'static str,
             instants: Vec<Instant>,
