@@ -82,7 +82,7 @@ fn interrupted(signal: libc::c_int) {
     let root = tempfile::tempdir().unwrap();
     let out = root.path().join("r");
     earlier_report(&out);
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal"))
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
         .args(["validate", "--cases", "2", "--out"])
         .arg(&out)
         .stdout(Stdio::null())
