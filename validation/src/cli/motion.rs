@@ -278,7 +278,7 @@ fn read_csv(text: &str, name: &str) -> Result<Located, InputError> {
             };
         }
         let at = format!("--motion {name} line {line}");
-        check_rows(samples.len() + 1, &name)?;
+        check_rows(samples.len() + 1, name)?;
         samples.push(sample(&values, &at)?);
         labels.push(at);
     }
