@@ -98,7 +98,8 @@ pub struct MaxLoadArgs {
         value_name = "ANGLES",
         allow_hyphen_values = true,
         required_unless_present = "dynamic",
-        conflicts_with = "dynamic"
+        // A static posture has no motion: every motion option is refused with it.
+        conflicts_with_all = ["dynamic", "from", "to", "motion", "duration", "mean_velocity", "samples", "step", "smoothing"]
     )]
     pub posture: Option<String>,
 

@@ -34,6 +34,23 @@ pub struct MotionInput {
 
 /// The motion and its sampling from the command line.
 pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
+    // Options that the chosen form would ignore are refused, not dropped.
+    if let Some(p) = &args.smoothing {
+        if args.motion_fit != MotionFitArg::Spline {
+            return Err(ModelError::new(
+                "--smoothing",
+                format!("'{p}'"),
+                "no --smoothing without --motion-fit spline (the Slote–Stone fit has none)",
+            ));
+        }
+    }
+    if args.motion_fit == MotionFitArg::Spline && args.motion.is_none() {
+        return Err(ModelError::new(
+            "--motion-fit",
+            "spline",
+            "a fit of sampled postures only: --motion FILE with it",
+        ));
+    }
     let (motion, form, residual) = match (&args.from, &args.to, &args.motion) {
         (Some(from), Some(to), None) => {
             let from = posture(from).map_err(|e| rename(e, "--posture", "--from"))?;
