@@ -70,9 +70,20 @@ fn validate_refuses_a_directory_holding_anything_but_its_report() {
 #[test]
 fn validate_refuses_an_unwritable_out_before_the_run() {
     // A directory under /proc cannot be created: refused when the command starts (a
-    // temporary directory is made beside --out first), not after the suite has run.
-    let stderr = rejected(&["validate", "--cases", "2", "--out", "/proc/sagittal-report"]);
-    assert!(stderr.contains("--out"), "{stderr}");
+    // temporary directory is made beside --out first), not after the suite has run. The
+    // suite takes over 20 s of CPU even at two cases; the refusal takes milliseconds, so a
+    // 10 s limit tells the two apart on any machine.
+    let out = sagittal()
+        .args(["validate", "--cases", "2", "--out", "/proc/sagittal-report"])
+        .timeout(Duration::from_secs(10))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--out") && stderr.contains("/proc/sagittal-report"),
+        "{stderr}"
+    );
 }
 
 /// Starts `validate` on an earlier report, waits for its temporary directory to appear (the
