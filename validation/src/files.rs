@@ -51,7 +51,10 @@ fn install_cleanup() {
             for path in list.iter() {
                 remove_any(path);
             }
-            eprintln!("error: interrupted: no output written, earlier output left in place");
+            eprintln!(
+                "error: interrupted: temporary files removed; every output not yet written is \
+                 left as it was"
+            );
             std::process::exit(130);
         });
     });
@@ -256,10 +259,12 @@ impl OutputFile {
         // An existing file keeps its permissions; a new one gets the usual rw-r--r--
         // (the temporary was created owner-only).
         let permissions = match fs::metadata(&self.target) {
-            Ok(m) => m.permissions(),
+            Ok(m) => Some(m.permissions()),
             Err(_) => default_permissions(),
         };
-        fs::set_permissions(&self.temp.0, permissions).with_context(|| context.clone())?;
+        if let Some(permissions) = permissions {
+            fs::set_permissions(&self.temp.0, permissions).with_context(|| context.clone())?;
+        }
         let _lock = pending();
         fs::rename(&self.temp.0, &self.target).with_context(|| context.clone())?;
         sync_dir(&parent_of(&self.target));
@@ -268,16 +273,15 @@ impl OutputFile {
 }
 
 #[cfg(unix)]
-fn default_permissions() -> fs::Permissions {
+fn default_permissions() -> Option<fs::Permissions> {
     use std::os::unix::fs::PermissionsExt;
-    fs::Permissions::from_mode(0o644)
+    Some(fs::Permissions::from_mode(0o644))
 }
 
+/// Elsewhere the temporary's own permissions are the platform's default.
 #[cfg(not(unix))]
-fn default_permissions() -> fs::Permissions {
-    fs::metadata(".")
-        .map(|m| m.permissions())
-        .unwrap_or_else(|_| unreachable!())
+fn default_permissions() -> Option<fs::Permissions> {
+    None
 }
 
 /// Makes a rename durable: syncs the directory that holds it. Best effort: a directory that
