@@ -86,6 +86,26 @@ fn validate_refuses_an_unwritable_out_before_the_run() {
     );
 }
 
+#[test]
+fn validate_refuses_the_current_directory_even_when_it_is_a_report() {
+    // Replacing the directory the command runs in would leave the user's shell in a deleted
+    // directory: refused at once, the report and its directory as they were.
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("r");
+    earlier_report(&out);
+    let o = sagittal()
+        .current_dir(&out)
+        .args(["validate", "--cases", "2", "--out", "."])
+        .timeout(Duration::from_secs(10))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("current one"), "{stderr}");
+    assert_eq!(names(&out), [".sagittal-report", "report.json"]);
+    assert_eq!(names(root.path()), ["r"]);
+}
+
 /// Starts `validate` on an earlier report, waits for its temporary directory to appear (the
 /// run is under way), delivers `signal`, and checks that the earlier report is whole and no
 /// temporary is left.
