@@ -184,6 +184,13 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
                 args.push(format!("{o}={v}"));
             }
             if (2..=3).contains(&command) {
+                // A movement time unless one is drawn, so that most lines reach the model.
+                if !motion
+                    .iter()
+                    .any(|(o, _)| *o == "--duration" || *o == "--mean-velocity")
+                {
+                    args.push("--duration=1".into());
+                }
                 for (o, v) in motion {
                     args.push(format!("{o}={v}"));
                 }
@@ -203,6 +210,7 @@ fn stray_nulls(v: &Value, key: &str, out: &mut Vec<String>) {
                     | "residual"
                     | "min_safe_load"
                     | "max_load"
+                    | "max_load_search"
                     | "best"
                     | "worst"
                     | "safe_in_every"

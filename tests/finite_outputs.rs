@@ -50,11 +50,19 @@ fn finite_everywhere(args: &[&str]) {
     let mut found = vec![];
     nulls(&v, "", &mut found);
     // Where a document says "none": no fit for --from/--to, no lower safe load, no largest
-    // load (its status says why), no posture in a band of grip height.
+    // load (its status says why) and no search for one (dynamic), no posture in a band of
+    // grip height.
     found.retain(|k| {
         !matches!(
             k.as_str(),
-            "fit" | "residual" | "min_safe_load" | "max_load" | "best" | "worst" | "safe_in_every"
+            "fit"
+                | "residual"
+                | "min_safe_load"
+                | "max_load"
+                | "max_load_search"
+                | "best"
+                | "worst"
+                | "safe_in_every"
         )
     });
     assert!(found.is_empty(), "{args:?}: null at {found:?}");
