@@ -9,8 +9,12 @@ use sagittal_model::motion::{FitResidual, Motion, MotionFit, PostureSample, Samp
 use sagittal_model::{ModelError, Posture};
 use serde::Deserialize;
 
-use crate::cli::inputs::{parse_number, posture, InputError};
+use crate::cli::inputs::{check_angle, parse_number, posture, InputError};
 use crate::cli::{MotionArgs, MotionFitArg};
+use crate::limits::{
+    self, shown, DURATION_RANGE_S, MAX_INSTANTS, MAX_MOTION_BYTES, MAX_MOTION_ROWS,
+    MIN_SAMPLE_SPACING_S,
+};
 
 /// The column names of a motion file, in order.
 pub const COLUMNS: [&str; 7] = [
@@ -35,6 +39,23 @@ pub struct MotionInput {
 
 /// The motion and its sampling from the command line.
 pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
+    // Options that the chosen form would ignore are refused, not dropped.
+    if let Some(p) = &args.smoothing {
+        if args.motion_fit != MotionFitArg::Spline {
+            return Err(ModelError::new(
+                "--smoothing",
+                format!("'{p}'"),
+                "no --smoothing without --motion-fit spline (the Slote–Stone fit has none)",
+            ));
+        }
+    }
+    if args.motion_fit == MotionFitArg::Spline && args.motion.is_none() {
+        return Err(ModelError::new(
+            "--motion-fit",
+            "spline",
+            "a fit of sampled postures only: --motion FILE with it",
+        ));
+    }
     // With a motion file, the instants printed default to the file's own timestamps.
     let mut file_times = None;
     let (motion, form, residual) = match (&args.from, &args.to, &args.motion) {
@@ -42,14 +63,31 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
             let from = posture(from).map_err(|e| rename(e, "--posture", "--from"))?;
             let to = posture(to).map_err(|e| rename(e, "--posture", "--to"))?;
             let motion = match (&args.duration, &args.mean_velocity) {
-                (Some(d), None) => Motion::slote_stone(&from, &to, parse_number("--duration", d)?)
-                    .map_err(|e| rename(e, "duration", "--duration"))?,
-                (None, Some(v)) => Motion::with_mean_trunk_velocity(
-                    &from,
-                    &to,
-                    parse_number("--mean-velocity", v)?,
-                )
-                .map_err(|e| rename(e, "mean_velocity", "--mean-velocity"))?,
+                (Some(d), None) => {
+                    let duration = parse_number("--duration", d)?;
+                    check_duration("--duration", shown(duration), duration)?;
+                    Motion::slote_stone(&from, &to, duration)
+                        .map_err(|e| rename(e, "duration", "--duration"))?
+                }
+                (None, Some(v)) => {
+                    let velocity = parse_number("--mean-velocity", v)?;
+                    let motion = Motion::with_mean_trunk_velocity(&from, &to, velocity).map_err(
+                        |e| match e.field.as_str() {
+                            // The time it implies is out of f64's range (a velocity of 5e-324).
+                            "duration" => check_duration(
+                                "--mean-velocity",
+                                shown(velocity),
+                                e.value.parse().unwrap_or(f64::INFINITY),
+                            )
+                            .err()
+                            .unwrap_or(e),
+                            _ => rename(e, "mean_velocity", "--mean-velocity"),
+                        },
+                    )?;
+                    // The time it implies: |Δθ8| / the velocity.
+                    check_duration("--mean-velocity", shown(velocity), motion.duration())?;
+                    motion
+                }
                 _ => {
                     return Err(ModelError::new(
                         "--from/--to",
@@ -80,6 +118,12 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
                         .transpose()?,
                 },
             };
+            let span = samples[samples.len() - 1].t - samples[0].t;
+            check_duration(
+                &format!("--motion {}", path.display()),
+                format!("samples over {} s", shown(span)),
+                span,
+            )?;
             let (motion, residual) =
                 Motion::fit(&samples, fit).map_err(|e| rename(e, "smoothing", "--smoothing"))?;
             (motion, "samples", Some(residual))
@@ -101,9 +145,19 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
                     "a whole number of instants, at least 2",
                 )
             })?;
+            limits::check("--samples", n, "instants", n as f64, MAX_INSTANTS)?;
             Sampling::Samples(n)
         }
-        (None, Some(dt)) => Sampling::Step(parse_number("--step", dt)?),
+        (None, Some(text)) => {
+            let dt = parse_number("--step", text)?;
+            // The instants a step implies, the end included; a step that is not a positive
+            // number is the model's to refuse.
+            if dt > 0.0 {
+                let instants = (motion.duration() / dt).ceil() + 1.0;
+                limits::check("--step", shown(dt), "instants", instants, MAX_INSTANTS)?;
+            }
+            Sampling::Step(dt)
+        }
         _ => Sampling::Samples(DEFAULT_SAMPLES),
     };
     let times = match file_times {
@@ -121,6 +175,23 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
         residual,
         times,
     })
+}
+
+/// Refuses a movement time outside [`DURATION_RANGE_S`]; `value` is what the user gave.
+fn check_duration(
+    field: &str,
+    value: impl std::fmt::Display,
+    duration: f64,
+) -> Result<(), InputError> {
+    let (low, high) = DURATION_RANGE_S;
+    if (low..=high).contains(&duration) {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        field,
+        value,
+        format!("a movement time from {low} s to {high:.0} s (this gives {duration:.3e} s)"),
+    ))
 }
 
 fn rename(e: ModelError, from: &str, to: &str) -> ModelError {
@@ -145,8 +216,9 @@ struct JsonSample {
 /// Reads sampled postures from a CSV or (by its `.json` extension) JSON file.
 pub fn read_samples(path: &Path) -> Result<Vec<PostureSample>, InputError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| ModelError::new("--motion", &name, format!("a readable file ({e})")))?;
+    let bytes = limits::read_bounded("--motion", path, MAX_MOTION_BYTES)?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| ModelError::new("--motion", &name, format!("a UTF-8 text file ({e})")))?;
     let samples = if path
         .extension()
         .is_some_and(|x| x.eq_ignore_ascii_case("json"))
@@ -158,6 +230,7 @@ pub fn read_samples(path: &Path) -> Result<Vec<PostureSample>, InputError> {
                 "a JSON array of {t, theta1, theta2, theta8, theta5, theta6, theta7} objects",
             )
         })?;
+        check_rows(rows.len(), &name)?;
         let labels: Vec<String> = (1..=rows.len())
             .map(|i| format!("--motion {name} sample {i}"))
             .collect();
@@ -233,10 +306,23 @@ fn read_csv(text: &str, name: &str) -> Result<Located, InputError> {
             };
         }
         let at = format!("--motion {name} line {line}");
+        check_rows(samples.len() + 1, name)?;
         samples.push(sample(&values, &at)?);
         labels.push(at);
     }
     Ok((samples, labels))
+}
+
+/// Refuses a motion file of more than [`MAX_MOTION_ROWS`] samples.
+fn check_rows(rows: usize, name: &str) -> Result<(), InputError> {
+    if rows <= MAX_MOTION_ROWS {
+        return Ok(());
+    }
+    Err(ModelError::new(
+        format!("--motion {name}"),
+        format!("{rows} or more samples"),
+        format!("at most {MAX_MOTION_ROWS} samples"),
+    ))
 }
 
 fn sample(values: &[f64; 7], at: &str) -> Result<PostureSample, InputError> {
@@ -246,6 +332,9 @@ fn sample(values: &[f64; 7], at: &str) -> Result<PostureSample, InputError> {
             values[k],
             "a finite number",
         ));
+    }
+    for (k, &v) in values.iter().enumerate().skip(1) {
+        check_angle(&format!("{at} {}", COLUMNS[k]), v)?;
     }
     let posture = Posture::from_array([
         values[1], values[2], values[3], values[4], values[5], values[6],
@@ -265,11 +354,14 @@ fn check_order(samples: &[PostureSample], labels: &[String], name: &str) -> Resu
         ));
     }
     for (i, pair) in samples.windows(2).enumerate() {
-        if pair[1].t <= pair[0].t {
+        if pair[1].t - pair[0].t < MIN_SAMPLE_SPACING_S {
             return Err(ModelError::new(
                 format!("{} t", labels[i + 1]),
-                pair[1].t,
-                format!("a time after the previous sample's {} s", pair[0].t),
+                shown(pair[1].t),
+                format!(
+                    "a time at least {MIN_SAMPLE_SPACING_S} s after the previous sample's {} s",
+                    shown(pair[0].t)
+                ),
             ));
         }
     }

@@ -10,6 +10,7 @@ use clap::error::ErrorKind;
 use clap::Parser;
 
 use crate::cli::Cli;
+use crate::error::one_line;
 
 use anyhow::Result;
 use sagittal_model::ModelError;
@@ -129,7 +130,7 @@ pub fn main() -> ExitCode {
                     .take_while(|l| !l.trim().is_empty())
                     .map(str::trim)
                     .collect();
-                eprintln!("{} (see --help)", message.join(" "));
+                eprintln!("{} (see --help)", one_line(&message.join(" ")));
                 return ExitCode::from(2);
             }
         },
@@ -148,7 +149,7 @@ pub fn main() -> ExitCode {
             // input with 2.
             let code = crate::error::exit_code(&e);
             let kind = if code == 1 { "finding" } else { "error" };
-            eprintln!("{kind}: {e:#}");
+            eprintln!("{kind}: {}", one_line(&format!("{e:#}")));
             ExitCode::from(code)
         }
     }

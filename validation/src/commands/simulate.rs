@@ -30,9 +30,10 @@ use serde::Serialize;
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
-use crate::cli::simulate::{option_error, probe_settings, SimulateArgs};
+use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, SimulateArgs};
 use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
+use crate::finite::check_output;
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -58,11 +59,17 @@ fn write_simulated<R: Serialize>(
     text: impl FnOnce() -> String,
     probe: ProbeJson,
 ) -> Result<()> {
+    let document = Simulated {
+        report: report(),
+        probe,
+    };
+    check_output(&document)?;
+    let probe = document.probe;
     if json {
         serde_json::to_writer_pretty(
             &mut *out,
             &Simulated {
-                report: report(),
+                report: document.report,
                 probe,
             },
         )?;
@@ -201,6 +208,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         .into());
     }
     let motion = motion_input::motion(m)?;
+    check_probe_steps(kind, &settings, &motion.times)?;
     let states =
         link_motions(&body, &motion.motion, &motion.times, &options).map_err(with_posture_hint)?;
     // The samples' own trajectory, so the constraint probe's targets between samples are exact.

@@ -22,6 +22,8 @@ use sagittal_model::{
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
+use crate::files::{write_all, OutputFile};
+use crate::limits::{read_bounded, MAX_DIFF_BYTES};
 use crate::paper::{fig5, TABLE3};
 
 pub const SCHEMA: &str = "sagittal/golden/1";
@@ -255,6 +257,11 @@ pub struct Change {
     pub max_abs: f64,
     /// The same relative to the channel's scale (its largest magnitude, at least 1).
     pub max_rel: f64,
+    /// Why the channel cannot be compared number by number, when it cannot: missing (or not
+    /// a number) on one side, or of other lengths. Its `max_abs` and `max_rel` are then
+    /// infinite and not printed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unmatched: Option<String>,
 }
 
 /// Every numeric leaf of a JSON value, by path (`cases.male-rigid.ankle.fx`), arrays kept whole.
@@ -314,24 +321,40 @@ pub fn compare(old: &Value, new: &Value, tolerance: f64) -> Vec<Change> {
                         path: path.clone(),
                         max_abs,
                         max_rel,
+                        unmatched: None,
                     });
                 }
             }
-            _ => changes.push(Change {
-                path: path.clone(),
-                max_abs: f64::INFINITY,
-                max_rel: f64::INFINITY,
-            }),
+            Some(y) => changes.push(unmatched(
+                path,
+                format!(
+                    "has {} values in the earlier, {} in the later",
+                    x.len(),
+                    y.len()
+                ),
+            )),
+            None => changes.push(unmatched(
+                path,
+                "is missing or not a number in the later".into(),
+            )),
         }
     }
     for path in b.keys().filter(|p| !a.contains_key(*p)) {
-        changes.push(Change {
-            path: path.clone(),
-            max_abs: f64::INFINITY,
-            max_rel: f64::INFINITY,
-        });
+        changes.push(unmatched(
+            path,
+            "is missing or not a number in the earlier".into(),
+        ));
     }
     changes
+}
+
+fn unmatched(path: &str, why: String) -> Change {
+    Change {
+        path: path.to_string(),
+        max_abs: f64::INFINITY,
+        max_rel: f64::INFINITY,
+        unmatched: Some(why),
+    }
 }
 
 /// Refuses to compare documents of different schemas: at the top and in every file of a
@@ -362,32 +385,45 @@ pub fn check_same_schema(a: &Value, b: &Value, where_: &str) -> Result<(), Model
     Ok(())
 }
 
-/// Reads a JSON file, or every `*.json` of a directory as one object keyed by file name.
+/// Reads a JSON file, or every `*.json` of a directory as one object keyed by file name, of
+/// at most [`MAX_DIFF_BYTES`] in all.
 pub fn read_json(path: &Path) -> Result<Value> {
+    let mut budget = MAX_DIFF_BYTES;
+    read_json_within(path, &mut budget)
+}
+
+fn read_json_within(path: &Path, budget: &mut u64) -> Result<Value> {
     if path.is_dir() {
         let mut map = serde_json::Map::new();
         let mut entries: Vec<_> = std::fs::read_dir(path)
             .with_context(|| format!("reading {}", path.display()))?
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| p.extension().is_some_and(|x| x == "json"))
+            // A validate report's wall times differ on every run: not a channel of the model.
+            .filter(|p| p.file_name().is_none_or(|n| n != "timing.json"))
             .collect();
+        if entries.is_empty() {
+            return Err(ModelError::new(
+                "file",
+                path.display(),
+                "a JSON file, or a directory holding JSON files (this one holds none)",
+            )
+            .into());
+        }
         entries.sort();
         for p in entries {
             let name = p
                 .file_name()
                 .map(|n| n.to_string_lossy().to_string())
                 .unwrap_or_default();
-            map.insert(name, read_json(&p)?);
+            map.insert(name, read_json_within(&p, budget)?);
         }
         return Ok(Value::Object(map));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        ModelError::new(
-            "file",
-            path.display(),
-            format!("a readable JSON file ({e})"),
-        )
-    })?;
+    let bytes = read_bounded("file", path, *budget)?;
+    *budget -= bytes.len() as u64;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| ModelError::new("file", path.display(), format!("a UTF-8 JSON file ({e})")))?;
     serde_json::from_str(&text).map_err(|e| {
         ModelError::new(
             format!("{} line {} column {}", path.display(), e.line(), e.column()),
@@ -417,11 +453,13 @@ pub fn check_schema(value: &Value, path: &Path) -> Result<(), ModelError> {
 /// and more).
 pub const TOLERANCE: f64 = 1e-9;
 
-/// Writes the golden files into `dir` (each through a temporary name, then renamed) and
+/// Writes the golden files into `dir` as one set (every file written under a temporary name
+/// before the first is renamed into place, so a failure leaves the earlier set whole) and
 /// returns, per file, what changed beyond [`TOLERANCE`] against what was there.
 pub fn update(dir: &Path) -> Result<Vec<(String, Vec<Change>)>> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut report = Vec::new();
+    let mut outputs = Vec::new();
     for (name, file) in compute()? {
         let path = dir.join(&name);
         let new = serde_json::to_value(&file)?;
@@ -431,17 +469,15 @@ pub fn update(dir: &Path) -> Result<Vec<(String, Vec<Change>)>> {
                 &new,
                 TOLERANCE,
             ),
-            Err(_) => vec![Change {
-                path: "(new file)".into(),
-                max_abs: f64::INFINITY,
-                max_rel: f64::INFINITY,
-            }],
+            Err(_) => vec![unmatched("(new file)", "was not there".into())],
         };
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, serde_json::to_string_pretty(&file)? + "\n")
-            .with_context(|| format!("writing {}", tmp.display()))?;
-        std::fs::rename(&tmp, &path).with_context(|| format!("writing {}", path.display()))?;
+        let output = OutputFile::create("golden file", &path)?;
+        outputs.push((
+            output,
+            (serde_json::to_string_pretty(&file)? + "\n").into_bytes(),
+        ));
         report.push((name, changes));
     }
+    write_all(outputs)?;
     Ok(report)
 }
