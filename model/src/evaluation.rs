@@ -7,6 +7,7 @@ use crate::compression::{l5s1, CompressionLimit, L5S1};
 use crate::error::ModelError;
 use crate::fault::Fault;
 use crate::joint_loads::{joint_loads_into, JointLoads, L5S1Shares};
+use crate::kernels::Kernels;
 use crate::kinematics::{Formulation, Kinematics, LinkMotion, Vec2};
 use crate::links::{Joint, Link};
 use crate::posture::{check_range_of_motion, within_ranges_of_motion, Posture, TrunkSplit};
@@ -78,6 +79,7 @@ pub fn evaluate(
 
 /// [`evaluate`] written into `e`: the form for loops over the instants of a motion, which
 /// reuses one result instead of moving a kilobyte out of every call.
+#[inline]
 pub fn evaluate_into(
     e: &mut Evaluation,
     body: &Body,
@@ -86,12 +88,35 @@ pub fn evaluate_into(
     options: &Options,
     ankle: Vec2,
 ) {
-    write_evaluation::<true>(e, body, motion, load, options, ankle);
+    evaluate_into_with(Kernels::detected(), e, body, motion, load, options, ankle);
+}
+
+/// [`evaluate_into`] in a given build of the vector kernels ([`crate::kernels`]); the tests
+/// run both builds on one input with it.
+#[doc(hidden)]
+#[inline]
+pub fn evaluate_into_with(
+    kernels: Kernels,
+    e: &mut Evaluation,
+    body: &Body,
+    motion: &LinkMotion,
+    load: f64,
+    options: &Options,
+    ankle: Vec2,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if kernels.is_avx2_fma() {
+        // SAFETY: a `Kernels` that is AVX2 and FMA comes only from detecting both.
+        unsafe { avx2::evaluate_into(e, body, motion, load, options, ankle) };
+        return;
+    }
+    let _ = kernels;
+    baseline::evaluate_into(e, body, motion, load, options, ankle);
 }
 
 /// Writes the evaluation into `e`, choosing the fault-free instance when no fault is seeded.
 #[inline(always)]
-fn write_evaluation<const MOVING: bool>(
+fn write_evaluation<const MOVING: bool, const AVX2_FMA: bool>(
     e: &mut Evaluation,
     body: &Body,
     motion: &LinkMotion,
@@ -100,17 +125,17 @@ fn write_evaluation<const MOVING: bool>(
     ankle: Vec2,
 ) {
     if options.fault.is_none() {
-        evaluate_in::<MOVING, false>(e, body, motion, load, options, ankle)
+        evaluate_in::<MOVING, false, AVX2_FMA>(e, body, motion, load, options, ankle)
     } else {
-        evaluate_in::<MOVING, true>(e, body, motion, load, options, ankle)
+        evaluate_in::<MOVING, true, AVX2_FMA>(e, body, motion, load, options, ankle)
     }
 }
 
 /// `MOVING = false` is the static mode (the zero rate terms compiled out); `FAULTY = false`
 /// compiles out the checks for seeded faults, which every real evaluation runs without: the
-/// same source either way.
+/// same source either way. `AVX2_FMA` chooses the build of the vector kernels.
 #[inline(always)]
-fn evaluate_in<const MOVING: bool, const FAULTY: bool>(
+fn evaluate_in<const MOVING: bool, const FAULTY: bool, const AVX2_FMA: bool>(
     e: &mut Evaluation,
     body: &Body,
     motion: &LinkMotion,
@@ -122,7 +147,7 @@ fn evaluate_in<const MOVING: bool, const FAULTY: bool>(
     // Written in place (see `Kinematics::compute_into`): each field once, where the caller
     // will read it.
     e.kinematics
-        .compute_into::<MOVING>(body, motion, ankle, options.formulation, fault);
+        .compute_into::<MOVING, AVX2_FMA>(body, motion, ankle, options.formulation, fault);
     e.l5s1_shares =
         joint_loads_into::<MOVING>(&mut e.loads, body, &e.kinematics, motion, load, fault);
     let j = Joint::L5S1.index();
@@ -146,8 +171,9 @@ pub fn check_load(load: f64) -> Result<f64, ModelError> {
 }
 
 /// The link angles (degrees, chain order) of a posture, checked against the ranges of motion
-/// unless the options allow any posture.
-#[inline]
+/// unless the options allow any posture. Always inlined: it is the first stage of every
+/// static evaluation, and out of line it costs a call per evaluation in the AVX2 build.
+#[inline(always)]
 pub fn resolve_posture(
     body: &Body,
     posture: &Posture,
@@ -189,7 +215,41 @@ pub fn evaluate_static(
 
 /// [`evaluate_static`] written into `e`: the form for loops over many postures, which reuses
 /// one result instead of moving a kilobyte out of every call. On an error `e` is unchanged.
+#[inline]
 pub fn evaluate_static_into(
+    e: &mut Evaluation,
+    body: &Body,
+    posture: &Posture,
+    load: f64,
+    options: &Options,
+) -> Result<(), ModelError> {
+    evaluate_static_into_with(Kernels::detected(), e, body, posture, load, options)
+}
+
+/// [`evaluate_static_into`] in a given build of the vector kernels ([`crate::kernels`]); the
+/// tests run both builds on one input with it.
+#[doc(hidden)]
+#[inline]
+pub fn evaluate_static_into_with(
+    kernels: Kernels,
+    e: &mut Evaluation,
+    body: &Body,
+    posture: &Posture,
+    load: f64,
+    options: &Options,
+) -> Result<(), ModelError> {
+    #[cfg(target_arch = "x86_64")]
+    if kernels.is_avx2_fma() {
+        // SAFETY: a `Kernels` that is AVX2 and FMA comes only from detecting both.
+        return unsafe { avx2::evaluate_static_into(e, body, posture, load, options) };
+    }
+    let _ = kernels;
+    baseline::evaluate_static_into(e, body, posture, load, options)
+}
+
+/// The static evaluation in the build `AVX2_FMA` names.
+#[inline(always)]
+fn static_into<const AVX2_FMA: bool>(
     e: &mut Evaluation,
     body: &Body,
     posture: &Posture,
@@ -199,6 +259,69 @@ pub fn evaluate_static_into(
     let load = check_load(load)?;
     let angles = resolve_posture(body, posture, options)?;
     let motion = LinkMotion::at_rest(angles);
-    write_evaluation::<false>(e, body, &motion, load, options, Vec2::zeros());
+    write_evaluation::<false, AVX2_FMA>(e, body, &motion, load, options, Vec2::zeros());
     Ok(())
+}
+
+/// The two entry points in the x86-64 baseline build. Out of line, as the AVX2 ones are, so
+/// that the dispatching wrappers stay a test and a call and inline into their callers' loops.
+mod baseline {
+    use super::*;
+
+    #[inline(never)]
+    pub(super) fn evaluate_static_into(
+        e: &mut Evaluation,
+        body: &Body,
+        posture: &Posture,
+        load: f64,
+        options: &Options,
+    ) -> Result<(), ModelError> {
+        static_into::<false>(e, body, posture, load, options)
+    }
+
+    #[inline(never)]
+    pub(super) fn evaluate_into(
+        e: &mut Evaluation,
+        body: &Body,
+        motion: &LinkMotion,
+        load: f64,
+        options: &Options,
+        ankle: Vec2,
+    ) {
+        write_evaluation::<true, false>(e, body, motion, load, options, ankle);
+    }
+}
+
+/// The two entry points compiled with AVX2 and FMA enabled: the same source as the baseline
+/// build, with the vector kernels on 256-bit registers.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::*;
+
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn evaluate_static_into(
+        e: &mut Evaluation,
+        body: &Body,
+        posture: &Posture,
+        load: f64,
+        options: &Options,
+    ) -> Result<(), ModelError> {
+        static_into::<true>(e, body, posture, load, options)
+    }
+
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn evaluate_into(
+        e: &mut Evaluation,
+        body: &Body,
+        motion: &LinkMotion,
+        load: f64,
+        options: &Options,
+        ankle: Vec2,
+    ) {
+        write_evaluation::<true, true>(e, body, motion, load, options, ankle);
+    }
 }

@@ -10,6 +10,7 @@
 
 use crate::body::Body;
 use crate::fault::Fault;
+use crate::kernels::Kernels;
 use crate::links::{Link, LINK_COUNT};
 
 #[cfg(test)]
@@ -47,9 +48,26 @@ pub fn direction(angle: f64) -> Vec2 {
 /// The unit vectors of all eight link angles (radians), computed four at a time: the sine and
 /// cosine are the largest single cost of a static evaluation, and a vectorised Cephes/VCL
 /// polynomial ([`crate::trig`]) gives them within a few ulps of libm (tested against it) at a
-/// fraction of the time.
+/// fraction of the time. This is the baseline build; evaluations on a processor with AVX2 and
+/// FMA use the same polynomial on 256-bit registers ([`crate::kernels`]).
 #[inline]
 pub fn directions(angles: &[f64; LINK_COUNT]) -> [Vec2; LINK_COUNT] {
+    directions_in::<false>(angles)
+}
+
+/// [`directions`] in the build `AVX2_FMA` names. `AVX2_FMA = true` is instantiated only inside
+/// functions compiled with AVX2 and FMA enabled, which run only where
+/// [`crate::kernels::Kernels::detected`] found both.
+#[inline(always)]
+pub(crate) fn directions_in<const AVX2_FMA: bool>(
+    angles: &[f64; LINK_COUNT],
+) -> [Vec2; LINK_COUNT] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2_FMA {
+        // SAFETY: see above: this instance runs only on a processor with AVX2 and FMA.
+        let (s, c) = unsafe { crate::trig::avx2::sin_cos_8(angles) };
+        return std::array::from_fn(|i| Vec2::new(c[i], s[i]));
+    }
     let lo = wide::f64x4::new([angles[0], angles[1], angles[2], angles[3]]);
     let hi = wide::f64x4::new([angles[4], angles[5], angles[6], angles[7]]);
     let (s_lo, c_lo) = crate::trig::sin_cos(lo);
@@ -169,7 +187,7 @@ impl Kinematics {
         fault: Option<Fault>,
     ) -> Self {
         let mut k = Self::ZERO;
-        k.compute_into::<true>(body, motion, ankle, formulation, fault);
+        k.compute_detected::<true>(body, motion, ankle, formulation, fault);
         k
     }
 
@@ -184,8 +202,27 @@ impl Kinematics {
         fault: Option<Fault>,
     ) -> Self {
         let mut k = Self::ZERO;
-        k.compute_into::<false>(body, motion, ankle, formulation, fault);
+        k.compute_detected::<false>(body, motion, ankle, formulation, fault);
         k
+    }
+
+    /// [`Kinematics::compute_into`] in the build [`Kernels::detected`] picks, so that every
+    /// caller on one processor gets the same numbers as the evaluation there.
+    fn compute_detected<const MOVING: bool>(
+        &mut self,
+        body: &Body,
+        motion: &LinkMotion,
+        ankle: Vec2,
+        formulation: Formulation,
+        fault: Option<Fault>,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if Kernels::detected().is_avx2_fma() {
+            // SAFETY: the processor has AVX2 and FMA (just detected).
+            unsafe { avx2::compute_into::<MOVING>(self, body, motion, ankle, formulation, fault) };
+            return;
+        }
+        self.compute_into::<MOVING, false>(body, motion, ankle, formulation, fault);
     }
 
     /// Every field zero: the blank that an evaluation writes into.
@@ -202,11 +239,12 @@ impl Kinematics {
 
     /// One source for both modes: `MOVING = false` is the static mode, where every velocity
     /// and acceleration is zero and the compiler drops their terms (the acceleration fields
-    /// are set to zero). Written in place, field by field, rather than returned: a
+    /// are set to zero). `AVX2_FMA` chooses the build of the directions' sines and cosines
+    /// (see [`directions_in`]). Written in place, field by field, rather than returned: a
     /// result assembled in locals and then moved is copied with wide loads over narrow stores,
     /// which stalls store-to-load forwarding (BENCHMARKS.md, second session).
     #[inline(always)]
-    pub(crate) fn compute_into<const MOVING: bool>(
+    pub(crate) fn compute_into<const MOVING: bool, const AVX2_FMA: bool>(
         &mut self,
         body: &Body,
         motion: &LinkMotion,
@@ -216,7 +254,7 @@ impl Kinematics {
     ) {
         let a = &body.anthropometry;
         let k = self;
-        k.direction = directions(&motion.angle);
+        k.direction = directions_in::<AVX2_FMA>(&motion.angle);
         // The foot lies on the floor whatever its entry says.
         k.direction[Link::Foot.index()] = Vec2::new(1.0, 0.0);
 
@@ -288,5 +326,25 @@ impl Kinematics {
             k.com_acceleration = [Vec2::zeros(); LINK_COUNT];
             k.grip_acceleration = Vec2::zeros();
         }
+    }
+}
+
+/// The kinematics compiled with AVX2 and FMA enabled.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::*;
+
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn compute_into<const MOVING: bool>(
+        k: &mut Kinematics,
+        body: &Body,
+        motion: &LinkMotion,
+        ankle: Vec2,
+        formulation: Formulation,
+        fault: Option<Fault>,
+    ) {
+        k.compute_into::<MOVING, true>(body, motion, ankle, formulation, fault);
     }
 }

@@ -19,6 +19,7 @@ pub mod error;
 pub mod evaluation;
 pub mod fault;
 pub mod joint_loads;
+pub mod kernels;
 pub mod kinematics;
 pub mod links;
 pub mod motion;

@@ -11,6 +11,7 @@
 //! sample (default), or a cubic smoothing spline for measured data — and the fit's residual
 //! is reported. θ3 and θ4 follow from the inputs by the trunk split, differentiated with it.
 
+use crate::kernels::Kernels;
 use std::f64::consts::TAU;
 
 mod shared_clock;
@@ -423,9 +424,25 @@ impl Motion {
     /// and `torso` the two lengths, m). Cycloids on one clock take a laid-out path (module
     /// `motion::shared_clock`), held to [`Motion::link_motion_by_laws`] within a few ulps
     /// (tested).
+    #[inline]
     pub fn link_motion(&self, t: f64, split: TrunkSplit, pelvis: f64, torso: f64) -> LinkMotion {
+        self.link_motion_with(Kernels::detected(), t, split, pelvis, torso)
+    }
+
+    /// [`Motion::link_motion`] in a given build of the vector kernels ([`crate::kernels`]);
+    /// the tests run both builds on one motion with it.
+    #[doc(hidden)]
+    #[inline]
+    pub fn link_motion_with(
+        &self,
+        kernels: Kernels,
+        t: f64,
+        split: TrunkSplit,
+        pelvis: f64,
+        torso: f64,
+    ) -> LinkMotion {
         match &self.clock {
-            Some(clock) => clock.link_motion(t, split, pelvis, torso),
+            Some(clock) => clock.link_motion(kernels, t, split, pelvis, torso),
             None => self.link_motion_by_laws(t, split, pelvis, torso),
         }
     }

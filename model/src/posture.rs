@@ -73,6 +73,7 @@ impl Posture {
 
     /// All eight link angles, degrees, in chain order (the foot at 0), θ3 and θ4 by `split`.
     /// `pelvis` and `torso` are the two trunk link lengths (the pelvic-rhythm split needs them).
+    #[inline]
     pub fn link_angles(&self, split: TrunkSplit, pelvis: f64, torso: f64) -> [f64; LINK_COUNT] {
         let (theta3, theta4) = split.trunk_link_angles(self, pelvis, torso);
         [

@@ -18,6 +18,37 @@ use wide::{f64x4, i64x4};
 /// library. Link angles are within a few turns.
 const REDUCTION_LIMIT: f64 = 1048576.0; // 2^20
 
+// Cephes' sin and cos coefficients, as in `wide` and the vector class library. They are quoted
+// digit for digit as Cephes and `wide` publish them, so that they can be checked against the
+// source; they round to the same doubles.
+#[allow(clippy::excessive_precision)]
+const SIN: [f64; 6] = [
+    -1.66666666666666307295E-1,
+    8.33333333332211858878E-3,
+    -1.98412698295895385996E-4,
+    2.75573136213857245213E-6,
+    -2.50507477628578072866E-8,
+    1.58962301576546568060E-10,
+];
+#[allow(clippy::excessive_precision)]
+const COS: [f64; 6] = [
+    4.16666666666665929218E-2,
+    -1.38888888888730564116E-3,
+    2.48015872888517045348E-5,
+    -2.75573141792967388112E-7,
+    2.08757008419747316778E-9,
+    -1.13585365213876817300E-11,
+];
+// π/2 in three parts, so that y·(π/2) is subtracted without rounding error.
+#[allow(clippy::excessive_precision)]
+const DP1: f64 = 7.853981554508209228515625E-1 * 2.0;
+#[allow(clippy::excessive_precision)]
+const DP2: f64 = 7.94662735614792836714E-9 * 2.0;
+#[allow(clippy::excessive_precision)]
+const DP3: f64 = 3.06161699786838294307E-17 * 2.0;
+// Adding 1.5·2^52 puts a whole number below 2^51 in the low mantissa bits.
+const TO_INTEGER: f64 = 6755399441055744.0;
+
 /// Evaluates c0 + c1·x + … + c5·x⁵ (Estrin's scheme: shorter dependency chains than Horner).
 #[inline(always)]
 fn polynomial_5(x: f64x4, c: [f64; 6]) -> f64x4 {
@@ -29,36 +60,10 @@ fn polynomial_5(x: f64x4, c: [f64; 6]) -> f64x4 {
     d.mul_add(x4, b.mul_add(x2, a))
 }
 
-/// (sin x, cos x) lane by lane, within a few ulps of the standard library (tested).
-// The coefficients are quoted digit for digit as Cephes and `wide` publish them, so that they
-// can be checked against the source; they round to the same doubles.
-#[allow(clippy::excessive_precision)]
+/// (sin x, cos x) lane by lane, within a few ulps of the standard library (tested): the
+/// baseline build. On processors with AVX2 and FMA the hot paths use [`avx2::sin_cos`].
 #[inline(always)]
 pub fn sin_cos(x: f64x4) -> (f64x4, f64x4) {
-    // Cephes' sin and cos coefficients, as in `wide` and the vector class library.
-    const SIN: [f64; 6] = [
-        -1.66666666666666307295E-1,
-        8.33333333332211858878E-3,
-        -1.98412698295895385996E-4,
-        2.75573136213857245213E-6,
-        -2.50507477628578072866E-8,
-        1.58962301576546568060E-10,
-    ];
-    const COS: [f64; 6] = [
-        4.16666666666665929218E-2,
-        -1.38888888888730564116E-3,
-        2.48015872888517045348E-5,
-        -2.75573141792967388112E-7,
-        2.08757008419747316778E-9,
-        -1.13585365213876817300E-11,
-    ];
-    // π/2 in three parts, so that y·(π/2) is subtracted without rounding error.
-    const DP1: f64 = 7.853981554508209228515625E-1 * 2.0;
-    const DP2: f64 = 7.94662735614792836714E-9 * 2.0;
-    const DP3: f64 = 3.06161699786838294307E-17 * 2.0;
-    // Adding 1.5·2^52 puts a whole number below 2^51 in the low mantissa bits.
-    const TO_INTEGER: f64 = 6755399441055744.0;
-
     let xa = x.abs();
     if !xa.simd_lt(f64x4::splat(REDUCTION_LIMIT)).all() {
         return standard_library(x);
@@ -106,6 +111,126 @@ pub fn asin_one(x: f64) -> f64 {
         return f64::NAN;
     }
     f64x4::splat(x).asin().to_array()[0]
+}
+
+/// The same kernels on 256-bit registers with fused multiply-adds, for processors with AVX2
+/// and FMA ([`crate::kernels`]). Operation for operation what [`sin_cos`] is when `wide` is
+/// compiled for those features (its `mul_add` is then one fused `vfmadd`, its `round` one
+/// `vroundpd`), so on such a processor the results are those of the build that targeted it
+/// (x86-64-v3) bit for bit.
+///
+/// `wide` picks its implementation when it is compiled, not where it is called, so calling
+/// [`sin_cos`] from a function with AVX2 enabled would still run two SSE2 halves without
+/// fused arithmetic: hence the intrinsics. Every function here is `unsafe` only because the
+/// processor must have AVX2 and FMA; callers hold a [`crate::kernels::Kernels`] that says so.
+#[cfg(target_arch = "x86_64")]
+pub mod avx2 {
+    use std::arch::x86_64::*;
+
+    use super::REDUCTION_LIMIT;
+
+    /// c0 + c1·x + … + c5·x⁵ by Estrin's scheme, as [`super::polynomial_5`].
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn polynomial_5(x: __m256d, c: [f64; 6]) -> __m256d {
+        let k = |i: usize| _mm256_set1_pd(c[i]);
+        let x2 = _mm256_mul_pd(x, x);
+        let x4 = _mm256_mul_pd(x2, x2);
+        let a = _mm256_fmadd_pd(k(1), x, k(0));
+        let b = _mm256_fmadd_pd(k(3), x, k(2));
+        let d = _mm256_fmadd_pd(k(5), x, k(4));
+        _mm256_fmadd_pd(d, x4, _mm256_fmadd_pd(b, x2, a))
+    }
+
+    /// (sin x, cos x) lane by lane: [`super::sin_cos`] on one 256-bit register.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn sin_cos(x: __m256d) -> (__m256d, __m256d) {
+        use super::{COS, DP1, DP2, DP3, SIN, TO_INTEGER};
+        let sign_bit = _mm256_set1_pd(-0.0);
+        let xa = _mm256_andnot_pd(sign_bit, x);
+        let inside = _mm256_cmp_pd::<_CMP_LT_OQ>(xa, _mm256_set1_pd(REDUCTION_LIMIT));
+        if _mm256_movemask_pd(inside) != 0b1111 {
+            let mut lanes = [0.0; 4];
+            // SAFETY: `lanes` is four f64, the unaligned store's extent.
+            unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), x) };
+            let (s, c) = super::standard_library(wide::f64x4::new(lanes));
+            let (s, c) = (s.to_array(), c.to_array());
+            // SAFETY: as above, for the loads.
+            return unsafe { (_mm256_loadu_pd(s.as_ptr()), _mm256_loadu_pd(c.as_ptr())) };
+        }
+        let y = _mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(
+            _mm256_mul_pd(xa, _mm256_set1_pd(std::f64::consts::FRAC_2_PI)),
+        );
+        let q = _mm256_castpd_si256(_mm256_add_pd(y, _mm256_set1_pd(TO_INTEGER)));
+        let r = _mm256_fnmadd_pd(
+            y,
+            _mm256_set1_pd(DP3),
+            _mm256_fnmadd_pd(
+                y,
+                _mm256_set1_pd(DP2),
+                _mm256_fnmadd_pd(y, _mm256_set1_pd(DP1), xa),
+            ),
+        );
+        let r2 = _mm256_mul_pd(r, r);
+        let s = _mm256_fmadd_pd(_mm256_mul_pd(r, r2), polynomial_5(r2, SIN), r);
+        let c = _mm256_fmadd_pd(
+            _mm256_mul_pd(r2, r2),
+            polynomial_5(r2, COS),
+            _mm256_fnmadd_pd(r2, _mm256_set1_pd(0.5), _mm256_set1_pd(1.0)),
+        );
+
+        let one = _mm256_set1_epi64x(1);
+        let swap = _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(q, one), one));
+        let sin = _mm256_blendv_pd(s, c, swap);
+        let cos = _mm256_blendv_pd(c, s, swap);
+        let sin_sign = _mm256_xor_si256(_mm256_slli_epi64::<62>(q), _mm256_castpd_si256(x));
+        let cos_sign = _mm256_slli_epi64::<62>(_mm256_and_si256(
+            _mm256_add_epi64(q, one),
+            _mm256_set1_epi64x(2),
+        ));
+        (
+            _mm256_xor_pd(sin, _mm256_and_pd(_mm256_castsi256_pd(sin_sign), sign_bit)),
+            _mm256_xor_pd(cos, _mm256_castsi256_pd(cos_sign)),
+        )
+    }
+
+    /// (sin x, cos x) of one angle by [`sin_cos`], call-free as [`super::sin_cos_one`].
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn sin_cos_one(x: f64) -> (f64, f64) {
+        // SAFETY: the caller's processor has AVX2 and FMA.
+        let (s, c) = unsafe { sin_cos(_mm256_set1_pd(x)) };
+        (_mm256_cvtsd_f64(s), _mm256_cvtsd_f64(c))
+    }
+
+    /// The eight link directions' (sin, cos) as two pairs of registers from the angles in
+    /// chain order, for [`crate::kinematics`].
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn sin_cos_8(angles: &[f64; 8]) -> ([f64; 8], [f64; 8]) {
+        // SAFETY: `angles` holds eight f64, two unaligned loads' extent; the processor has
+        // AVX2 and FMA (the caller's contract).
+        unsafe {
+            let (s_lo, c_lo) = sin_cos(_mm256_loadu_pd(angles.as_ptr()));
+            let (s_hi, c_hi) = sin_cos(_mm256_loadu_pd(angles.as_ptr().add(4)));
+            let (mut sin, mut cos) = ([0.0; 8], [0.0; 8]);
+            _mm256_storeu_pd(sin.as_mut_ptr(), s_lo);
+            _mm256_storeu_pd(sin.as_mut_ptr().add(4), s_hi);
+            _mm256_storeu_pd(cos.as_mut_ptr(), c_lo);
+            _mm256_storeu_pd(cos.as_mut_ptr().add(4), c_hi);
+            (sin, cos)
+        }
+    }
 }
 
 /// The standard library's sine and cosine, lane by lane: the fallback for lanes the vector
@@ -181,6 +306,54 @@ mod tests {
         let (s, c) = (s.to_array(), c.to_array());
         assert_eq!(s[0], 1.0e7f64.sin());
         assert_eq!(c[0], 1.0e7f64.cos());
+        assert_eq!(s[1], 0.5f64.sin());
+        assert!(s[2].is_nan() && c[2].is_nan() && s[3].is_nan() && c[3].is_nan());
+    }
+
+    /// The AVX2 build of the kernels against the standard library, as the baseline build is
+    /// above: every quadrant, both signs, the quadrant boundaries, the one-angle form and the
+    /// fallback lanes. Skipped (said on stderr) where the processor lacks AVX2 or FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_avx2_build_matches_the_standard_library() {
+        use std::arch::x86_64::*;
+        if !crate::kernels::Kernels::detected().is_avx2_fma() {
+            eprintln!("skipped: this processor has no AVX2 and FMA");
+            return;
+        }
+        let turn = std::f64::consts::TAU;
+        let mut angles: Vec<f64> = (0..40_000)
+            .map(|k| -4.0 * turn + k as f64 * 8.0 * turn / 40_000.0)
+            .collect();
+        angles.extend((-16..16).map(|k| k as f64 * std::f64::consts::FRAC_PI_2));
+        let mut worst: f64 = 0.0;
+        for chunk in angles.chunks_exact(4) {
+            let (mut s, mut c) = ([0.0; 4], [0.0; 4]);
+            // SAFETY: AVX2 and FMA were detected; the arrays are four f64 each.
+            unsafe {
+                let (vs, vc) = avx2::sin_cos(_mm256_loadu_pd(chunk.as_ptr()));
+                _mm256_storeu_pd(s.as_mut_ptr(), vs);
+                _mm256_storeu_pd(c.as_mut_ptr(), vc);
+            }
+            for (k, &a) in chunk.iter().enumerate() {
+                worst = worst
+                    .max((s[k] - a.sin()).abs())
+                    .max((c[k] - a.cos()).abs());
+            }
+            // SAFETY: as above.
+            let (s1, c1) = unsafe { avx2::sin_cos_one(chunk[0]) };
+            assert_eq!((s1, c1), (s[0], c[0]), "one angle as four");
+        }
+        assert!(worst < 4.0 * f64::EPSILON, "worst {worst:e}");
+        let lanes = [1.0e7, 0.5, f64::NAN, f64::INFINITY];
+        let (mut s, mut c) = ([0.0; 4], [0.0; 4]);
+        // SAFETY: as above.
+        unsafe {
+            let (vs, vc) = avx2::sin_cos(_mm256_loadu_pd(lanes.as_ptr()));
+            _mm256_storeu_pd(s.as_mut_ptr(), vs);
+            _mm256_storeu_pd(c.as_mut_ptr(), vc);
+        }
+        assert_eq!((s[0], c[0]), (1.0e7f64.sin(), 1.0e7f64.cos()));
         assert_eq!(s[1], 0.5f64.sin());
         assert!(s[2].is_nan() && c[2].is_nan() && s[3].is_nan() && c[3].is_nan());
     }

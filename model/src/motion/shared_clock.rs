@@ -23,6 +23,7 @@ use std::f64::consts::TAU;
 use wide::f64x4;
 
 use super::Cycloid;
+use crate::kernels::Kernels;
 use crate::kinematics::LinkMotion;
 use crate::links::LINK_COUNT;
 use crate::posture::TrunkSplit;
@@ -77,16 +78,24 @@ impl SharedClock {
     }
 
     /// Every link's angle, velocity and acceleration at `t`, θ3 and θ4 by `split` (`pelvis`
-    /// and `torso` the two lengths the pelvic rhythm needs). Before the start and after the
-    /// end the phase is clamped, so the links rest at their end angles.
+    /// and `torso` the two lengths the pelvic rhythm needs), in the build of the vector
+    /// kernels `kernels` names ([`crate::kernels`]). Before the start and after the end the
+    /// phase is clamped, so the links rest at their end angles.
     #[inline]
     pub(super) fn link_motion(
         &self,
+        kernels: Kernels,
         t: f64,
         split: TrunkSplit,
         pelvis: f64,
         torso: f64,
     ) -> LinkMotion {
+        #[cfg(target_arch = "x86_64")]
+        if kernels.is_avx2_fma() {
+            // SAFETY: a `Kernels` that is AVX2 and FMA comes only from detecting both.
+            return unsafe { self.link_motion_avx2(t, split, pelvis, torso) };
+        }
+        let _ = kernels;
         let s = ((t - self.start_time) / self.duration).clamp(0.0, 1.0);
         let (sin, cos) = crate::trig::sin_cos_one(TAU * s);
         // s − sin(2πs)/2π, ω's factor 1 − cos 2πs and α's factor sin 2πs, for every lane.
@@ -107,6 +116,58 @@ impl SharedClock {
                 self.acceleration[1] * turning,
             ),
         };
+        if split == TrunkSplit::PelvicRhythm {
+            split_trunk(&mut m, pelvis / torso);
+        }
+        m
+    }
+
+    /// The same arithmetic on 256-bit registers with fused multiply-adds (`wide`'s `mul_add`
+    /// is fused only when `wide` itself is compiled for FMA, so the intrinsics are written
+    /// out), the phase's sine and cosine by [`crate::trig::avx2::sin_cos_one`].
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn link_motion_avx2(
+        &self,
+        t: f64,
+        split: TrunkSplit,
+        pelvis: f64,
+        torso: f64,
+    ) -> LinkMotion {
+        use std::arch::x86_64::*;
+        let s = ((t - self.start_time) / self.duration).clamp(0.0, 1.0);
+        // SAFETY: the processor has AVX2 and FMA (this function's contract).
+        let (sin, cos) = unsafe { crate::trig::avx2::sin_cos_one(TAU * s) };
+        let progress = _mm256_set1_pd(s - sin * (1.0 / TAU));
+        let speed = _mm256_set1_pd(1.0 - cos);
+        let turning = _mm256_set1_pd(sin);
+        // SAFETY (the loads and stores): each `f64x4` is four f64 and each `LinkMotion`
+        // array eight, the extents of the unaligned loads and the two stores into each.
+        let load = |v: &f64x4| unsafe {
+            _mm256_loadu_pd(wide::bytemuck::cast_ref::<f64x4, [f64; 4]>(v).as_ptr())
+        };
+        let mut m = LinkMotion {
+            angle: [0.0; LINK_COUNT],
+            omega: [0.0; LINK_COUNT],
+            alpha: [0.0; LINK_COUNT],
+        };
+        for half in 0..2 {
+            let angle = _mm256_fmadd_pd(
+                load(&self.displacement[half]),
+                progress,
+                load(&self.start[half]),
+            );
+            let omega = _mm256_mul_pd(load(&self.rate[half]), speed);
+            let alpha = _mm256_mul_pd(load(&self.acceleration[half]), turning);
+            unsafe {
+                _mm256_storeu_pd(m.angle.as_mut_ptr().add(4 * half), angle);
+                _mm256_storeu_pd(m.omega.as_mut_ptr().add(4 * half), omega);
+                _mm256_storeu_pd(m.alpha.as_mut_ptr().add(4 * half), alpha);
+            }
+        }
         if split == TrunkSplit::PelvicRhythm {
             split_trunk(&mut m, pelvis / torso);
         }
