@@ -32,6 +32,7 @@ use crate::critical::grid::{in_range, index_range, posture_of, GridKey, Incremen
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
 use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
+use crate::kernels::Kernels;
 use crate::kinematics::{direction, Vec2};
 use crate::links::{Link, LINK_COUNT};
 use crate::posture::Posture;
@@ -430,12 +431,13 @@ pub fn sweep(
     }
     let total = units.len() as u64;
     let done = AtomicU64::new(0);
+    let kernels = Kernels::detected();
     let acc = units
         .par_iter()
         .fold(
             || Acc::new(bands, spec.critical_cap),
             |mut acc, &(k1, k2)| {
-                sweep_legs(body, options, &inc, &frame, k1, k2, &mut acc);
+                sweep_legs_detected(kernels, body, options, &inc, &frame, k1, k2, &mut acc);
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
                 acc
             },
@@ -526,7 +528,49 @@ fn count_from_theta5(inc: &Increments, t4: f64) -> u64 {
         .sum()
 }
 
+/// [`sweep_legs`] compiled for AVX2 and FMA where the processor has them
+/// ([`crate::kernels`]): the sweep is scalar arithmetic, but the baseline build has no
+/// rounding instruction (each `floor` and `ceil` is a library call) and no three-operand
+/// forms, which cost it a fifth more instructions (BENCHMARKS.md).
+#[allow(clippy::too_many_arguments)]
+fn sweep_legs_detected(
+    kernels: Kernels,
+    body: &Body,
+    options: &Options,
+    inc: &Increments,
+    f: &LoopConstants,
+    k1: i32,
+    k2: i32,
+    acc: &mut Acc,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if kernels.is_avx2_fma() {
+        // SAFETY: a `Kernels` that is AVX2 and FMA comes only from detecting both.
+        unsafe { sweep_legs_avx2(body, options, inc, f, k1, k2, acc) };
+        return;
+    }
+    let _ = kernels;
+    sweep_legs(body, options, inc, f, k1, k2, acc);
+}
+
+/// # Safety
+/// The processor must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn sweep_legs_avx2(
+    body: &Body,
+    options: &Options,
+    inc: &Increments,
+    f: &LoopConstants,
+    k1: i32,
+    k2: i32,
+    acc: &mut Acc,
+) {
+    sweep_legs(body, options, inc, f, k1, k2, acc);
+}
+
 /// All postures with the given θ1, θ2: the loops over θ8 and the arm.
+#[inline(always)]
 fn sweep_legs(
     body: &Body,
     options: &Options,
