@@ -13,7 +13,8 @@
 //!
 //! The two builds compute the same equations; they differ only where a fused multiply-add
 //! rounds once instead of twice, a few ulps in the sines and cosines (both are held to libm in
-//! `trig`'s tests, and to each other in `tests/kernels.rs`).
+//! `trig`'s tests, and to each other in `model/tests/kernels.rs`; `tests/baseline_cpu.rs` runs
+//! the binary on an emulated processor without AVX).
 
 use std::sync::atomic::{AtomicU8, Ordering};
 
