@@ -40,7 +40,7 @@ fn qemu() -> Option<&'static str> {
 /// Runs `sagittal args`, under the emulated Nehalem processor when `emulated`, and parses its
 /// JSON; the run must succeed.
 fn run(emulated: bool, args: &[&str]) -> Value {
-    let binary = env!("CARGO_BIN_EXE_sagittal");
+    let binary = env!("CARGO_BIN_EXE_sagittal-under-test");
     let output = if emulated {
         Command::new("qemu-x86_64")
             .args(["-cpu", "Nehalem", binary])
