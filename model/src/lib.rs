@@ -85,6 +85,7 @@ pub mod evaluation;
 #[doc(hidden)]
 pub mod fault;
 pub mod joint_loads;
+pub mod kernels;
 pub mod kinematics;
 pub mod links;
 pub mod motion;
