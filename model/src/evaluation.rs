@@ -3,7 +3,7 @@
 //! mode at rest, through the same functions.
 
 use crate::body::Body;
-use crate::compression::{l5s1, CompressionLimit, L5S1};
+use crate::compression::{l5s1, l5s1_with_fault, CompressionLimit, L5S1};
 use crate::error::ModelError;
 use crate::fault::Fault;
 use crate::joint_loads::{joint_loads_into, JointLoads, L5S1Shares};
@@ -129,7 +129,19 @@ fn evaluate_in<const MOVING: bool, const FAULTY: bool>(
     let torso = e.kinematics.direction[Link::Torso.index()];
     let limit = options.limit.newtons(body.anthropometry.sex);
     e.load = load;
-    e.l5s1 = l5s1(e.loads.force[j], e.loads.moment[j], torso, limit);
+    e.l5s1 = if FAULTY {
+        let pelvis = e.kinematics.direction[Link::Pelvis.index()];
+        l5s1_with_fault(
+            e.loads.force[j],
+            e.loads.moment[j],
+            torso,
+            pelvis,
+            limit,
+            fault,
+        )
+    } else {
+        l5s1(e.loads.force[j], e.loads.moment[j], torso, limit)
+    };
 }
 
 /// Checks a hand load: finite and not negative (0 N is the body alone).

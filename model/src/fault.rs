@@ -21,17 +21,28 @@ pub enum Fault {
     ProximalAccelerationOmitted,
     /// One segment's weight left out of the equilibrium.
     SegmentWeightDropped(Link),
+    /// The erector spinae's lever arm behind the disc taken as 5.5 cm instead of 5 cm: the
+    /// muscle force 10% short of the moment's.
+    ErectorLeverArmLong,
+    /// The compression and shear resolved along the pelvis link instead of the torso.
+    CompressionAlongPelvis,
+    /// The compression and shear axes swapped: the joint force's component normal to the
+    /// torso added to the muscle force, the one along it reported as the shear.
+    CompressionShearSwapped,
 }
 
 impl Fault {
     /// Every fault, with the forearm as the segment whose weight is dropped.
-    pub const ALL: [Fault; 6] = [
+    pub const ALL: [Fault; 9] = [
         Fault::ComFromWrongEnd,
         Fault::InertialSignFlipped,
         Fault::InertiaOmitted,
         Fault::TangentialNormalSwapped,
         Fault::ProximalAccelerationOmitted,
         Fault::SegmentWeightDropped(Link::Forearm),
+        Fault::ErectorLeverArmLong,
+        Fault::CompressionAlongPelvis,
+        Fault::CompressionShearSwapped,
     ];
 
     pub fn name(self) -> String {
@@ -42,6 +53,9 @@ impl Fault {
             Fault::TangentialNormalSwapped => "tangential-normal-swapped".into(),
             Fault::ProximalAccelerationOmitted => "proximal-acceleration-omitted".into(),
             Fault::SegmentWeightDropped(link) => format!("{}-weight-dropped", link.name()),
+            Fault::ErectorLeverArmLong => "erector-lever-arm-5.5cm".into(),
+            Fault::CompressionAlongPelvis => "compression-along-pelvis".into(),
+            Fault::CompressionShearSwapped => "compression-shear-swapped".into(),
         }
     }
 }

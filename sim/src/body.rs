@@ -4,20 +4,22 @@
 
 use crate::chain::Chain;
 use crate::error::SimError;
+use crate::l5s1::L5S1Stress;
 use crate::motion::{Between, ChainSample};
 use crate::replay::{Followed, Torques};
 use crate::report::ProbeReport;
 use crate::settings::{ProbeKind, ProbeSettings};
 use crate::{constraint, inverse, replay, InstantLoads};
-use sagittal_model::compression::{l5s1, L5S1};
 use sagittal_model::links::{Joint, Link, JOINT_COUNT};
-use sagittal_model::{Body, JointLoads, LinkMotion, Vec2};
+use sagittal_model::{Body, JointLoads, LinkMotion};
 
-/// The loads at every joint of the body at one instant.
+/// The loads at every joint of the body at one instant, and the L5/S1 stress from the
+/// probe's own L5/S1 load and torso orientation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodyLoads {
     pub t: f64,
     pub loads: JointLoads,
+    pub l5s1: L5S1Stress,
 }
 
 /// The replay's followed motion, in chain order from the lower leg.
@@ -31,6 +33,11 @@ pub fn chain_motion(motion: &[(f64, LinkMotion)]) -> Vec<ChainSample> {
         .collect()
 }
 
+/// The chain's links are the body's from the lower leg on (the foot is the base).
+fn chain_index(link: Link) -> usize {
+    link.index() - 1
+}
+
 fn to_body(instants: Vec<InstantLoads>) -> Vec<BodyLoads> {
     instants
         .into_iter()
@@ -40,6 +47,10 @@ fn to_body(instants: Vec<InstantLoads>) -> Vec<BodyLoads> {
                 force: std::array::from_fn(|j| i.joints[j].force),
                 moment: std::array::from_fn(|j| i.joints[j].moment),
             },
+            l5s1: L5S1Stress::from_joint_load(
+                &i.joints[Joint::L5S1.index()],
+                i.link_angles[chain_index(Link::Torso)],
+            ),
         })
         .collect()
 }
@@ -125,19 +136,5 @@ pub fn replay_body_along(
         &chain_motion(motion),
         Torques::Exact(&row),
         settings,
-    )
-}
-
-/// The L5/S1 compression from a probe's loads with the report's muscle rule
-/// ([`sagittal_model::compression::l5s1`]), the torso direction from the motion's own torso
-/// angle.
-pub fn l5s1_from_loads(loads: &JointLoads, motion: &LinkMotion, limit: f64) -> L5S1 {
-    let j = Joint::L5S1.index();
-    let a = motion.angle[Link::Torso.index()];
-    l5s1(
-        loads.force[j],
-        loads.moment[j],
-        Vec2::new(a.cos(), a.sin()),
-        limit,
     )
 }

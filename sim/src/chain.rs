@@ -94,7 +94,13 @@ impl Chain {
     /// newtons held at the grip — the hand's centre of mass — as a point mass load / g, merged
     /// into the hand's mass properties by parry's composition of mass properties.
     pub fn from_body(body: &Body, load: f64) -> Result<Self, SimError> {
-        let load = sagittal_model::evaluation::check_load(load)?;
+        if !(load.is_finite() && load >= 0.0) {
+            return Err(SimError::invalid(
+                "load",
+                load,
+                "a finite weight in newtons, 0 or more",
+            ));
+        }
         let mut links: Vec<LinkSpec> = (1..8)
             .map(|i| {
                 let s = &body.segments[i];

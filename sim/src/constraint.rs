@@ -178,16 +178,30 @@ impl ImpulseChain {
         }
     }
 
-    /// One step towards `target`; the loads of the step if `read`.
+    /// Each link's angle as its rapier body has it now, rad.
+    fn link_angles(&self) -> Vec<f64> {
+        self.cw
+            .links
+            .iter()
+            .map(|&h| self.cw.world.bodies[h].rotation().angle())
+            .collect()
+    }
+
+    /// One step towards `target`; if `read`, the loads of the step and the links' angles at
+    /// its start (the pose the loads belong to).
     // Parallel per-joint arrays (targets, anchors, bodies) are indexed by the joint number.
     #[allow(clippy::needless_range_loop)]
-    fn step(&mut self, target: &[f64], read: bool) -> (Option<Vec<JointLoad>>, f64, f64) {
+    fn step(
+        &mut self,
+        target: &[f64],
+        read: bool,
+    ) -> (Option<(Vec<JointLoad>, Vec<f64>)>, f64, f64) {
         self.set_targets(target);
-        let metrics = read.then(|| self.metrics());
+        let metrics = read.then(|| (self.metrics(), self.link_angles()));
         self.cw.world.step();
         let dt = self.cw.world.integration_parameters.dt;
-        let loads = metrics.map(|metrics| {
-            metrics
+        let loads = metrics.map(|(metrics, angles)| {
+            let joints = metrics
                 .iter()
                 .zip(&self.joints)
                 .map(|(m, &h)| {
@@ -201,7 +215,8 @@ impl ImpulseChain {
                         moment: -motor / dt,
                     }
                 })
-                .collect()
+                .collect();
+            (joints, angles)
         });
         // How well the chain holds together after the step.
         let rel = ChainSample::relative(target);
@@ -315,10 +330,11 @@ pub fn probe_along(
                 };
                 let (read, sep, err) = ic.step(&target, step == 0);
                 steps += 1;
-                if let Some(joints) = read {
+                if let Some((joints, link_angles)) = read {
                     if joints
                         .iter()
                         .any(|l| !(l.force.iter().all(|v| v.is_finite()) && l.moment.is_finite()))
+                        || link_angles.iter().any(|a| !a.is_finite())
                     {
                         health = Health::NonFinite {
                             t: s.t,
@@ -326,7 +342,11 @@ pub fn probe_along(
                         };
                         break 'run;
                     }
-                    loads.push(InstantLoads { t: s.t, joints });
+                    loads.push(InstantLoads {
+                        t: s.t,
+                        joints,
+                        link_angles,
+                    });
                 }
                 if !check(t_end, sep, err, &mut health) {
                     break 'run;

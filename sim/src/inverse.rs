@@ -47,10 +47,27 @@ impl InverseProbe {
 
     /// The joint loads at one instant, or `None` if rapier produced a non-finite number.
     pub fn loads_at(&mut self, sample: &ChainSample) -> Option<Vec<JointLoad>> {
+        self.instant_at(sample).map(|i| i.joints)
+    }
+
+    /// The joint loads at one instant with the links' angles as rapier's forward kinematics
+    /// placed the bodies, or `None` if rapier produced a non-finite number.
+    pub fn instant_at(&mut self, sample: &ChainSample) -> Option<InstantLoads> {
         let rel_angle = ChainSample::relative(&sample.angle);
         let rel_omega = ChainSample::relative(&sample.omega);
         let rel_alpha = ChainSample::relative(&sample.alpha);
         self.mb.set_state(&rel_angle, &rel_omega);
+        // The pose the state was set to, read from the bodies before the step moves them.
+        let link_angles: Vec<f64> = self
+            .mb
+            .cw
+            .links
+            .iter()
+            .map(|&h| self.mb.cw.world.bodies[h].rotation().angle())
+            .collect();
+        if link_angles.iter().any(|a| !a.is_finite()) {
+            return None;
+        }
         self.mb.cw.world.step();
         self.steps += 1;
 
@@ -90,7 +107,11 @@ impl InverseProbe {
                 }
             })
             .collect();
-        Some(loads)
+        Some(InstantLoads {
+            t: sample.t,
+            joints: loads,
+            link_angles,
+        })
     }
 }
 
@@ -106,8 +127,8 @@ pub fn probe(
     let mut out = Vec::with_capacity(motion.len());
     let mut health = Health::Ok;
     for s in motion {
-        match probe.loads_at(s) {
-            Some(joints) => out.push(InstantLoads { t: s.t, joints }),
+        match probe.instant_at(s) {
+            Some(instant) => out.push(instant),
             None => {
                 health = Health::NonFinite {
                     t: s.t,

@@ -8,9 +8,12 @@
 //!   deviation from the prescribed one;
 //! - [`constraint`]: impulse joints with position motors, loads from the joint impulses.
 //!
+//! The L5/S1 compression and shear ([`l5s1`]) come from each probe's own L5/S1 load and its
+//! own torso orientation, through the erector rule stated here.
+//!
 //! The invariant: this crate takes the model's *input* types (body, link motion) and plain
 //! containers (joint loads, vectors) but never calls the model's mechanics — kinematics, joint
-//! loads — or any copy of them, or the cross-check would prove nothing. Positions come from
+//! loads, compression — or any copy of them, or the cross-check would prove nothing. Positions come from
 //! rapier's forward kinematics, accelerations and forces from its dynamics.
 
 pub mod body;
@@ -18,6 +21,7 @@ pub mod chain;
 pub mod constraint;
 pub mod error;
 pub mod inverse;
+pub mod l5s1;
 pub mod motion;
 pub mod replay;
 pub mod report;
@@ -25,11 +29,11 @@ pub mod settings;
 mod world;
 
 pub use body::{
-    l5s1_from_loads, probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads,
-    BodyReplay,
+    probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay,
 };
 pub use chain::{BaseShape, Chain, LinkSpec};
 pub use error::SimError;
+pub use l5s1::L5S1Stress;
 pub use motion::{Between, ChainSample};
 pub use report::{Health, ProbeMetadata, ProbeReport};
 pub use settings::{ProbeKind, ProbeSettings};
@@ -45,9 +49,12 @@ pub struct JointLoad {
     pub moment: f64,
 }
 
-/// Loads at every joint of a chain at one instant.
+/// Loads at every joint of a chain at one instant, and the pose they were measured in.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InstantLoads {
     pub t: f64,
     pub joints: Vec<JointLoad>,
+    /// Each link's angle (rad, from +x, counter-clockwise) as rapier's bodies had it at the
+    /// instant: the engine's own orientation, for resolving loads along a link.
+    pub link_angles: Vec<f64>,
 }

@@ -1,13 +1,14 @@
 //! The comparison layer: one case evaluated by the model and by an engine probe on the same
 //! inputs, as [`CaseSeries`] channel values per instant. The model's numbers come from
-//! `sagittal_model`, the engine's from `sagittal_sim`; the L5/S1 compression of both goes
-//! through the model's one muscle rule. Nothing here computes mechanics.
+//! `sagittal_model`, the engine's from `sagittal_sim`; each side's L5/S1 compression is its
+//! own (the engine's from its own L5/S1 load and torso orientation). Nothing here computes
+//! mechanics.
 
 use sagittal_model::motion_analysis::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
-    l5s1_from_loads, probe_body_along, replay_body, replay_body_along, Health, ProbeKind,
-    ProbeMetadata, ProbeSettings,
+    probe_body_along, replay_body, replay_body_along, Health, ProbeKind, ProbeMetadata,
+    ProbeSettings,
 };
 
 use crate::metrics::{channel_values, CaseSeries, ChannelValues};
@@ -49,15 +50,12 @@ pub fn probe_values(
     options: &Options,
     settings: &ProbeSettings,
 ) -> anyhow::Result<ProbeOutcome> {
-    let limit = options.limit.newtons(body.anthropometry.sex);
+    let _ = options;
     let report = probe_body_along(kind, body, load, states, trajectory, settings)?;
     let values = report.output.map(|loads| {
         loads
             .iter()
-            .zip(states)
-            .map(|(l, (_, m))| {
-                channel_values(&l.loads, l5s1_from_loads(&l.loads, m, limit).compression)
-            })
+            .map(|l| channel_values(&l.loads, l.l5s1.compression))
             .collect()
     });
     Ok(ProbeOutcome {

@@ -3,8 +3,9 @@
 //! output of the model can be put beside the engine's with nothing but the CLI.
 //!
 //! What comes from where. The joint loads are the probe's (rapier's machinery, crate `sim`).
-//! The L5/S1 figures are the probe's L5/S1 force and moment put through the model's muscle
-//! rule ([`sagittal_model::compression::l5s1`]), the same rule the model's report uses. The
+//! The L5/S1 figures are the probe's own: its L5/S1 force and moment resolved along its own
+//! torso body's orientation by the sim's statement of the erector rule
+//! ([`sagittal_sim::L5S1Stress`]), never the model's rule, so that they check it. The
 //! joint positions and the link table are the model's geometry of the posture (the probes
 //! report loads only); the link states (θ, ω, α) are the motion's, the model's *inputs*.
 //!
@@ -22,13 +23,12 @@ use std::str::FromStr;
 
 use anyhow::Result;
 use clap::Args;
-use sagittal_model::compression::l5s1;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::links::JOINT_COUNT;
 use sagittal_model::motion_analysis::{link_motions, DynamicAnalysis, Instant};
 use sagittal_model::{
-    Body, Evaluation, Joint, JointLoads, Kinematics, L5S1Shares, Link, LinkMotion, ModelError,
-    Options, SafeLoadInterval, Vec2,
+    Body, Evaluation, Kinematics, L5S1Shares, LinkMotion, ModelError, Options, SafeLoadInterval,
+    Vec2, L5S1,
 };
 use sagittal_sim::{
     probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay, Health,
@@ -47,8 +47,8 @@ use crate::units::Units;
 
 /// Where a `simulate` document's numbers come from.
 pub const SOURCES: &str =
-    "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads through \
-    the model's muscle rule; positions and link table: the model's geometry of the posture \
+    "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads along the probe's own \
+    torso orientation, by the sim's erector rule; positions and link table: the model's geometry of the posture \
     (the probes report loads only); link states: the motion (the model's inputs)";
 
 /// The JSON schema of a probe run that produced no loads.
@@ -458,11 +458,11 @@ pub struct SimulateFailure {
 }
 
 /// An instant's evaluation with the probe's loads: the model's geometry of the posture, the
-/// probe's total joint loads, and L5/S1 from them by the model's muscle rule.
+/// probe's total joint loads, and the probe's L5/S1 stress, checked against the limit.
 fn probe_evaluation(
     body: &Body,
     motion: &LinkMotion,
-    loads: &JointLoads,
+    probe: &BodyLoads,
     load: f64,
     options: &Options,
     moving: bool,
@@ -474,17 +474,21 @@ fn probe_evaluation(
     } else {
         Kinematics::at_rest(body, motion, Vec2::zeros(), options.formulation, None)
     };
-    let j = Joint::L5S1.index();
+    let limit = options.limit.newtons(body.anthropometry.sex);
+    let stress = &probe.l5s1;
     Evaluation {
         kinematics,
         load,
-        loads: *loads,
-        l5s1: l5s1(
-            loads.force[j],
-            loads.moment[j],
-            kinematics.direction[Link::Torso.index()],
-            options.limit.newtons(body.anthropometry.sex),
-        ),
+        loads: probe.loads,
+        l5s1: L5S1 {
+            moment: stress.moment,
+            muscle_force: stress.muscle_force,
+            compression: stress.compression,
+            shear: stress.shear,
+            limit,
+            within_limit: stress.compression <= limit,
+            flexor_moment: stress.moment < 0.0,
+        },
         l5s1_shares: L5S1Shares::NOT_SPLIT,
     }
 }
@@ -538,8 +542,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         let Some(loads) = &run.loads else {
             return report_failure(&run, args.output.json, out);
         };
-        let evaluation =
-            probe_evaluation(&body, &states[0].1, &loads[0].loads, load, &options, false);
+        let evaluation = probe_evaluation(&body, &states[0].1, &loads[0], load, &options, false);
         let case = StaticCase {
             command: "simulate",
             body: &body,
@@ -591,7 +594,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         .map(|(&(t, m), l)| Instant {
             t,
             motion: m,
-            evaluation: probe_evaluation(&body, &m, &l.loads, load, &options, true),
+            evaluation: probe_evaluation(&body, &m, l, load, &options, true),
         })
         .collect();
     let peak = sagittal_model::motion_analysis::peak_index(&instants);
