@@ -14,25 +14,37 @@
 //!
 //! Settings: stiffness 1e13 with the acceleration-based motor model makes the motor a rigid
 //! position constraint to 1e-7 relative softening at dt = 1 ms (cfm = 1/(dt²·k)); one substep
-//! so the impulses belong to one step; the PGS iteration count is the probe's `iterations`.
-//! A pre-roll of [`PRE_ROLL_STEPS`] steps along the motion's initial state (held still for a
-//! motion that starts at rest) lets the chain's velocities settle before the first reading.
+//! so the impulses belong to one step; the PGS iteration count is the probe's `iterations`,
+//! or — by default — found by a convergence test: the whole run repeated at twice the count
+//! until the loads change by less than the tolerance ([`ProbeSettings::convergence`]; the
+//! achieved residual in the metadata, a health failure past [`MAX_ITERATIONS`]). Gauss–Seidel's
+//! floor on this stiff chain is heavy-tailed over postures, so no one fixed count is right.
+//! A pre-roll of [`PRE_ROLL_STEPS`] steps before the first sample lets the chain's velocities
+//! settle before the first reading.
 //! Steps end on every sample instant (dt shortened to divide the sampling interval), so the
 //! loads are read at the samples themselves, never interpolated. Motor targets at the steps
 //! between samples come from the motion's own trajectory when the caller has one
 //! ([`Between::Exact`], [`probe_along`]) — then the probe's error is its own, first order in dt
 //! (the velocity terms are those of the previous step's end) — or, for measured samples only,
 //! from the cubic Hermite curve through them ([`Between::Hermite`], [`probe`]), whose error
-//! does not shrink with dt. Before the first and after the last sample (the pre-roll and the
-//! one step that reads the last sample's loads) the targets follow the end sample's
-//! second-order Taylor expansion: an O(dt³) angle error per step, a first-order one in the
-//! loads, within the probe's own order.
+//! does not shrink with dt.
+//!
+//! The end samples. A rigid motor makes the step that starts at a sample realise the second
+//! difference of the targets about it, (θ(t+dt) − 2θ(t) + θ(t−dt))/dt², which is α(t) to
+//! O(dt²) on a smooth trajectory. Before the first and after the last sample (the pre-roll,
+//! and the one step that reads the last sample's loads) the targets are the motion's own
+//! continuation, reflected through the end sample ([`reflect`]). Holding the body still there
+//! instead (the second-order Taylor expansion, the motion at rest outside its span) put a jerk
+//! discontinuity at the end sample, and the second difference there read jerk·dt/6 of
+//! acceleration that the motion does not have: on a cycloidal lift, whose jerk is largest at
+//! its ends, that made every channel worst at t = 0 and t = T (3.1e-4 of the moments at any
+//! iteration count, against 1.3e-5 in the middle at dt = 1 ms).
 
 use crate::chain::Chain;
 use crate::error::SimError;
-use crate::motion::{check_motion, extrapolate, Between, ChainSample};
+use crate::motion::{check_motion, extrapolate, reflect, state_within, Between, ChainSample};
 use crate::report::{Health, ProbeMetadata, ProbeReport};
-use crate::settings::{steps_per_interval, ProbeKind, ProbeSettings};
+use crate::settings::{steps_per_interval, ProbeKind, ProbeSettings, MAX_ITERATIONS};
 use crate::world::ChainWorld;
 use crate::{InstantLoads, JointLoad};
 use rapier2d_f64::prelude::*;
@@ -83,6 +95,9 @@ impl RowMetric {
         dot(e1, e0) / dot(e0, e0)
     }
 }
+
+/// A reading step's joint loads and the links' angles at its start.
+type StepReading = (Vec<JointLoad>, Vec<f64>);
 
 struct ImpulseChain {
     cw: ChainWorld,
@@ -195,7 +210,7 @@ impl ImpulseChain {
         &mut self,
         target: &[f64],
         read: bool,
-    ) -> (Option<(Vec<JointLoad>, Vec<f64>)>, f64, f64) {
+    ) -> (Option<StepReading>, f64, f64) {
         self.set_targets(target);
         let metrics = read.then(|| (self.metrics(), self.link_angles()));
         self.cw.world.step();
@@ -248,7 +263,10 @@ pub fn probe(
 }
 
 /// Runs the constraint probe reporting at the instants of `motion`, with the motor targets at
-/// every internal step from `between`.
+/// every internal step from `between`. With `settings.convergence` set, the whole run is
+/// repeated at twice the iterations until the loads change by less than the tolerance
+/// (see [`ProbeSettings::convergence`]); the report is the last run's, its residual in the
+/// metadata, and a run that reaches [`MAX_ITERATIONS`] unconverged is a health failure.
 pub fn probe_along(
     chain: &Chain,
     motion: &[ChainSample],
@@ -258,6 +276,76 @@ pub fn probe_along(
     let settings = settings.validate()?;
     check_motion(motion, chain.len())?;
     between.check(motion, chain.len())?;
+    let Some(tolerance) = settings.convergence else {
+        return Ok(run(chain, motion, between, &settings));
+    };
+    let started = Instant::now();
+    let mut steps = 0;
+    let mut report = run(chain, motion, between, &settings);
+    loop {
+        steps += report.metadata.steps;
+        let Some(previous) = report.output.as_ref() else {
+            break;
+        };
+        let iterations = report.metadata.iterations * 2;
+        if iterations > MAX_ITERATIONS {
+            // The last run's residual (if any) was over the tolerance: refuse.
+            let residual = report.metadata.residual.unwrap_or(f64::INFINITY);
+            report.health = Health::NotConverged {
+                iterations: report.metadata.iterations,
+                residual,
+                tolerance,
+            };
+            report.output = None;
+            break;
+        }
+        let next = run(
+            chain,
+            motion,
+            between,
+            &ProbeSettings {
+                iterations,
+                ..settings
+            },
+        );
+        let residual = next.output.as_ref().map(|o| load_change(previous, o));
+        report = next;
+        report.metadata.residual = residual;
+        if residual.is_some_and(|r| r < tolerance) {
+            steps += report.metadata.steps;
+            break;
+        }
+    }
+    report.metadata.steps = steps;
+    report.metadata.wall_time = started.elapsed();
+    Ok(report)
+}
+
+/// The largest change of the joint loads from run `a` to run `b`, forces relative to the
+/// largest force of `b` and moments to its largest moment (so a joint with small loads is not
+/// judged against its own near-zero scale).
+fn load_change(a: &ConstraintRun, b: &ConstraintRun) -> f64 {
+    let (mut df, mut dm, mut sf, mut sm) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for (x, y) in a.loads.iter().zip(&b.loads) {
+        for (p, q) in x.joints.iter().zip(&y.joints) {
+            df = df.max((p.force - q.force).norm());
+            dm = dm.max((p.moment - q.moment).abs());
+            sf = sf.max(q.force.norm());
+            sm = sm.max(q.moment.abs());
+        }
+    }
+    let rel = |d: f64, s: f64| if s > 0.0 { d / s } else { d };
+    rel(df, sf).max(rel(dm, sm))
+}
+
+/// One run of the probe at exactly `settings.iterations` (already checked).
+fn run(
+    chain: &Chain,
+    motion: &[ChainSample],
+    between: Between<'_>,
+    settings: &ProbeSettings,
+) -> ProbeReport<ConstraintRun> {
+    let settings = *settings;
     let started = Instant::now();
     let first = &motion[0];
     // The pre-roll steps at the first interval's step.
@@ -268,7 +356,20 @@ pub fn probe_along(
         settings.dt
     };
     let pre_roll = PRE_ROLL_STEPS as f64 * first_dt;
-    let (a0, w0) = extrapolate(first, -pre_roll);
+    let last = &motion[motion.len() - 1];
+    // The state `tau` seconds past an end sample `s` (before the first, after the last): the
+    // motion's continuation by reflection through `s` while the mirrored instant lies within
+    // the motion, else (a single sample, a motion shorter than the pre-roll) the Taylor
+    // expansion. See [`reflect`] for why the end samples need the jerk carried through.
+    let beyond = |s: &ChainSample, tau: f64| {
+        let mirrored = s.t - tau;
+        if motion.len() > 1 && (first.t..=last.t).contains(&mirrored) {
+            reflect(s, -tau, &state_within(motion, between, mirrored))
+        } else {
+            extrapolate(s, tau)
+        }
+    };
+    let (a0, w0) = beyond(first, -pre_roll);
     let mut ic = ImpulseChain::new(chain, (&a0, &w0), first_dt, settings.iterations);
 
     let mut steps = 0;
@@ -302,7 +403,7 @@ pub fn probe_along(
     'run: {
         for p in 0..PRE_ROLL_STEPS {
             let tau = -pre_roll + (p + 1) as f64 * first_dt;
-            let (target, _) = extrapolate(first, tau);
+            let (target, _) = beyond(first, tau);
             let (_, sep, err) = ic.step(&target, false);
             steps += 1;
             if !check(first.t + tau, sep, err, &mut health) {
@@ -326,7 +427,7 @@ pub fn probe_along(
                 let target = if k + 1 < motion.len() {
                     between.state(s, &motion[k + 1], t_end).0
                 } else {
-                    extrapolate(s, dt).0
+                    beyond(s, dt).0
                 };
                 let (read, sep, err) = ic.step(&target, step == 0);
                 steps += 1;
@@ -361,6 +462,7 @@ pub fn probe_along(
         requested_dt: settings.dt,
         dt: largest_dt,
         iterations: settings.iterations,
+        residual: None,
         steps,
         sampling: match between {
             Between::Exact(_) => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets from the trajectory itself at every step",
@@ -369,7 +471,7 @@ pub fn probe_along(
         wall_time: started.elapsed(),
     };
     let ok = health.is_ok();
-    Ok(ProbeReport {
+    ProbeReport {
         metadata,
         health,
         output: ok.then_some(ConstraintRun {
@@ -377,5 +479,5 @@ pub fn probe_along(
             max_joint_separation: max_sep,
             max_angle_error: max_err,
         }),
-    })
+    }
 }

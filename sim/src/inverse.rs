@@ -145,6 +145,7 @@ pub fn probe(
         requested_dt: probe.settings.dt,
         dt: probe.settings.dt,
         iterations: probe.settings.iterations,
+        residual: None,
         steps: probe.steps,
         sampling: "state set at every sample instant; one rapier step of dt from it",
         wall_time: started.elapsed(),

@@ -36,7 +36,7 @@ pub use error::SimError;
 pub use l5s1::L5S1Stress;
 pub use motion::{Between, ChainSample};
 pub use report::{Health, ProbeMetadata, ProbeReport};
-pub use settings::{ProbeKind, ProbeSettings};
+pub use settings::{ProbeKind, ProbeSettings, MAX_ITERATIONS};
 
 /// rapier2d's version, as its crate reports it.
 pub const RAPIER_VERSION: &str = rapier2d_f64::VERSION;

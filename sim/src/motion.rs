@@ -214,3 +214,33 @@ pub fn extrapolate(s: &ChainSample, tau: f64) -> (Vec<f64>, Vec<f64>) {
         (0..n).map(|i| s.omega[i] + s.alpha[i] * tau).collect(),
     )
 }
+
+/// Link angles and velocities at `s.t − tau` from those at `s.t + tau` (`ahead`, on the
+/// motion's side of `s`, either direction: a negative `tau` reflects a state before `s` to
+/// one after it), by the odd reflection θ(t₀ − τ) = 2θ₀ + α₀τ² − θ(t₀ + τ),
+/// ω(t₀ − τ) = ω(t₀ + τ) − 2α₀τ: the motion's own analytic continuation past an end sample,
+/// exact to O(τ⁴) in the angle and O(τ³) in the velocity. Unlike the second-order Taylor
+/// expansion ([`extrapolate`]) it carries the jerk on through the end sample, so a probe that
+/// reads an end sample's loads from the steps either side of it sees the motion's own
+/// acceleration there, not one offset by jerk·dt/6 (the cycloidal law's jerk is largest at its
+/// ends).
+pub fn reflect(s: &ChainSample, tau: f64, ahead: &(Vec<f64>, Vec<f64>)) -> (Vec<f64>, Vec<f64>) {
+    let n = s.angle.len();
+    (
+        (0..n)
+            .map(|i| 2.0 * s.angle[i] + s.alpha[i] * tau * tau - ahead.0[i])
+            .collect(),
+        (0..n)
+            .map(|i| ahead.1[i] - 2.0 * s.alpha[i] * tau)
+            .collect(),
+    )
+}
+
+/// The state at `t` anywhere in `[motion[0].t, motion[last].t]`, from `between` on the
+/// interval that holds it.
+pub fn state_within(motion: &[ChainSample], between: Between<'_>, t: f64) -> (Vec<f64>, Vec<f64>) {
+    let k = motion
+        .partition_point(|s| s.t <= t)
+        .clamp(1, motion.len() - 1);
+    between.state(&motion[k - 1], &motion[k], t)
+}

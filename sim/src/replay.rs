@@ -251,6 +251,7 @@ pub fn probe_along(
         requested_dt: settings.dt,
         dt: largest_dt,
         iterations: settings.iterations,
+        residual: None,
         steps,
         sampling: match torques {
             Torques::Sampled(_) => "a whole number of steps per sampling interval (dt shortened to divide it); torque linear between samples (torques known at the samples only: its error does not shrink with dt)",

@@ -18,8 +18,13 @@ pub struct ProbeMetadata {
     /// The largest dt actually used, s: the requested one shortened so that a whole number of
     /// steps spans each sampling interval.
     pub dt: f64,
-    /// Internal solver iterations per step.
+    /// Internal solver iterations per step (for a converging constraint probe, the count of
+    /// the run reported).
     pub iterations: usize,
+    /// For a converging constraint probe: the largest change of the joint loads between the
+    /// last two runs (at half and at the full `iterations`), relative to each kind's largest
+    /// load — the achieved residual. `None` for a fixed count.
+    pub residual: Option<f64>,
     /// rapier steps taken, pre-roll included.
     pub steps: usize,
     /// How an instant between two steps is obtained.
@@ -44,6 +49,13 @@ pub enum Health {
         value: f64,
         limit: f64,
     },
+    /// The solver did not converge: at `iterations` the loads still changed by `residual`
+    /// (relative) from half as many, more than `tolerance`.
+    NotConverged {
+        iterations: usize,
+        residual: f64,
+        tolerance: f64,
+    },
 }
 
 impl Health {
@@ -64,6 +76,14 @@ impl Health {
                 value,
                 limit,
             } => format!("diverged: {quantity} = {value:.3e} at t = {t} s, limit {limit:.3e}"),
+            Health::NotConverged {
+                iterations,
+                residual,
+                tolerance,
+            } => format!(
+                "not converged: at {iterations} solver iterations the joint loads still change \
+                 by {residual:.3e} of the largest load from half as many, tolerance {tolerance:.1e}"
+            ),
         }
     }
 }

@@ -53,8 +53,19 @@ pub struct ProbeSettings {
     pub dt: f64,
     /// Internal PGS iterations of rapier's solver per step (one substep). Only the constraint
     /// probe has constraints to iterate on; the multibody probes have none and ignore it.
+    /// With `convergence` set, the count the constraint probe starts from.
     pub iterations: usize,
+    /// The constraint probe iterates until converged when set: it runs the whole motion at
+    /// `iterations`, then at twice as many, and so on, until the joint loads change by less
+    /// than this (relative to each kind's largest load over the run: forces, moments) between
+    /// two runs, and refuses (a health failure) if [`MAX_ITERATIONS`] is reached first.
+    /// `None`: exactly `iterations`, no check.
+    pub convergence: Option<f64>,
 }
+
+/// The most PGS iterations a converging constraint probe tries before it reports that it
+/// did not converge: 4000·2⁴.
+pub const MAX_ITERATIONS: usize = 64_000;
 
 impl ProbeSettings {
     /// The inverse probe's default dt. Its only error is rapier's dt-scaled Coriolis term in the
@@ -63,43 +74,74 @@ impl ProbeSettings {
     pub const INVERSE_DT: f64 = 1e-9;
     /// The replay and constraint probes integrate; their error is first order in dt.
     pub const INTEGRATING_DT: f64 = 1e-3;
-    /// Internal PGS iterations for the constraint probe: with position motors of stiffness
-    /// 1e13 and seven coupled joints, Gauss–Seidel needs on the order of a thousand sweeps to
-    /// converge to 1e-6 of the loads (measured before this crate was written).
-    pub const CONSTRAINT_ITERATIONS: usize = 1000;
+    /// The constraint probe's starting PGS iteration count: with position motors of stiffness
+    /// 1e13 and seven coupled joints, Gauss–Seidel's floor is heavy-tailed over postures
+    /// (measured: at 4000 iterations up to 1.2e-2 of the loads on a few static postures, at
+    /// 16000 below 4.3e-6 on 305), so no fixed count is right for every case: the probe
+    /// doubles from here until converged.
+    pub const CONSTRAINT_ITERATIONS: usize = 4000;
+    /// The constraint probe's convergence tolerance, relative: two runs whose loads differ by
+    /// less than 1e-6 of the largest load agree to well inside the probe's own first-order
+    /// error at dt = 1 ms (about 1e-5 on a lift) and inside the static sections' tolerance.
+    pub const CONSTRAINT_CONVERGENCE: f64 = 1e-6;
+
+    /// `iterations` exactly, with no convergence test.
+    pub const fn fixed(dt: f64, iterations: usize) -> Self {
+        ProbeSettings {
+            dt,
+            iterations,
+            convergence: None,
+        }
+    }
 
     pub fn default_for(kind: ProbeKind) -> Self {
         match kind {
-            ProbeKind::Inverse => ProbeSettings {
-                dt: Self::INVERSE_DT,
-                iterations: 1,
-            },
-            ProbeKind::Replay => ProbeSettings {
-                dt: Self::INTEGRATING_DT,
-                iterations: 1,
-            },
+            ProbeKind::Inverse => Self::fixed(Self::INVERSE_DT, 1),
+            ProbeKind::Replay => Self::fixed(Self::INTEGRATING_DT, 1),
             ProbeKind::Constraint => ProbeSettings {
                 dt: Self::INTEGRATING_DT,
                 iterations: Self::CONSTRAINT_ITERATIONS,
+                convergence: Some(Self::CONSTRAINT_CONVERGENCE),
             },
         }
     }
 
-    /// Rejects dt ≤ 0, a non-finite dt and zero iterations.
+    /// Rejects a dt that is not a finite time step from 1e-12 s to 1 s, zero iterations or
+    /// more than [`MAX_ITERATIONS`], and a convergence tolerance that is not a finite number
+    /// in (0, 0.1] (anything larger would accept loads that are wrong in the first digit).
     pub fn validate(&self) -> Result<Self, SimError> {
-        if !(self.dt.is_finite() && self.dt > 0.0) {
+        if !(self.dt.is_finite() && self.dt >= 1e-12 && self.dt <= 1.0) {
             return Err(SimError::invalid(
                 "dt",
                 self.dt,
-                "a finite time step in seconds greater than 0",
+                "a finite time step in seconds from 1e-12 to 1",
             ));
         }
-        if self.iterations == 0 {
+        if self.iterations == 0 || self.iterations > MAX_ITERATIONS {
             return Err(SimError::invalid(
                 "iterations",
                 self.iterations,
-                "a whole number of solver iterations, 1 or more",
+                format!("a whole number of solver iterations from 1 to {MAX_ITERATIONS}"),
             ));
+        }
+        if let Some(tol) = self.convergence {
+            if self.iterations > MAX_ITERATIONS / 2 {
+                return Err(SimError::invalid(
+                    "iterations",
+                    self.iterations,
+                    format!(
+                        "at most {} to start a convergence test from (it doubles up to {MAX_ITERATIONS})",
+                        MAX_ITERATIONS / 2
+                    ),
+                ));
+            }
+            if !(tol.is_finite() && tol > 0.0 && tol <= 0.1) {
+                return Err(SimError::invalid(
+                    "tolerance",
+                    tol,
+                    "a finite relative tolerance greater than 0 and at most 0.1",
+                ));
+            }
         }
         Ok(*self)
     }

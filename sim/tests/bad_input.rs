@@ -27,8 +27,14 @@ fn bad_settings_are_named() {
         (1e-3, 0, "iterations"),
     ] {
         for kind in [ProbeKind::Inverse, ProbeKind::Constraint] {
-            let e = probe_body(kind, &body, 0.0, &motion, &ProbeSettings { dt, iterations })
-                .unwrap_err();
+            let e = probe_body(
+                kind,
+                &body,
+                0.0,
+                &motion,
+                &ProbeSettings::fixed(dt, iterations),
+            )
+            .unwrap_err();
             assert_eq!(field(e), expected);
         }
         let e = replay_body(
@@ -36,7 +42,7 @@ fn bad_settings_are_named() {
             0.0,
             &motion,
             &[[0.0; 7]],
-            &ProbeSettings { dt, iterations },
+            &ProbeSettings::fixed(dt, iterations),
         )
         .unwrap_err();
         assert_eq!(field(e), expected);
@@ -68,10 +74,7 @@ fn bad_settings_are_named() {
 fn a_trajectory_that_is_not_the_samples_own_is_refused_and_a_failing_torque_source_reported() {
     let body = male50();
     let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, 1.0, 0.5);
-    let settings = ProbeSettings {
-        dt: 1e-2,
-        iterations: 10,
-    };
+    let settings = ProbeSettings::fixed(1e-2, 10);
     // The samples are the report's instants and the trajectory fills the gaps: a trajectory
     // 1° off at the first sample describes another motion.
     let other = |t| {

@@ -101,15 +101,7 @@ fn double_pendulum_inverse_and_constraint_match_the_closed_form() {
     .output
     .unwrap();
     let dt = 1e-3;
-    let constraint = constraint::probe(
-        &chain,
-        &motion,
-        &ProbeSettings {
-            dt,
-            iterations: 1000,
-        },
-    )
-    .unwrap();
+    let constraint = constraint::probe(&chain, &motion, &ProbeSettings::fixed(dt, 1000)).unwrap();
     assert!(
         constraint.health.is_ok(),
         "{}",
@@ -166,13 +158,7 @@ fn single_pendulum_replay_swings_at_the_small_amplitude_frequency() {
         .collect();
     let torques = vec![vec![0.0]; motion.len()];
     let dt = 1e-5;
-    let report = replay::probe(
-        &chain,
-        &motion,
-        &torques,
-        &ProbeSettings { dt, iterations: 1 },
-    )
-    .unwrap();
+    let report = replay::probe(&chain, &motion, &torques, &ProbeSettings::fixed(dt, 1)).unwrap();
     let deviation = report.output.unwrap().max_angle_deviation();
     // The closed form neglects the amplitude's frequency shift, A²/16 relative: a phase error
     // of A³·Ω·t/16 ≈ 3.4e-7 rad after 2 s; symplectic Euler lags by about A·Ω·dt/2 ≈ 2e-7.

@@ -63,10 +63,7 @@ fn the_three_probes_agree_on_one_lift() {
         &male50(),
         LOAD,
         &motion,
-        &ProbeSettings {
-            dt,
-            iterations: 1000,
-        },
+        &ProbeSettings::fixed(dt, 4000),
     )
     .unwrap();
     assert!(c.health.is_ok(), "{}", c.health.describe());
@@ -81,7 +78,7 @@ fn the_three_probes_agree_on_one_lift() {
         &male50(),
         LOAD,
         &motion,
-        &ProbeSettings { dt, iterations: 1 },
+        &ProbeSettings::fixed(dt, 1),
     )
     .unwrap();
     let (ef, em) = relative_error(&coarse.output.unwrap(), &exact);
@@ -103,7 +100,7 @@ fn the_three_probes_agree_on_one_lift() {
         LOAD,
         short,
         &torques,
-        &ProbeSettings { dt, iterations: 1 },
+        &ProbeSettings::fixed(dt, 1),
     )
     .unwrap();
     assert!(r.health.is_ok(), "{}", r.health.describe());
@@ -123,10 +120,7 @@ fn over_a_whole_lift_the_open_loop_replay_reports_divergence() {
         LOAD,
         &motion,
         &torques,
-        &ProbeSettings {
-            dt: 1e-3,
-            iterations: 1,
-        },
+        &ProbeSettings::fixed(1e-3, 1),
     )
     .unwrap();
     assert!(
@@ -139,28 +133,12 @@ fn over_a_whole_lift_the_open_loop_replay_reports_divergence() {
 
 #[test]
 fn constraint_error_is_first_order_in_dt() {
-    // Sampled at the coarsest dt so every dt divides the sampling step.
+    // Sampled at the coarsest dt so every dt divides the sampling step; the motor targets at
+    // every step from the trajectory itself, so only the probe's own error is left.
     let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, DTS[0]);
-    let exact = exact(&motion);
-    let errors: Vec<f64> = DTS
-        .iter()
-        .map(|&dt| {
-            let c = probe_body(
-                ProbeKind::Constraint,
-                &male50(),
-                LOAD,
-                &motion,
-                &ProbeSettings {
-                    dt,
-                    iterations: 1000,
-                },
-            )
-            .unwrap();
-            let (ef, em) = relative_error(&c.output.unwrap(), &exact);
-            ef.max(em)
-        })
-        .collect();
-    let order = observed_order(&DTS, &errors);
+    let trajectory = |t| cycloidal_state(STOOP_FROM, STOOP_TO, PERIOD, t);
+    let (dts, errors) = constraint_sweep(&motion, Some(&trajectory));
+    let order = observed_order(&dts, &errors);
     eprintln!(
         "constraint errors {:?}, order {order:.3}",
         errors
@@ -168,8 +146,20 @@ fn constraint_error_is_first_order_in_dt() {
             .map(|e| format!("{e:.2e}"))
             .collect::<Vec<_>>()
     );
-    assert!((0.8..=1.2).contains(&order), "order {order}");
+    assert!(
+        (CONSTRAINT_ORDER.0..=CONSTRAINT_ORDER.1).contains(&order),
+        "order {order}"
+    );
 }
+
+/// The constraint probe's observed order. Its leading error is first order (the velocity
+/// terms of each step are those of the previous step's end, an |ω|·dt/2 lag), and with the
+/// end samples read on the motion's own continuation (no jerk·dt/6 start artefact) a
+/// second-order share is visible beside it: measured 1.2–1.6 over [`DTS`] at 1000–4000
+/// iterations. The bounds say "at least first order, at most second": 0.8 keeps a probe
+/// whose error stalls (a solver floor, interpolated targets: order ≈ 0) failing, 2.2 one
+/// that converges implausibly fast for a first-order scheme.
+const CONSTRAINT_ORDER: (f64, f64) = (0.8, 2.2);
 
 #[test]
 fn replay_error_is_first_order_in_dt() {
@@ -184,14 +174,7 @@ fn replay_error_is_first_order_in_dt() {
             let every = (dt / DTS[3]).round() as usize;
             let m: Vec<_> = fine.iter().step_by(every).cloned().collect();
             let t: Vec<_> = torques.iter().step_by(every).cloned().collect();
-            let r = replay_body(
-                &male50(),
-                LOAD,
-                &m,
-                &t,
-                &ProbeSettings { dt, iterations: 1 },
-            )
-            .unwrap();
+            let r = replay_body(&male50(), LOAD, &m, &t, &ProbeSettings::fixed(dt, 1)).unwrap();
             r.output.unwrap().max_angle_deviation()
         })
         .collect();
@@ -222,10 +205,7 @@ fn constraint_sweep(
                 LOAD,
                 motion,
                 trajectory,
-                &ProbeSettings {
-                    dt,
-                    iterations: 1000,
-                },
+                &ProbeSettings::fixed(dt, 4000),
             )
             .unwrap();
             assert!(c.health.is_ok(), "{}", c.health.describe());
@@ -253,7 +233,10 @@ fn with_coarse_samples_the_exact_trajectory_keeps_the_constraint_probe_first_ord
         "constraint, exact trajectory, 5 samples: errors {:?}, order {order:.3}",
         fmt(&errors)
     );
-    assert!((0.8..=1.2).contains(&order), "order {order}");
+    assert!(
+        (CONSTRAINT_ORDER.0..=CONSTRAINT_ORDER.1).contains(&order),
+        "order {order}"
+    );
     for (dt, e) in dts.iter().zip(&errors) {
         assert!(*e < PEAK_OMEGA * dt, "error {e:.2e} at dt = {dt}");
     }
@@ -291,7 +274,7 @@ fn with_coarse_samples_exact_torques_keep_the_replay_first_order() {
     let sweep = |exact: bool| -> Vec<f64> {
         DTS.iter()
             .map(|&dt| {
-                let settings = ProbeSettings { dt, iterations: 1 };
+                let settings = ProbeSettings::fixed(dt, 1);
                 let r = if exact {
                     replay_body_along(&male50(), LOAD, &coarse, &at, &settings)
                 } else {
@@ -322,4 +305,63 @@ fn with_coarse_samples_exact_torques_keep_the_replay_first_order() {
         fmt(&linear)
     );
     assert!(order < 0.8, "order {order}");
+}
+
+/// The constraint probe at its defaults converges by itself (its residual in the metadata,
+/// under its tolerance) and is as accurate as the inverse probe allows at dt = 1 ms: its
+/// first-order error, about |ω|·dt/2 of the inertial share, 1e-5 of the moments on this lift
+/// (measured 1.3e-5 at the trunk's peak speed), under 5e-5 here. The end samples are no
+/// worse than the middle: the steps either side of them follow the motion's own continuation
+/// (held still instead, the reading at t = 0 carried jerk·dt/6 of acceleration error,
+/// measured 3.1e-4 of the moments at any iteration count).
+#[test]
+fn the_constraint_probe_at_its_defaults_converges_and_its_end_samples_are_not_its_worst() {
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, 0.02);
+    let exact = exact(&motion);
+    let trajectory = |t: f64| {
+        sagittal_sim::motion::ChainSample::from_link_motion(
+            t,
+            &cycloidal_state(STOOP_FROM, STOOP_TO, PERIOD, t),
+        )
+    };
+    let chain = Chain::from_body(&male50(), LOAD).unwrap();
+    let samples = sagittal_sim::body::chain_motion(&motion);
+    let settings = ProbeSettings::default_for(ProbeKind::Constraint);
+    let r = sagittal_sim::constraint::probe_along(
+        &chain,
+        &samples,
+        Between::Exact(&trajectory),
+        &settings,
+    )
+    .unwrap();
+    assert!(r.health.is_ok(), "{}", r.health.describe());
+    let residual = r
+        .metadata
+        .residual
+        .expect("a converging run reports its residual");
+    assert!(
+        residual < ProbeSettings::CONSTRAINT_CONVERGENCE,
+        "{residual:e}"
+    );
+    let loads = r.output.unwrap().loads;
+    let scale = exact
+        .iter()
+        .flat_map(|e| e.loads.moment)
+        .map(f64::abs)
+        .fold(0.0, f64::max);
+    let error_at = |k: usize| {
+        (0..7)
+            .map(|j| (loads[k].joints[j].moment - exact[k].loads.moment[j]).abs() / scale)
+            .fold(0.0, f64::max)
+    };
+    let errors: Vec<f64> = (0..loads.len()).map(error_at).collect();
+    let worst = errors.iter().copied().fold(0.0, f64::max);
+    assert!(worst < 5e-5, "worst moment error {worst:e}");
+    let last = errors.len() - 1;
+    assert!(
+        errors[0] < worst && errors[last] < worst,
+        "end samples {:e}, {:e} against the worst {worst:e}",
+        errors[0],
+        errors[last]
+    );
 }

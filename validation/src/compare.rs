@@ -187,7 +187,7 @@ pub fn dt_sweep(
                 crate::strategies::Shape::Static(_) => (spec.clone(), base_step / r as f64),
             };
             let states = refined.states(&body)?;
-            let settings = ProbeSettings { dt, iterations };
+            let settings = ProbeSettings::fixed(dt, iterations);
             let model = model_values(&body, &states, spec.load, model_options)?;
             let trajectory = refined.trajectory(&body)?;
             let probe = probe_values(

@@ -67,10 +67,17 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "DT", allow_hyphen_values = true)]
     pub dt: Option<String>,
 
-    /// Solver iterations per step (default 1000 for constraint; inverse and replay have no
-    /// constraints to iterate on and do not use it).
+    /// Solver iterations per step, exactly (constraint only; inverse and replay have no
+    /// constraints to iterate on and do not use it). Without it the constraint probe iterates
+    /// until converged: from 4000, doubling until the joint loads change by less than
+    /// --tolerance, its achieved residual in the metadata; with both, the doubling starts here.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub iterations: Option<String>,
+
+    /// The constraint probe's convergence tolerance, relative to the largest load (default
+    /// 1e-6): it refuses (exit code 1) if the loads still change by more at 64000 iterations.
+    #[arg(long, value_name = "REL", allow_hyphen_values = true)]
+    pub tolerance: Option<String>,
 
     #[command(flatten)]
     pub body: BodyArgs,
@@ -108,7 +115,7 @@ pub struct SimulateArgs {
     pub output: OutputArgs,
 }
 
-/// A sim input error as the CLI names it: `--dt`, `--iterations`, `--probe`.
+/// A sim input error as the CLI names it: `--dt`, `--iterations`, `--tolerance`, `--probe`.
 fn option_error(e: SimError) -> ModelError {
     match e {
         SimError::Invalid {
@@ -117,7 +124,7 @@ fn option_error(e: SimError) -> ModelError {
             expected,
         } => {
             let field = match field.as_str() {
-                "dt" | "iterations" | "probe" => format!("--{field}"),
+                "dt" | "iterations" | "tolerance" | "probe" => format!("--{field}"),
                 _ => field,
             };
             ModelError::new(field, value, expected)
@@ -131,6 +138,7 @@ pub fn probe_settings(
     probe: &str,
     dt: Option<&str>,
     iterations: Option<&str>,
+    tolerance: Option<&str>,
 ) -> Result<(ProbeKind, ProbeSettings), ModelError> {
     let kind = ProbeKind::from_str(probe.trim()).map_err(option_error)?;
     let mut settings = ProbeSettings::default_for(kind);
@@ -145,6 +153,18 @@ pub fn probe_settings(
                 "a whole number of solver iterations, 1 or more",
             )
         })?;
+        // An explicit count is a fixed count unless a tolerance asks for convergence.
+        settings.convergence = None;
+    }
+    if let Some(tol) = tolerance {
+        if kind != ProbeKind::Constraint {
+            return Err(ModelError::new(
+                "--tolerance",
+                tol,
+                "no value: only the constraint probe iterates to a tolerance",
+            ));
+        }
+        settings.convergence = Some(parse_number("--tolerance", tol)?);
     }
     let settings = settings.validate().map_err(option_error)?;
     Ok((kind, settings))
@@ -242,7 +262,7 @@ pub fn run_probe(
 
 #[derive(Debug, Serialize)]
 pub struct HealthJson {
-    /// `ok`, `non-finite` or `diverged`.
+    /// `ok`, `non-finite`, `diverged` or `not-converged`.
     pub status: &'static str,
     pub message: String,
     /// s, where the probe failed.
@@ -285,6 +305,18 @@ impl From<&Health> for HealthJson {
                 value: Some(*value),
                 limit: Some(*limit),
             },
+            Health::NotConverged {
+                residual,
+                tolerance,
+                ..
+            } => HealthJson {
+                status: "not-converged",
+                message,
+                t: None,
+                quantity: Some("joint-load change between the last two iteration counts".into()),
+                value: Some(*residual),
+                limit: Some(*tolerance),
+            },
         }
     }
 }
@@ -299,6 +331,10 @@ pub struct MetadataJson {
     /// s: the largest step actually taken.
     pub dt: f64,
     pub iterations: usize,
+    /// The converging constraint probe's achieved residual: the largest change of the joint
+    /// loads between its last two iteration counts, relative to the largest load; absent
+    /// for a fixed count.
+    pub residual: Option<f64>,
     pub steps: usize,
     pub sampling: &'static str,
     /// s
@@ -314,6 +350,7 @@ impl From<&ProbeMetadata> for MetadataJson {
             requested_dt: m.requested_dt,
             dt: m.dt,
             iterations: m.iterations,
+            residual: m.residual,
             steps: m.steps,
             sampling: m.sampling,
             wall_time: m.wall_time.as_secs_f64(),
@@ -389,6 +426,15 @@ impl ProbeJson {
             m.wall_time,
             self.health.message
         );
+        if let Some(r) = m.residual {
+            let _ = writeln!(
+                s,
+                "Probe convergence: the joint loads change by {r:.2e} of the largest load from \
+                 {} to {} iterations",
+                m.iterations / 2,
+                m.iterations
+            );
+        }
         let _ = writeln!(s, "Probe sampling: {}", m.sampling);
         let _ = writeln!(s, "Sources: {}", self.sources);
         if let Some(t) = &self.torques_from {
@@ -522,8 +568,12 @@ fn report_failure(run: &ProbeRun, json: bool, out: &mut dyn Write) -> Result<()>
 /// `sagittal simulate`.
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.output.units.into();
-    let (kind, settings) =
-        probe_settings(&args.probe, args.dt.as_deref(), args.iterations.as_deref())?;
+    let (kind, settings) = probe_settings(
+        &args.probe,
+        args.dt.as_deref(),
+        args.iterations.as_deref(),
+        args.tolerance.as_deref(),
+    )?;
     let body = inputs::body(&args.body, &args.choices, units)?;
     let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
     options.formulation = match args.dynamics.formulation {

@@ -296,10 +296,7 @@ struct Plan {
 
 fn plans(config: &SuiteConfig) -> Vec<Plan> {
     let inverse = ProbeSettings::default_for(ProbeKind::Inverse);
-    let constraint = ProbeSettings {
-        dt: tolerances::SWEEP[0],
-        iterations: tolerances::CONSTRAINT_ITERATIONS,
-    };
+    let constraint = ProbeSettings::fixed(tolerances::SWEEP[0], tolerances::CONSTRAINT_ITERATIONS);
     let seed = config.seed;
     let mut inverse_static = table3_cases(&[Sex::Male, Sex::Female]);
     inverse_static.extend(random(
