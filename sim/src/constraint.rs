@@ -206,11 +206,7 @@ impl ImpulseChain {
     /// its start (the pose the loads belong to).
     // Parallel per-joint arrays (targets, anchors, bodies) are indexed by the joint number.
     #[allow(clippy::needless_range_loop)]
-    fn step(
-        &mut self,
-        target: &[f64],
-        read: bool,
-    ) -> (Option<StepReading>, f64, f64) {
+    fn step(&mut self, target: &[f64], read: bool) -> (Option<StepReading>, f64, f64) {
         self.set_targets(target);
         let metrics = read.then(|| (self.metrics(), self.link_angles()));
         self.cw.world.step();
