@@ -47,10 +47,8 @@ pub fn probe_values(
     states: &[(f64, LinkMotion)],
     trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
     load: f64,
-    options: &Options,
     settings: &ProbeSettings,
 ) -> anyhow::Result<ProbeOutcome> {
-    let _ = options;
     let report = probe_body_along(kind, body, load, states, trajectory, settings)?;
     let values = report.output.map(|loads| {
         loads
@@ -92,7 +90,6 @@ pub fn compare_case(
         &states,
         trajectory.as_deref(),
         spec.load,
-        &spec.options(),
         settings,
     )?;
     let series = probe.values.clone().map(|engine| CaseSeries {
@@ -164,7 +161,6 @@ pub fn dt_sweep(
     iterations: usize,
 ) -> anyhow::Result<Vec<(f64, Result<CaseSeries, Health>)>> {
     let body = spec.body()?;
-    let options = spec.options();
     refinements
         .iter()
         .map(|&r| {
@@ -198,7 +194,6 @@ pub fn dt_sweep(
                 &states,
                 trajectory.as_deref(),
                 spec.load,
-                &options,
                 &settings,
             )?;
             let series = match probe.values {

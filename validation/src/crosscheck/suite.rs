@@ -428,7 +428,6 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         &states,
         trajectory.as_deref(),
         case.load,
-        &options,
         &plan.settings,
     )?;
     let Some(engine) = probe.values else {
