@@ -52,7 +52,7 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     let sections = report["sections"].as_array().unwrap();
     assert_eq!(sections.len(), 4);
     for s in sections {
-        assert_eq!(s["channels"].as_array().unwrap().len(), 22, "{}", s["name"]);
+        assert_eq!(s["channels"].as_array().unwrap().len(), 23, "{}", s["name"]);
         assert!(
             s["worst_case"]["case"]["args"]
                 .as_str()

@@ -25,7 +25,13 @@ pub fn model_values(
     Ok(analysis
         .instants
         .iter()
-        .map(|i| channel_values(&i.evaluation.loads, i.evaluation.l5s1.compression))
+        .map(|i| {
+            channel_values(
+                &i.evaluation.loads,
+                i.evaluation.l5s1.compression,
+                i.evaluation.l5s1.shear,
+            )
+        })
         .collect())
 }
 
@@ -53,7 +59,7 @@ pub fn probe_values(
     let values = report.output.map(|loads| {
         loads
             .iter()
-            .map(|l| channel_values(&l.loads, l.l5s1.compression))
+            .map(|l| channel_values(&l.loads, l.l5s1.compression, l.l5s1.shear))
             .collect()
     });
     Ok(ProbeOutcome {

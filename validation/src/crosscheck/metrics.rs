@@ -11,7 +11,12 @@ use sagittal_model::{Joint, JointLoads};
 use serde::Serialize;
 
 /// Number of channels: three per joint and the compression.
-pub const CHANNELS: usize = 3 * 7 + 1;
+pub const CHANNELS: usize = 3 * 7 + 2;
+
+/// The L5/S1 compression's index in [`ChannelValues`].
+pub const COMPRESSION: usize = 3 * 7;
+/// The L5/S1 shear's index in [`ChannelValues`].
+pub const SHEAR: usize = 3 * 7 + 1;
 
 /// The quantity a channel carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -21,6 +26,7 @@ pub enum Quantity {
     Fy,
     Moment,
     Compression,
+    Shear,
 }
 
 impl Quantity {
@@ -30,26 +36,42 @@ impl Quantity {
             Quantity::Fy => "fy",
             Quantity::Moment => "moment",
             Quantity::Compression => "compression",
+            Quantity::Shear => "shear",
         }
     }
 
     /// Channels of the same class share one scale in relative errors: a single force
-    /// component may be zero, the largest force in the case is not.
+    /// component may be zero, the largest force in the case is not. The compression and the
+    /// shear are the two components of the disc's load, so they share one scale as Fx and Fy
+    /// do: where the disc is loaded mostly in shear its compression can pass near zero.
     pub const fn class(self) -> Class {
         match self {
             Quantity::Fx | Quantity::Fy => Class::Force,
             Quantity::Moment => Class::Moment,
-            Quantity::Compression => Class::Compression,
+            Quantity::Compression | Quantity::Shear => Class::Disc,
         }
     }
 }
 
-/// The scale classes of relative errors.
+/// The scale classes of relative errors: each channel's error is relative to the case's
+/// largest |model value| over its class — the joint forces' components (N), the joint
+/// moments (N·m), the L5/S1 disc's compression and shear (N).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Class {
     Force,
     Moment,
-    Compression,
+    Disc,
+}
+
+impl Class {
+    /// What a relative error of the class is relative to, for reports.
+    pub const fn scale_name(self) -> &'static str {
+        match self {
+            Class::Force => "the case's largest |joint force component| (N)",
+            Class::Moment => "the case's largest |joint moment| (N·m)",
+            Class::Disc => "the case's largest |L5/S1 compression or shear| (N)",
+        }
+    }
 }
 
 impl Class {
@@ -58,7 +80,8 @@ impl Class {
     }
 }
 
-/// One channel: a joint's Fx, Fy or M, or the L5/S1 compression (`joint` is then L5/S1).
+/// One channel: a joint's Fx, Fy or M, or the L5/S1 compression or shear (`joint` is then
+/// L5/S1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Channel {
     pub joint: Joint,
@@ -70,10 +93,14 @@ impl Channel {
     /// compression.
     pub fn all() -> [Channel; CHANNELS] {
         std::array::from_fn(|i| {
-            if i == CHANNELS - 1 {
+            if i == COMPRESSION || i == SHEAR {
                 Channel {
                     joint: Joint::L5S1,
-                    quantity: Quantity::Compression,
+                    quantity: if i == COMPRESSION {
+                        Quantity::Compression
+                    } else {
+                        Quantity::Shear
+                    },
                 }
             } else {
                 Channel {
@@ -93,15 +120,16 @@ impl Channel {
 /// One instant's numbers on every channel, in [`Channel::all`]'s order.
 pub type ChannelValues = [f64; CHANNELS];
 
-/// The channel values of joint loads and a compression.
-pub fn channel_values(loads: &JointLoads, compression: f64) -> ChannelValues {
+/// The channel values of joint loads and the L5/S1 compression and shear.
+pub fn channel_values(loads: &JointLoads, compression: f64, shear: f64) -> ChannelValues {
     let mut v = [0.0; CHANNELS];
     for j in 0..7 {
         v[3 * j] = loads.force[j].x;
         v[3 * j + 1] = loads.force[j].y;
         v[3 * j + 2] = loads.moment[j];
     }
-    v[CHANNELS - 1] = compression;
+    v[COMPRESSION] = compression;
+    v[SHEAR] = shear;
     v
 }
 
@@ -363,13 +391,17 @@ mod tests {
         assert_eq!(all[0].name(), "ankle.fx");
         assert_eq!(all[4].name(), "knee.fy");
         assert_eq!(all[11].name(), "l5s1.moment");
-        assert_eq!(all[CHANNELS - 1].name(), "l5s1.compression");
+        assert_eq!(all[COMPRESSION].name(), "l5s1.compression");
+        assert_eq!(all[SHEAR].name(), "l5s1.shear");
         let loads = JointLoads {
             force: std::array::from_fn(|j| Vec2::new(j as f64, 10.0 + j as f64)),
             moment: std::array::from_fn(|j| 100.0 + j as f64),
         };
-        let v = channel_values(&loads, 7.5);
-        assert_eq!((v[9], v[10], v[11], v[21]), (3.0, 13.0, 103.0, 7.5));
+        let v = channel_values(&loads, 7.5, -2.5);
+        assert_eq!(
+            (v[9], v[10], v[11], v[21], v[22]),
+            (3.0, 13.0, 103.0, 7.5, -2.5)
+        );
     }
 
     #[test]

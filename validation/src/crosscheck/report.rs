@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use anyhow::Result;
 use plotters::prelude::*;
 
-use crate::crosscheck::metrics::{Channel, CHANNELS};
+use crate::crosscheck::metrics::{Channel, Class, CHANNELS, COMPRESSION, SHEAR};
 use crate::crosscheck::suite::{PlotData, ValidationReport};
 
 fn verdict(pass: bool) -> &'static str {
@@ -112,6 +112,16 @@ pub fn markdown(r: &ValidationReport) -> String {
         "Per section and channel: max |error| (N or N·m) with the case and instant where it \
          occurs, RMS, NRMS (by the model's peak-to-peak), relative L2, and the largest \
          per-case relative error.\n"
+    );
+    let _ = writeln!(
+        s,
+        "A relative error is |engine − model| over the scale of the channel's class in its case: \
+         Fx and Fy over {}; moments over {}; the L5/S1 compression and shear over {}. The \
+         engine's compression and shear are its own: its L5/S1 load resolved along its own \
+         torso body by the erector rule (5 cm behind the disc, parallel to the torso).\n",
+        Class::Force.scale_name(),
+        Class::Moment.scale_name(),
+        Class::Disc.scale_name()
     );
     for sec in &r.sections {
         let _ = writeln!(s, "### {}\n", sec.name);
@@ -240,7 +250,7 @@ fn channel_plot(r: &ValidationReport) -> Result<String> {
     svg((900, 420), |root| {
         let mut chart = ChartBuilder::on(root)
             .caption(
-                "largest relative error per channel (log10): Fx, Fy, M at each joint, then the compression",
+                "largest relative error per channel (log10): Fx, Fy, M at each joint, then the compression and shear",
                 ("sans-serif", 16),
             )
             .margin(12)
@@ -248,13 +258,14 @@ fn channel_plot(r: &ValidationReport) -> Result<String> {
             .y_label_area_size(50)
             .build_cartesian_2d(-0.5..(CHANNELS as f64 - 0.5), -17.0..0.0)
             .map_err(err)?;
-        // One label per joint, under its middle (Fy) point, and the compression's: 22 full
+        // One label per joint, under its middle (Fy) point, and the disc's two: 23 full
         // channel names do not fit.
         let names: Vec<String> = Channel::all()
             .iter()
             .enumerate()
             .map(|(i, c)| match i {
-                i if i == CHANNELS - 1 => "compr.".to_string(),
+                i if i == COMPRESSION => "compr.".to_string(),
+                i if i == SHEAR => "shear".to_string(),
                 i if i % 3 == 1 => c.joint.name().to_string(),
                 _ => String::new(),
             })

@@ -361,7 +361,7 @@ struct CaseResult {
 fn peak_compression(values: &[[f64; crate::crosscheck::metrics::CHANNELS]]) -> f64 {
     values
         .iter()
-        .map(|v| v[crate::crosscheck::metrics::CHANNELS - 1])
+        .map(|v| v[crate::crosscheck::metrics::COMPRESSION])
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
