@@ -66,11 +66,21 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     }
     // Every fault: caught, its error above the tolerance it is judged by.
     let faults = report["faults"].as_array().unwrap();
-    assert_eq!(faults.len(), 7);
+    assert_eq!(faults.len(), 10);
     for f in faults {
         assert_eq!(f["detected"], true, "{f}");
         assert!(f["error"].as_f64().unwrap() > f["tolerance"].as_f64().unwrap());
     }
+    // The three faults in the compression rule are among them: the engine's own L5/S1
+    // stress catches each.
+    for name in [
+        "erector-lever-arm-5.5cm",
+        "compression-along-pelvis",
+        "compression-shear-swapped",
+    ] {
+        assert!(faults.iter().any(|f| f["name"] == name), "{name} not run");
+    }
+    every_reproduce_pair_reproduces(sections);
     assert!(!report["convergence"].as_array().unwrap().is_empty());
     assert!(
         report["paper"]["table3"]["entries"]
@@ -96,6 +106,65 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     let run_c = validate(&c, &["--seed", "8"]);
     assert_eq!(run_c.status.code(), Some(0));
     assert!(std::fs::read(c.join("report.json")).unwrap() != ja);
+}
+
+/// The value of `channel` (`knee.moment`, `l5s1.compression`, …) at `t` in a `static`,
+/// `dynamic` or `simulate` JSON document.
+fn channel_at(doc: &Value, channel: &str, t: f64) -> f64 {
+    let instant = match doc["samples"].as_array() {
+        Some(samples) => samples
+            .iter()
+            .find(|s| (s["t"].as_f64().unwrap() - t).abs() <= 1e-9 * t.abs().max(1.0))
+            .unwrap_or_else(|| panic!("no sample at t = {t}")),
+        None => doc,
+    };
+    let (joint, quantity) = channel.split_once('.').unwrap();
+    if quantity == "compression" || quantity == "shear" {
+        return instant["l5s1"][quantity].as_f64().unwrap();
+    }
+    let j = instant["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["name"] == joint)
+        .unwrap();
+    j[quantity].as_f64().unwrap()
+}
+
+/// Every section's worst-case pair of command lines, run as printed, gives the reported
+/// model value, engine value and error at the worst channel and instant. 1e-9 relative: both
+/// sides recompute the same numbers by the same code from the same printed inputs (shortest
+/// round-trip decimals of every f64), so they agree to the last few ulps of a JSON number.
+fn every_reproduce_pair_reproduces(sections: &[Value]) {
+    let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-9 * scale.max(1e-300);
+    for s in sections {
+        let w = &s["worst_case"];
+        let p = &w["worst"];
+        let (channel, t) = (p["channel"].as_str().unwrap(), p["t"].as_f64().unwrap());
+        let run = |command: &str| -> f64 {
+            let args: Vec<&str> = command.split(' ').skip(1).collect();
+            let mut args = args;
+            args.push("--json");
+            channel_at(&support::json(&args), channel, t)
+        };
+        let model = run(w["model_command"].as_str().unwrap());
+        let engine = run(w["engine_command"].as_str().unwrap());
+        let (rm, re) = (p["model"].as_f64().unwrap(), p["engine"].as_f64().unwrap());
+        let name = s["name"].as_str().unwrap();
+        assert!(
+            close(model, rm, rm.abs()),
+            "{name}: model {model} against {rm}"
+        );
+        assert!(
+            close(engine, re, re.abs()),
+            "{name}: engine {engine} against {re}"
+        );
+        let (err, reported) = ((engine - model).abs(), (re - rm).abs());
+        assert!(
+            (err - reported).abs() <= 1e-9 * rm.abs().max(re.abs()),
+            "{name}: error {err} against {reported}"
+        );
+    }
 }
 
 #[test]

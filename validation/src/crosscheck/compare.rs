@@ -151,6 +151,30 @@ pub fn replay_deviation(
     })
 }
 
+/// The case a sweep runs at refinement `r` of `base_step`, and the probe's dt there: a motion
+/// sampled r times as finely (its dt the sampling step), a static case as it is at
+/// `base_step / r`.
+pub fn refine(spec: &CaseSpec, base_step: f64, r: usize) -> (CaseSpec, f64) {
+    match &spec.shape {
+        crate::crosscheck::strategies::Shape::Motion {
+            from, to, duration, ..
+        } => {
+            let intervals = ((duration / base_step).round() as usize).max(1);
+            let refined = CaseSpec {
+                shape: crate::crosscheck::strategies::Shape::Motion {
+                    from: *from,
+                    to: *to,
+                    duration: *duration,
+                    samples: r * intervals + 1,
+                },
+                ..spec.clone()
+            };
+            (refined, duration / (r * intervals) as f64)
+        }
+        crate::crosscheck::strategies::Shape::Static(_) => (spec.clone(), base_step / r as f64),
+    }
+}
+
 /// A dt sweep of an integrating probe on a motion: for each refinement r the motion is
 /// sampled r times as finely as `base_step` and the probe run at dt equal to that sampling
 /// step, so that every step lands on a sample (the motor targets between samples come from the
@@ -170,26 +194,7 @@ pub fn dt_sweep(
     refinements
         .iter()
         .map(|&r| {
-            let (refined, dt) = match &spec.shape {
-                crate::crosscheck::strategies::Shape::Motion {
-                    from, to, duration, ..
-                } => {
-                    let intervals = ((duration / base_step).round() as usize).max(1);
-                    let refined = CaseSpec {
-                        shape: crate::crosscheck::strategies::Shape::Motion {
-                            from: *from,
-                            to: *to,
-                            duration: *duration,
-                            samples: r * intervals + 1,
-                        },
-                        ..spec.clone()
-                    };
-                    (refined, duration / (r * intervals) as f64)
-                }
-                crate::crosscheck::strategies::Shape::Static(_) => {
-                    (spec.clone(), base_step / r as f64)
-                }
-            };
+            let (refined, dt) = refine(spec, base_step, r);
             let states = refined.states(&body)?;
             let settings = ProbeSettings::fixed(dt, iterations);
             let model = model_values(&body, &states, spec.load, model_options)?;

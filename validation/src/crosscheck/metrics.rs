@@ -181,6 +181,31 @@ impl CaseSeries {
         out
     }
 
+    /// Where the case's largest relative error is: (channel index, instant index, relative
+    /// error), the first such point on a tie; `None` for a case with no instants.
+    pub fn worst_point(&self) -> Option<(usize, usize, f64)> {
+        let scales = self.class_scales();
+        let channels = Channel::all();
+        let mut worst: Option<(usize, usize, f64)> = None;
+        for (k, (m, e)) in self.model.iter().zip(&self.engine).enumerate() {
+            for i in 0..CHANNELS {
+                let scale = scales[channels[i].quantity.class().index()];
+                let err = (e[i] - m[i]).abs();
+                let rel = if scale > 0.0 {
+                    err / scale
+                } else if err > 0.0 {
+                    f64::INFINITY
+                } else {
+                    0.0
+                };
+                if worst.is_none_or(|w| rel > w.2) {
+                    worst = Some((i, k, rel));
+                }
+            }
+        }
+        worst
+    }
+
     /// The largest relative error over all channels of a class, or all channels with `None`.
     pub fn worst_relative_error(&self, class: Option<Class>) -> f64 {
         let channels = Channel::all();

@@ -92,17 +92,21 @@ pub fn markdown(r: &ValidationReport) -> String {
     let _ = writeln!(s, "\n## Worst cases\n");
     for sec in &r.sections {
         if let Some(w) = &sec.worst_case {
+            let at = w
+                .worst
+                .as_ref()
+                .map(|p| {
+                    format!(
+                        " (worst at {} t = {} s: model {}, engine {})",
+                        p.channel, p.t, p.model, p.engine
+                    )
+                })
+                .unwrap_or_default();
             let _ = writeln!(
                 s,
-                "- **{}**: {} — relative error {:.2e} against {:.2e}. Reproduce with \
-                 `sagittal {}` and `sagittal simulate --probe {} {}`.",
-                sec.name,
-                w.label,
-                w.relative_error,
-                w.tolerance,
-                w.case.args,
-                sec.probe,
-                w.case.args.split_once(' ').map(|x| x.1).unwrap_or("")
+                "- **{}**: {} — relative error {:.2e} against {:.2e}{at}. Reproduce with \
+                 `{}` and `{}`.",
+                sec.name, w.label, w.relative_error, w.tolerance, w.model_command, w.engine_command
             );
         }
     }

@@ -35,7 +35,7 @@ use serde::Serialize;
 
 use crate::crosscheck::compare::{dt_sweep, model_values, probe_values};
 use crate::crosscheck::metrics::{
-    channel_stats, convergence, CaseSeries, ChannelStats, Convergence,
+    channel_stats, convergence, CaseSeries, Channel, ChannelStats, Convergence,
 };
 use crate::crosscheck::strategies::{
     motion_cases_every, sample, short_motions, static_cases, BodySpec, CaseJson, CaseSpec, Shape,
@@ -356,6 +356,9 @@ struct CaseResult {
     /// The sweep's worst relative errors, finest dt first.
     sweep_errors: Option<Vec<f64>>,
     sweep_peak: Option<(Vec<f64>, f64)>,
+    /// The case and probe settings `series` was computed with, exactly: what its reproduce
+    /// lines must carry.
+    reproduce: Option<(CaseSpec, ProbeSettings)>,
 }
 
 fn peak_compression(values: &[[f64; crate::crosscheck::metrics::CHANNELS]]) -> f64 {
@@ -373,6 +376,7 @@ fn failed(health: String) -> CaseResult {
         tolerance: 0.0,
         sweep_errors: None,
         sweep_peak: None,
+        reproduce: None,
     }
 }
 
@@ -410,6 +414,8 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         let model_peak = peak_compression(&series[0].model);
         let tolerance = tolerances::FIRST_ORDER_FACTOR * (errors[1] - errors[0]).max(0.0)
             + tolerances::CONSTRAINT_FLOOR;
+        // The reported series is the finest run's (refinement 4).
+        let (finest, dt) = crate::crosscheck::compare::refine(case, tolerances::SWEEP[2], 4);
         return Ok(CaseResult {
             relative_error: errors[0],
             tolerance,
@@ -417,6 +423,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
             health: "ok".into(),
             sweep_errors: Some(errors),
             sweep_peak: Some((peaks, model_peak)),
+            reproduce: Some((finest, ProbeSettings::fixed(dt, plan.settings.iterations))),
         });
     }
     let states = case.states(&body)?;
@@ -449,6 +456,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         health: "ok".into(),
         sweep_errors: None,
         sweep_peak: None,
+        reproduce: Some((case.clone(), plan.settings)),
     })
 }
 
@@ -468,7 +476,49 @@ pub struct WorstCaseJson {
     pub label: String,
     pub relative_error: f64,
     pub tolerance: f64,
+    /// The case as the section was given it (a swept motion: before refinement).
     pub case: CaseJson,
+    /// The model's side, every setting the reported figures were computed with.
+    pub model_command: String,
+    /// The engine's side: the probe with its dt and iteration count, and the case exactly
+    /// as the reported series ran it (a swept motion at its finest sampling).
+    pub engine_command: String,
+    /// Where the worst relative error is, and the two values there.
+    pub worst: Option<WorstPointJson>,
+}
+
+/// The worst channel and instant of a case, as both sides give them.
+#[derive(Debug, Serialize)]
+pub struct WorstPointJson {
+    /// `knee.moment`, `l5s1.compression`, …
+    pub channel: String,
+    /// s
+    pub t: f64,
+    pub model: f64,
+    pub engine: f64,
+    /// |engine − model| over the channel's class scale in the case.
+    pub relative_error: f64,
+}
+
+/// The two command lines that reproduce a series: the model's (`static` or `dynamic` with the
+/// case's arguments) and the probe's (`simulate` with the same arguments and the probe's
+/// settings, so that nothing defaults differently from the run reported).
+fn reproduce_commands(
+    kind: ProbeKind,
+    spec: &CaseSpec,
+    settings: &ProbeSettings,
+) -> (String, String) {
+    let args = spec.to_json().args;
+    let case_args = args.split_once(' ').map(|x| x.1).unwrap_or("");
+    (
+        format!("sagittal {args}"),
+        format!(
+            "sagittal simulate --probe {} --dt {} --iterations {} {case_args}",
+            kind.name(),
+            settings.dt,
+            settings.iterations
+        ),
+    )
 }
 
 #[derive(Debug, Serialize)]
@@ -606,12 +656,33 @@ pub fn run_suite(
             .max_by(|a, b| {
                 (a.relative_error / a.tolerance).total_cmp(&(b.relative_error / b.tolerance))
             })
-            .map(|c| WorstCaseJson {
-                index: c.index,
-                label: c.label.clone(),
-                relative_error: c.relative_error,
-                tolerance: c.tolerance,
-                case: plan.cases[c.index].spec.to_json(),
+            .map(|c| {
+                let r = &results[c.index];
+                let (spec, settings) = r
+                    .reproduce
+                    .clone()
+                    .unwrap_or((plan.cases[c.index].spec.clone(), plan.settings));
+                let (model_command, engine_command) =
+                    reproduce_commands(plan.kind, &spec, &settings);
+                let worst = r.series.as_ref().and_then(|s| {
+                    s.worst_point().map(|(ch, k, rel)| WorstPointJson {
+                        channel: Channel::all()[ch].name(),
+                        t: s.t[k],
+                        model: s.model[k][ch],
+                        engine: s.engine[k][ch],
+                        relative_error: rel,
+                    })
+                });
+                WorstCaseJson {
+                    index: c.index,
+                    label: c.label.clone(),
+                    relative_error: c.relative_error,
+                    tolerance: c.tolerance,
+                    case: plan.cases[c.index].spec.to_json(),
+                    model_command,
+                    engine_command,
+                    worst,
+                }
             });
         if let Some(w) = &worst {
             if let Some(s) = &results[w.index].series {
