@@ -5,6 +5,13 @@
 //! integrates. The output is the motion it actually follows at the sample instants and its
 //! deviation from the prescribed motion.
 //!
+//! The stabilised replay ([`probe_tracking`]) adds PD feedback on the prescribed motion to
+//! the feed-forward torques ([`Feedback`], computed-torque control through rapier's own mass
+//! matrix): open loop, rapier's first-order drift grows with the chain's instability and the
+//! replay leaves a whole lift after about 0.6 s; with feedback it tracks it, and the
+//! discrepancy is the feedback's share of the torque and the tracking error, both first order
+//! in dt.
+//!
 //! Steps: each sampling interval is split into a whole number of steps no longer than the
 //! requested dt, so the probe lands on every sample instant and reports there, never
 //! interpolated. Each step is driven by the torque at its start, from the torques as a
@@ -25,6 +32,56 @@ use std::time::Instant;
 /// replay that has left the motion: its numbers describe another motion, not an error size.
 pub const DIVERGENCE_ANGLE: f64 = 0.5;
 
+/// PD feedback on the prescribed motion in the joints' relative angles q, computed-torque
+/// style: τ = τ_ff + M(q)·(ωn²·(q_ref − q) + 2ζωn·(q̇_ref − q̇)), M rapier's own joint-space
+/// mass matrix (the factorisation its last step left). The feed-forward carries the dynamics,
+/// the feedback only the integration error, and through M every mode of the error closes like
+/// a unit second-order system of natural frequency `natural_frequency` and damping ratio
+/// `damping_ratio` — gains scaled by each joint's own inertia alone are not enough: the knee's
+/// relative angle, say, is driven against the light lower leg, not the body above it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Feedback {
+    /// rad/s.
+    pub natural_frequency: f64,
+    pub damping_ratio: f64,
+}
+
+impl Feedback {
+    /// ωn = 20 rad/s, ζ = 1. How they were chosen: ωn well above the lift's own frequencies
+    /// (a 1 s Slote–Stone lift has its content below 2π rad/s) so the feedback corrects the
+    /// drift within ~0.2 s, and far below the integrator's limit (semi-implicit Euler on
+    /// a PD loop needs 2ζ·ωn·dt < 2 and ωn·dt < 2: 0.04 and 0.02 at dt = 1 ms); critical
+    /// damping so the correction does not overshoot.
+    pub const DEFAULT: Feedback = Feedback {
+        natural_frequency: 20.0,
+        damping_ratio: 1.0,
+    };
+
+    /// Rejects a non-finite or non-positive frequency, a negative or non-finite damping
+    /// ratio, and a frequency above 1000 rad/s (an absurd gain for a human lift, and one the
+    /// integrator cannot follow at the default dt).
+    pub fn validate(&self) -> Result<Self, SimError> {
+        if !(self.natural_frequency.is_finite()
+            && self.natural_frequency > 0.0
+            && self.natural_frequency <= 1000.0)
+        {
+            return Err(SimError::invalid(
+                "natural frequency",
+                self.natural_frequency,
+                "a finite feedback frequency in rad/s, above 0 and at most 1000",
+            ));
+        }
+        if !(self.damping_ratio.is_finite() && (0.0..=100.0).contains(&self.damping_ratio)) {
+            return Err(SimError::invalid(
+                "damping ratio",
+                self.damping_ratio,
+                "a finite damping ratio from 0 to 100",
+            ));
+        }
+        Ok(*self)
+    }
+}
+
 /// The motion the replay followed, at the sample instants.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Followed {
@@ -34,11 +91,20 @@ pub struct Followed {
     pub angle_deviation: Vec<f64>,
     /// max over links of |ω_followed − ω_prescribed|, rad/s, per instant.
     pub omega_deviation: Vec<f64>,
+    /// With feedback: max over joints of |τ_feedback| over the largest |τ_ff| of the run, at
+    /// the step that starts at each instant (zero at the first, where the state is exact);
+    /// empty without feedback.
+    pub feedback_share: Vec<f64>,
 }
 
 impl Followed {
     pub fn max_angle_deviation(&self) -> f64 {
         self.angle_deviation.iter().copied().fold(0.0, f64::max)
+    }
+
+    /// The largest feedback share over the run (0 without feedback).
+    pub fn max_feedback_share(&self) -> f64 {
+        self.feedback_share.iter().copied().fold(0.0, f64::max)
     }
 }
 
@@ -96,13 +162,46 @@ fn check_sampled(rows: &[Vec<f64>], samples: usize, joints: usize) -> Result<(),
     Ok(())
 }
 
-// Parallel per-joint arrays (angles, torques, bodies) are indexed by the joint number.
-#[allow(clippy::needless_range_loop)]
 /// Replays `motion` driven by `torques`, reporting at the motion's sample instants.
 pub fn probe_along(
     chain: &Chain,
     motion: &[ChainSample],
     torques: Torques<'_>,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<Followed>, SimError> {
+    replay(chain, motion, torques, None, settings)
+}
+
+/// The stabilised replay: `motion` driven by the feed-forward `torques` plus `feedback` on
+/// the prescribed state from `reference` (every moving link's state at any time, as
+/// [`crate::Between::Exact`] takes it) at each step's start.
+pub fn probe_tracking(
+    chain: &Chain,
+    motion: &[ChainSample],
+    torques: Torques<'_>,
+    reference: &dyn Fn(f64) -> ChainSample,
+    feedback: Feedback,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<Followed>, SimError> {
+    let feedback = feedback.validate()?;
+    replay(
+        chain,
+        motion,
+        torques,
+        Some((reference, feedback)),
+        settings,
+    )
+}
+
+type Tracking<'a> = Option<(&'a dyn Fn(f64) -> ChainSample, Feedback)>;
+
+// Parallel per-joint arrays (angles, torques, bodies) are indexed by the joint number.
+#[allow(clippy::needless_range_loop)]
+fn replay(
+    chain: &Chain,
+    motion: &[ChainSample],
+    torques: Torques<'_>,
+    tracking: Tracking<'_>,
     settings: &ProbeSettings,
 ) -> Result<ProbeReport<Followed>, SimError> {
     let settings = settings.validate()?;
@@ -136,6 +235,15 @@ pub fn probe_along(
     let mut samples = Vec::with_capacity(motion.len());
     let mut angle_deviation = Vec::with_capacity(motion.len());
     let mut omega_deviation = Vec::with_capacity(motion.len());
+    let mut feedback_share = Vec::new();
+    let gains: Option<(f64, f64)> = tracking.map(|(_, f)| {
+        let w = f.natural_frequency;
+        (w * w, 2.0 * f.damping_ratio * w)
+    });
+    // The run's largest feed-forward torque and, per instant, the largest feedback torque of
+    // the step that starts there: their ratio is the feedback's share.
+    let mut largest_ff: f64 = 0.0;
+    let mut feedback_at: Vec<f64> = Vec::new();
     let mut health = Health::Ok;
     // Angles read from rapier's rotations are in (−π, π]; unwrap them along the run.
     let mut unwrapped = first.angle.clone();
@@ -217,6 +325,47 @@ pub fn probe_along(
                     row
                 }
             };
+            let mut row = row;
+            let feed_forward_peak = row.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let mut largest_fb: f64 = 0.0;
+            // The feedback needs M, which rapier factors during a step: none before the first,
+            // where the state is the prescribed one and the error zero anyway.
+            if let (Some((reference, _)), Some((kp, kd)), true) = (tracking, gains, steps > 0) {
+                let t = s.t + step as f64 * dt;
+                let r = reference(t);
+                let rel_ref = ChainSample::relative(&r.angle);
+                let rel_ref_w = ChainSample::relative(&r.omega);
+                let angle: Vec<f64> = (0..n)
+                    .map(|i| mb.cw.world.bodies[mb.cw.links[i]].rotation().angle())
+                    .collect();
+                let omega: Vec<f64> = (0..n)
+                    .map(|i| mb.cw.world.bodies[mb.cw.links[i]].angvel())
+                    .collect();
+                let rel = ChainSample::relative(&angle);
+                let rel_w = ChainSample::relative(&omega);
+                let mut wanted = nalgebra::DVector::<f64>::zeros(mb.ndofs);
+                for j in 0..n {
+                    let turn = std::f64::consts::TAU;
+                    // The angle error wrapped to (−π, π]: rapier's rotations are wrapped.
+                    let e = (rel_ref[j] - rel[j] + turn / 2.0).rem_euclid(turn) - turn / 2.0;
+                    wanted[mb.dofs[j].0] = kp * e + kd * (rel_ref_w[j] - rel_w[j]);
+                }
+                // M·x = P⁻¹·L·(U·x) from rapier's factorisation P·M = L·U.
+                let lu = mb.multibody().inv_augmented_mass();
+                let mut fb = lu.l() * (lu.u() * wanted);
+                lu.p().inv_permute_rows(&mut fb);
+                for j in 0..n {
+                    let f = fb[mb.dofs[j].0];
+                    largest_fb = largest_fb.max(f.abs());
+                    row[j] += f;
+                }
+            }
+            if tracking.is_some() {
+                largest_ff = largest_ff.max(feed_forward_peak);
+                if step == 0 {
+                    feedback_at.push(largest_fb);
+                }
+            }
             for j in 0..n {
                 let tau = row[j];
                 let child = mb.cw.links[j];
@@ -259,6 +408,14 @@ pub fn probe_along(
         },
         wall_time: started.elapsed(),
     };
+    if tracking.is_some() && !feedback_at.is_empty() {
+        // The last instant starts no step: its share is that of the step ending there's start.
+        feedback_at.push(*feedback_at.last().expect("not empty"));
+        feedback_share = feedback_at
+            .iter()
+            .map(|f| if largest_ff > 0.0 { f / largest_ff } else { *f })
+            .collect();
+    }
     let ok = health.is_ok();
     Ok(ProbeReport {
         metadata,
@@ -267,6 +424,7 @@ pub fn probe_along(
             samples,
             angle_deviation,
             omega_deviation,
+            feedback_share,
         }),
     })
 }

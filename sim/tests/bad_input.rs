@@ -103,3 +103,26 @@ fn a_trajectory_that_is_not_the_samples_own_is_refused_and_a_failing_torque_sour
     );
     assert!(r.output.is_none());
 }
+
+/// Feedback gains that are zero, negative, non-finite or absurd are named, not run.
+#[test]
+fn bad_feedback_gains_are_named() {
+    use sagittal_sim::replay::Feedback;
+    for (w, z, field) in [
+        (0.0, 1.0, "natural frequency"),
+        (-5.0, 1.0, "natural frequency"),
+        (f64::NAN, 1.0, "natural frequency"),
+        (1e6, 1.0, "natural frequency"),
+        (20.0, -1.0, "damping ratio"),
+        (20.0, f64::INFINITY, "damping ratio"),
+    ] {
+        let e = Feedback {
+            natural_frequency: w,
+            damping_ratio: z,
+        }
+        .validate()
+        .unwrap_err();
+        assert!(e.to_string().contains(field), "{e}");
+    }
+    assert!(Feedback::DEFAULT.validate().is_ok());
+}

@@ -365,3 +365,82 @@ fn the_constraint_probe_at_its_defaults_converges_and_its_end_samples_are_not_it
         errors[last]
     );
 }
+
+/// The stabilised replay on a whole lift, against the open loop: the same lift, the same
+/// feed-forward torques (the inverse probe's joint moments at every step), once without and
+/// once with PD feedback on the prescribed motion. Open loop the chain leaves the motion
+/// (the test above); with feedback it tracks the whole second, and both discrepancies — the
+/// tracking error and the feedback's share of the torque — shrink as dt halves, since all the
+/// feedback has to correct is rapier's first-order integration error.
+#[test]
+fn the_stabilised_replay_tracks_the_whole_lift_the_open_loop_leaves() {
+    let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, PERIOD, DTS[0]);
+    let chain = Chain::from_body(&male50(), LOAD).unwrap();
+    let samples = sagittal_sim::body::chain_motion(&motion);
+    let state = |t: f64| {
+        ChainSample::from_link_motion(t, &cycloidal_state(STOOP_FROM, STOOP_TO, PERIOD, t))
+    };
+    let mut inverse = sagittal_sim::inverse::InverseProbe::new(
+        &chain,
+        &ProbeSettings::default_for(ProbeKind::Inverse),
+    )
+    .unwrap();
+    let torques = std::cell::RefCell::new(move |t: f64| -> Vec<f64> {
+        inverse
+            .loads_at(&state(t))
+            .map(|l| l.iter().map(|j| j.moment).collect())
+            .unwrap_or_else(|| vec![f64::NAN; 7])
+    });
+    let at = |t: f64| (torques.borrow_mut())(t);
+
+    let open = sagittal_sim::replay::probe_along(
+        &chain,
+        &samples,
+        sagittal_sim::replay::Torques::Exact(&at),
+        &ProbeSettings::fixed(1e-3, 1),
+    )
+    .unwrap();
+    assert!(
+        matches!(open.health, Health::Diverged { .. }),
+        "{:?}",
+        open.health
+    );
+
+    let mut deviations = vec![];
+    let mut shares = vec![];
+    for &dt in &DTS {
+        let r = sagittal_sim::replay::probe_tracking(
+            &chain,
+            &samples,
+            sagittal_sim::replay::Torques::Exact(&at),
+            &state,
+            sagittal_sim::replay::Feedback::DEFAULT,
+            &ProbeSettings::fixed(dt, 1),
+        )
+        .unwrap();
+        assert!(r.health.is_ok(), "dt {dt}: {}", r.health.describe());
+        let f = r.output.unwrap();
+        assert_eq!(f.feedback_share.len(), samples.len());
+        deviations.push(f.max_angle_deviation());
+        shares.push(f.max_feedback_share());
+    }
+    let fmt = |e: &[f64]| e.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>();
+    let (p_dev, p_share) = (
+        observed_order(&DTS, &deviations),
+        observed_order(&DTS, &shares),
+    );
+    eprintln!(
+        "stabilised replay: angle deviation {:?} (order {p_dev:.2}), feedback share {:?} (order {p_share:.2})",
+        fmt(&deviations),
+        fmt(&shares)
+    );
+    // Tracking: the whole lift within a small angle at dt = 1 ms. First order: the feedback
+    // removes rapier's first-order drift, so both discrepancies fall at its order (0.8 keeps a
+    // stalled one failing, as for the other probes).
+    assert!(
+        deviations[2] < 1e-2,
+        "deviation {:e} rad at 1 ms",
+        deviations[2]
+    );
+    assert!(p_dev > 0.8 && p_share > 0.8, "orders {p_dev}, {p_share}");
+}
