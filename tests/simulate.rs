@@ -258,6 +258,41 @@ fn bad_probe_settings_are_one_line_naming_the_option_with_exit_code_2() {
             "--iterations",
             "-3",
         ),
+        (
+            vec!["--probe", "constraint", "--iterations", "1000000"],
+            "--iterations",
+            "1000000",
+        ),
+        (
+            vec!["--probe", "constraint", "--dt", "1e9"],
+            "--dt",
+            "1000000000",
+        ),
+        (
+            vec!["--probe", "constraint", "--tolerance", "0"],
+            "--tolerance",
+            "0",
+        ),
+        (
+            vec!["--probe", "constraint", "--tolerance", "-1e-6"],
+            "--tolerance",
+            "-0.000001",
+        ),
+        (
+            vec!["--probe", "constraint", "--tolerance", "inf"],
+            "--tolerance",
+            "inf",
+        ),
+        (
+            vec!["--probe", "constraint", "--tolerance", "0.5"],
+            "--tolerance",
+            "0.5",
+        ),
+        (
+            vec!["--probe", "inverse", "--tolerance", "1e-6"],
+            "--tolerance",
+            "1e-6",
+        ),
         (vec!["--probe", "forward"], "--probe", "forward"),
     ] {
         let args = [&["simulate"][..], &extra, &posture].concat();
