@@ -7,7 +7,8 @@
 mod common;
 
 use common::*;
-use sagittal_model::{evaluate, Fault, JointLoads, LinkMotion, Options, Vec2};
+use sagittal_model::evaluation::evaluate;
+use sagittal_model::{Fault, JointLoads, LinkMotion, Options, Vec2};
 use sagittal_sim::{probe_body, ProbeKind, ProbeSettings};
 
 /// Largest joint-load difference relative to the largest load of its kind (forces, moments).
