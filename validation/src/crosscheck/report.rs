@@ -54,16 +54,28 @@ pub fn summary(r: &ValidationReport) -> String {
 pub fn markdown(r: &ValidationReport) -> String {
     let mut s = String::new();
     let m = &r.metadata;
+    // Cases per kind over the sections (a posture checked by two probes counts twice): the
+    // sections are named `<probe>-static` and `<probe>-motion`.
+    let counted = |kind: &str| -> usize {
+        r.sections
+            .iter()
+            .filter(|sec| sec.name.ends_with(kind))
+            .map(|sec| sec.cases)
+            .sum()
+    };
     let _ = writeln!(s, "# sagittal validation report\n");
     let _ = writeln!(
         s,
-        "**Overall: {}.** Seed {}, {} random static cases{}, sagittal {}, rapier2d {} ({}). \
+        "**Overall: {}.** Seed {}, {} random static cases{}; checked: {} static cases and {} \
+         motions over all sections. sagittal {}, rapier2d {} ({}). \
          Wall time is in `timing.json` (kept out of `report.json`, which is byte-identical for \
          the same arguments).\n",
         verdict(r.pass),
         m.seed,
         m.cases,
         if m.thorough { " (thorough: ×5)" } else { "" },
+        counted("static"),
+        counted("motion"),
         m.sagittal_version,
         m.rapier_version,
         m.precision
