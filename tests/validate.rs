@@ -98,6 +98,19 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     }
     let md = std::fs::read_to_string(a.join("report.md")).unwrap();
     assert!(md.contains("Overall: PASS") && md.contains("Table 3"));
+    // The header counts both kinds of case; the report says what a relative error is
+    // relative to, and every worst-case engine line names its probe settings.
+    assert!(md.contains("static cases and") && md.contains("motions over all sections"));
+    assert!(md.contains("A relative error is |engine − model| over the scale"));
+    for line in md
+        .lines()
+        .filter(|l| l.contains("sagittal simulate --probe"))
+    {
+        assert!(
+            line.contains(" --dt ") && line.contains(" --iterations "),
+            "{line}"
+        );
+    }
     // Case study 1 beside the project's values, in the summary and on the page.
     assert!(md.contains("Case study 1, Fig. 5") && md.contains("dynamic 40 deg/s"));
     assert!(html.contains("Fig. 5 (case study 1)") && html.matches("<svg").count() >= 5);
