@@ -12,7 +12,9 @@
 
 use std::process::Command;
 
-use sagittal_model::critical::checks::{is_above_floor, is_balanced, links_clear, posture_checks};
+use sagittal_model::critical::checks::{
+    is_above_floor, is_balanced, links_clear, posture_checks, PostureChecks,
+};
 use sagittal_model::critical::clearance::{
     capsules_intersect, capsules_intersect_fast, AMBIGUITY, CAPSULE_RADIUS_FRACTION,
 };
@@ -318,6 +320,103 @@ fn reported_postures_reevaluate_to_the_reported_figures() {
 }
 
 /// The smallest `x` in [a, b] with `pred(x)` true, for `pred` false at `a` and true at `b`.
+/// The reported postures of every band of each of the six ranges at 10° (the rules are the
+/// same at any increment; 10° keeps the six sweeps to about a second), as `(range, band's
+/// low end, role, posture)` with the role "worst", "most favourable" or "safe in every".
+fn reported_postures(load: f64) -> Vec<(LiftRange, f64, &'static str, Posture)> {
+    let b = body(Sex::Male);
+    let options = Options::default();
+    let mut out = Vec::new();
+    for range in LiftRange::ALL {
+        let spec = SweepSpec::new(
+            range,
+            Increments::uniform(10.0).unwrap(),
+            0.05,
+            Some(load),
+            ClearancePairs::LateralArms,
+            0,
+        )
+        .unwrap();
+        let r = sweep(&b, &options, &spec, &|_, _| {}).unwrap();
+        for band in &r.bands {
+            for (role, x) in [
+                ("worst", band.worst),
+                ("most favourable", band.best),
+                ("safe in every", band.safe_in_every),
+            ] {
+                if let Some(x) = x {
+                    out.push((range, band.band.low, role, x.posture));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Lifts only: in every band of each of the six ranges, the worst, the most favourable and
+/// the safe-in-every postures re-evaluate through the static model with every posture check
+/// true — the load in front of L5/S1 and the whole hand above the floor included. (Under
+/// the earlier rules the most favourable posture of every floor–knuckle band at 200 N had the
+/// grip behind L5/S1 and the hand through the floor.) The worst and the safe-in-every
+/// postures have an extensor L5/S1 moment; for the most favourable ones see the next test.
+#[test]
+fn every_band_of_every_range_reports_lifts_that_pass_every_check() {
+    let b = body(Sex::Male);
+    let options = Options::default();
+    let load = 200.0;
+    let reported = reported_postures(load);
+    for range in LiftRange::ALL {
+        assert!(
+            reported.iter().any(|r| r.0 == range),
+            "{range:?}: no posture reported"
+        );
+    }
+    for (range, low, role, p) in reported {
+        let e = evaluate_static(&b, &p, load, &options).unwrap();
+        let angles = resolve_posture(&b, &p, &options).unwrap();
+        let c = posture_checks(
+            &b,
+            &e.kinematics,
+            &angles,
+            p.theta8,
+            load,
+            ClearancePairs::LateralArms,
+        );
+        assert!(c.all(), "{range:?} band {low:.2} {role} {p:?}: {c:?}");
+        if role != "most favourable" {
+            assert!(
+                !e.l5s1.flexor_moment,
+                "{range:?} band {low:.2} {role} {p:?}: flexor moment {}",
+                e.l5s1.moment
+            );
+        }
+    }
+}
+
+/// The rules of docs/model.md do not yet make every most favourable posture extensor: in
+/// the bands near reach height of floor–reach, knuckle–reach and shoulder–reach the most
+/// favourable posture leans back 20° (θ8 = 110°, the trunk range's limit) with the arm
+/// raised, the grip just forward of L5/S1, and at 200 N its L5/S1 moment is flexor (about
+/// −16 N·m): the erector spinae are slack, the compression is the axial force alone and the
+/// safe load comes out near 5.6 kN. The lift rule (grip forward of L5/S1) passes it. Ignored
+/// until the model says which rule excludes it (an extensor moment at the load, say); run
+/// with `--ignored` to see it fail.
+#[test]
+#[ignore = "docs/model.md's lift rule admits leaning-back overhead postures with a flexor moment"]
+fn no_reported_posture_has_a_flexor_moment() {
+    let b = body(Sex::Male);
+    let options = Options::default();
+    let load = 200.0;
+    for (range, low, role, p) in reported_postures(load) {
+        let e = evaluate_static(&b, &p, load, &options).unwrap();
+        assert!(
+            !e.l5s1.flexor_moment,
+            "{range:?} band {low:.2} {role} {p:?}: flexor moment {}",
+            e.l5s1.moment
+        );
+    }
+}
+
 fn bisect(mut a: f64, mut b: f64, pred: impl Fn(f64) -> bool) -> f64 {
     assert!(!pred(a) && pred(b));
     for _ in 0..200 {
@@ -391,7 +490,7 @@ fn balance_rule_just_inside_and_just_outside_toe_and_heel() {
 }
 
 #[test]
-fn floor_rule_for_the_grip_and_for_a_joint() {
+fn floor_rule_for_the_whole_hand_and_for_a_joint() {
     let b = body(Sex::Male);
     let o = Options::default();
     let floor = -b.anthropometry.ankle_height;
@@ -404,13 +503,16 @@ fn floor_rule_for_the_grip_and_for_a_joint() {
         theta6: t5,
         theta7: t7,
     };
-    // The hand pointing down: the grip is the lowest point; find where it meets the floor.
-    let grip_above = |t5: f64| kinematics(&b, &squat(t5, t5), &o).grip.y >= floor;
-    let edge = bisect(-90.0, -10.0, grip_above);
+    // The hand pointing down: its distal end is the lowest point; find where it meets the
+    // floor. Just past that edge the grip is still above the floor, so a rule that tested the
+    // grip only would pass the posture: the whole hand must be above it.
+    let tip_above = |t5: f64| kinematics(&b, &squat(t5, t5), &o).fingertip.y >= floor;
+    let edge = bisect(-90.0, -10.0, tip_above);
     let inside = kinematics(&b, &squat(edge + 1e-7, edge + 1e-7), &o);
     let outside = kinematics(&b, &squat(edge - 1e-7, edge - 1e-7), &o);
     assert!(is_above_floor(&inside) && !is_above_floor(&outside));
-    assert!(outside.grip.y < floor && outside.grip.y > floor - 1e-6);
+    assert!(outside.fingertip.y < floor && outside.fingertip.y > floor - 1e-6);
+    assert!(outside.grip.y > floor + 0.01, "grip at {}", outside.grip.y);
     // The hand pointing up: the wrist, a joint, goes below the floor while the grip stays
     // above it, and that fails the rule too.
     let wrist_above = |t5: f64| {
@@ -653,7 +755,7 @@ fn cli_critical_postures_reevaluate_through_static() {
             let c = s["l5s1"]["compression"].as_f64().unwrap();
             assert!(close(c, w["compression"].as_f64().unwrap(), 1e-9), "{p}");
             assert_eq!(s["grip_height"], w["grip_height"], "{p}");
-            for check in ["within_rom", "balanced", "links_clear", "above_floor"] {
+            for check in PostureChecks::NAMES {
                 assert_eq!(s["posture_checks"][check], true, "{p} {check}");
             }
             if let Some(w) = w["max_load"].as_f64() {
@@ -682,7 +784,7 @@ fn static_json_reports_grip_height_and_posture_checks() {
     let b = body(Sex::Male);
     let heights = ReferenceHeights::of(&b);
     assert_eq!(s["grip_height"].as_f64().unwrap(), heights.knuckle);
-    for check in ["within_rom", "balanced", "links_clear", "above_floor"] {
+    for check in PostureChecks::NAMES {
         assert_eq!(s["posture_checks"][check], true, "{check}");
     }
     // Outside the ranges of motion (accepted on request) and leaning far forward.
@@ -707,6 +809,25 @@ fn static_json_reports_grip_height_and_posture_checks() {
     ]);
     assert_eq!(s["posture_checks"]["within_rom"], true);
     assert_eq!(s["posture_checks"]["balanced"], false);
+    assert_eq!(s["posture_checks"]["load_in_front"], true);
+    // The arms swung back between the legs: the grip behind L5/S1, not a lift.
+    let s = json(&[
+        "static",
+        "--posture",
+        "90,90,45,-150,-145,-140",
+        "--load",
+        "200",
+        "--json",
+    ]);
+    assert_eq!(s["posture_checks"]["load_in_front"], false);
+    assert_eq!(s["posture_checks"]["balanced"], true);
+    let notes = s["messages"].as_array().unwrap();
+    assert!(
+        notes
+            .iter()
+            .any(|m| m.as_str().unwrap().contains("load behind L5/S1")),
+        "{notes:?}"
+    );
 }
 
 #[test]
@@ -726,4 +847,35 @@ fn reference_heights_are_ordered_and_from_the_standing_body() {
         assert!(lo < hi, "{}", r.name());
         assert_eq!(LiftRange::from_name(r.name()).unwrap(), r);
     }
+}
+
+/// Every posture of the paper's Table 3 and of case study 1 (the stoop lift, trunk 0° to
+/// 80°, every degree) lies inside the ranges of motion, under either trunk split: the ranges
+/// admit the paper's own postures (row 3's knee, 140°, on its limit). A range narrower than
+/// docs/model.md's, or a wrongly signed L5/S1 angle under the pelvic rhythm, refuses one.
+#[test]
+fn table3_and_case_study_1_postures_are_inside_the_ranges_of_motion() {
+    use sagittal_model::posture::{range_of_motion_violation, within_ranges_of_motion};
+    use sagittal_validation::paper::{fig5, TABLE3};
+    let body = body(Sex::Male);
+    let l = body.anthropometry.lengths;
+    let mut postures: Vec<Posture> = TABLE3
+        .iter()
+        .map(|r| Posture::from_array(r.posture).unwrap())
+        .collect();
+    postures.extend((0..=80).map(|a| fig5::stoop(a as f64)));
+    for split in [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm] {
+        for p in &postures {
+            let angles = p.link_angles(split, l.pelvis, l.torso);
+            assert!(
+                within_ranges_of_motion(&angles, p.theta8),
+                "{p:?} under {split:?}: {:?}",
+                range_of_motion_violation(&angles, p.theta8)
+            );
+        }
+    }
+    // Row 3's knee is on the limit: 200° − 60° = 140°.
+    let knee =
+        &sagittal_model::posture::RANGES_OF_MOTION[sagittal_model::posture::range_index::KNEE];
+    assert_eq!(TABLE3[2].posture[1] - TABLE3[2].posture[0], knee.max);
 }
