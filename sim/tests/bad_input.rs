@@ -27,8 +27,14 @@ fn bad_settings_are_named() {
         (1e-3, 0, "iterations"),
     ] {
         for kind in [ProbeKind::Inverse, ProbeKind::Constraint] {
-            let e = probe_body(kind, &body, 0.0, &motion, &ProbeSettings { dt, iterations })
-                .unwrap_err();
+            let e = probe_body(
+                kind,
+                &body,
+                0.0,
+                &motion,
+                &ProbeSettings::fixed(dt, iterations),
+            )
+            .unwrap_err();
             assert_eq!(field(e), expected);
         }
         let e = replay_body(
@@ -36,7 +42,7 @@ fn bad_settings_are_named() {
             0.0,
             &motion,
             &[[0.0; 7]],
-            &ProbeSettings { dt, iterations },
+            &ProbeSettings::fixed(dt, iterations),
         )
         .unwrap_err();
         assert_eq!(field(e), expected);
@@ -68,10 +74,7 @@ fn bad_settings_are_named() {
 fn a_trajectory_that_is_not_the_samples_own_is_refused_and_a_failing_torque_source_reported() {
     let body = male50();
     let motion = cycloidal_motion(STOOP_FROM, STOOP_TO, 1.0, 0.5);
-    let settings = ProbeSettings {
-        dt: 1e-2,
-        iterations: 10,
-    };
+    let settings = ProbeSettings::fixed(1e-2, 10);
     // The samples are the report's instants and the trajectory fills the gaps: a trajectory
     // 1° off at the first sample describes another motion.
     let other = |t| {
@@ -99,4 +102,27 @@ fn a_trajectory_that_is_not_the_samples_own_is_refused_and_a_failing_torque_sour
         r.health
     );
     assert!(r.output.is_none());
+}
+
+/// Feedback gains that are zero, negative, non-finite or absurd are named, not run.
+#[test]
+fn bad_feedback_gains_are_named() {
+    use sagittal_sim::replay::Feedback;
+    for (w, z, field) in [
+        (0.0, 1.0, "natural frequency"),
+        (-5.0, 1.0, "natural frequency"),
+        (f64::NAN, 1.0, "natural frequency"),
+        (1e6, 1.0, "natural frequency"),
+        (20.0, -1.0, "damping ratio"),
+        (20.0, f64::INFINITY, "damping ratio"),
+    ] {
+        let e = Feedback {
+            natural_frequency: w,
+            damping_ratio: z,
+        }
+        .validate()
+        .unwrap_err();
+        assert!(e.to_string().contains(field), "{e}");
+    }
+    assert!(Feedback::DEFAULT.validate().is_ok());
 }

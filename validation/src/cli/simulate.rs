@@ -24,10 +24,17 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "DT", allow_hyphen_values = true)]
     pub dt: Option<String>,
 
-    /// Solver iterations per step (default 1000 for constraint; inverse and replay have no
-    /// constraints to iterate on and do not use it).
+    /// Solver iterations per step, exactly (constraint only; inverse and replay have no
+    /// constraints to iterate on and do not use it). Without it the constraint probe iterates
+    /// until converged: from 4000, doubling until the joint loads change by less than
+    /// --tolerance, its achieved residual in the metadata; with both, the doubling starts here.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub iterations: Option<String>,
+
+    /// The constraint probe's convergence tolerance, relative to the largest load (default
+    /// 1e-6): it refuses (exit code 1) if the loads still change by more at 64000 iterations.
+    #[arg(long, value_name = "REL", allow_hyphen_values = true)]
+    pub tolerance: Option<String>,
 
     #[command(flatten)]
     pub body: BodyArgs,
@@ -65,7 +72,7 @@ pub struct SimulateArgs {
     pub output: OutputArgs,
 }
 
-/// A sim input error as the CLI names it: `--dt`, `--iterations`, `--probe`.
+/// A sim input error as the CLI names it: `--dt`, `--iterations`, `--tolerance`, `--probe`.
 pub fn option_error(e: SimError) -> ModelError {
     match e {
         SimError::Invalid {
@@ -74,7 +81,7 @@ pub fn option_error(e: SimError) -> ModelError {
             expected,
         } => {
             let field = match field.as_str() {
-                "dt" | "iterations" | "probe" => format!("--{field}"),
+                "dt" | "iterations" | "tolerance" | "probe" => format!("--{field}"),
                 _ => field,
             };
             ModelError::new(field, value, expected)
@@ -111,6 +118,7 @@ pub fn probe_settings(
     probe: &str,
     dt: Option<&str>,
     iterations: Option<&str>,
+    tolerance: Option<&str>,
 ) -> Result<(ProbeKind, ProbeSettings), ModelError> {
     let kind = ProbeKind::from_str(probe.trim()).map_err(option_error)?;
     let mut settings = ProbeSettings::default_for(kind);
@@ -132,6 +140,18 @@ pub fn probe_settings(
             settings.iterations as f64,
             MAX_ITERATIONS,
         )?;
+        // An explicit count is a fixed count unless a tolerance asks for convergence.
+        settings.convergence = None;
+    }
+    if let Some(tol) = tolerance {
+        if kind != ProbeKind::Constraint {
+            return Err(ModelError::new(
+                "--tolerance",
+                tol,
+                "no value: only the constraint probe iterates to a tolerance",
+            ));
+        }
+        settings.convergence = Some(parse_number("--tolerance", tol)?);
     }
     let settings = settings.validate().map_err(option_error)?;
     Ok((kind, settings))

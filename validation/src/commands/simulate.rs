@@ -3,8 +3,9 @@
 //! output of the model can be put beside the engine's with nothing but the CLI.
 //!
 //! What comes from where. The joint loads are the probe's (rapier's machinery, crate `sim`).
-//! The L5/S1 figures are the probe's L5/S1 force and moment put through the model's muscle
-//! rule ([`sagittal_model::compression::l5s1`]), the same rule the model's report uses. The
+//! The L5/S1 figures are the probe's own: its L5/S1 force and moment resolved along its own
+//! torso body's orientation by the sim's statement of the erector rule
+//! ([`sagittal_sim::L5S1Stress`]), never the model's rule, so that they check it. The
 //! joint positions and the link table are the model's geometry of the posture (the probes
 //! report loads only); the link states (θ, ω, α) are the motion's, the model's *inputs*.
 //!
@@ -19,13 +20,13 @@
 use std::io::Write;
 
 use anyhow::Result;
-use sagittal_model::compression::l5s1;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::motion_analysis::{link_motions, DynamicAnalysis, Instant};
 use sagittal_model::{
-    Body, Evaluation, Joint, JointLoads, Kinematics, L5S1Shares, Link, LinkMotion, ModelError,
-    Options, SafeLoadInterval, Vec2,
+    Body, Evaluation, Kinematics, L5S1Shares, LinkMotion, ModelError, Options, SafeLoadInterval,
+    Vec2, L5S1,
 };
+use sagittal_sim::BodyLoads;
 use serde::Serialize;
 
 use crate::cli::inputs::{self, with_posture_hint};
@@ -96,11 +97,11 @@ pub struct SimulateFailure {
 }
 
 /// An instant's evaluation with the probe's loads: the model's geometry of the posture, the
-/// probe's total joint loads, and L5/S1 from them by the model's muscle rule.
+/// probe's total joint loads, and the probe's L5/S1 stress, checked against the limit.
 fn probe_evaluation(
     body: &Body,
     motion: &LinkMotion,
-    loads: &JointLoads,
+    probe: &BodyLoads,
     load: f64,
     options: &Options,
     moving: bool,
@@ -112,17 +113,21 @@ fn probe_evaluation(
     } else {
         Kinematics::at_rest(body, motion, Vec2::zeros(), options.formulation, None)
     };
-    let j = Joint::L5S1.index();
+    let limit = options.limit.newtons(body.anthropometry.sex);
+    let stress = &probe.l5s1;
     Evaluation {
         kinematics,
         load,
-        loads: *loads,
-        l5s1: l5s1(
-            loads.force[j],
-            loads.moment[j],
-            kinematics.direction[Link::Torso.index()],
-            options.limit.newtons(body.anthropometry.sex),
-        ),
+        loads: probe.loads,
+        l5s1: L5S1 {
+            moment: stress.moment,
+            muscle_force: stress.muscle_force,
+            compression: stress.compression,
+            shear: stress.shear,
+            limit,
+            within_limit: stress.compression <= limit,
+            flexor_moment: stress.moment < 0.0,
+        },
         l5s1_shares: L5S1Shares::NOT_SPLIT,
     }
 }
@@ -157,8 +162,12 @@ fn report_failure(run: &ProbeRun, json: bool, out: &mut dyn Write) -> Result<()>
 /// `sagittal simulate`.
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.output.units.into();
-    let (kind, settings) =
-        probe_settings(&args.probe, args.dt.as_deref(), args.iterations.as_deref())?;
+    let (kind, settings) = probe_settings(
+        &args.probe,
+        args.dt.as_deref(),
+        args.iterations.as_deref(),
+        args.tolerance.as_deref(),
+    )?;
     let body = inputs::body(&args.body, &args.choices, units)?;
     let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
     options.formulation = inputs::formulation(args.dynamics.formulation);
@@ -174,8 +183,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         let Some(loads) = &run.loads else {
             return report_failure(&run, args.output.json, out);
         };
-        let evaluation =
-            probe_evaluation(&body, &states[0].1, &loads[0].loads, load, &options, false);
+        let evaluation = probe_evaluation(&body, &states[0].1, &loads[0], load, &options, false);
         let case = StaticCase {
             command: "simulate",
             body: &body,
@@ -229,7 +237,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         .map(|(&(t, m), l)| Instant {
             t,
             motion: m,
-            evaluation: probe_evaluation(&body, &m, &l.loads, load, &options, true),
+            evaluation: probe_evaluation(&body, &m, l, load, &options, true),
         })
         .collect();
     let peak = sagittal_model::motion_analysis::peak_index(&instants);

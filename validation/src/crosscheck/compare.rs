@@ -1,13 +1,14 @@
 //! The comparison layer: one case evaluated by the model and by an engine probe on the same
 //! inputs, as [`CaseSeries`] channel values per instant. The model's numbers come from
-//! `sagittal_model`, the engine's from `sagittal_sim`; the L5/S1 compression of both goes
-//! through the model's one muscle rule. Nothing here computes mechanics.
+//! `sagittal_model`, the engine's from `sagittal_sim`; each side's L5/S1 compression is its
+//! own (the engine's from its own L5/S1 load and torso orientation). Nothing here computes
+//! mechanics.
 
 use sagittal_model::motion_analysis::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
-    l5s1_from_loads, probe_body_along, replay_body, replay_body_along, Health, ProbeKind,
-    ProbeMetadata, ProbeSettings,
+    probe_body_along, replay_body, replay_body_along, Health, ProbeKind, ProbeMetadata,
+    ProbeSettings,
 };
 
 use crate::crosscheck::metrics::{channel_values, CaseSeries, ChannelValues};
@@ -24,7 +25,13 @@ pub fn model_values(
     Ok(analysis
         .instants
         .iter()
-        .map(|i| channel_values(&i.evaluation.loads, i.evaluation.l5s1.compression))
+        .map(|i| {
+            channel_values(
+                &i.evaluation.loads,
+                i.evaluation.l5s1.compression,
+                i.evaluation.l5s1.shear,
+            )
+        })
         .collect())
 }
 
@@ -46,18 +53,13 @@ pub fn probe_values(
     states: &[(f64, LinkMotion)],
     trajectory: Option<&dyn Fn(f64) -> LinkMotion>,
     load: f64,
-    options: &Options,
     settings: &ProbeSettings,
 ) -> anyhow::Result<ProbeOutcome> {
-    let limit = options.limit.newtons(body.anthropometry.sex);
     let report = probe_body_along(kind, body, load, states, trajectory, settings)?;
     let values = report.output.map(|loads| {
         loads
             .iter()
-            .zip(states)
-            .map(|(l, (_, m))| {
-                channel_values(&l.loads, l5s1_from_loads(&l.loads, m, limit).compression)
-            })
+            .map(|l| channel_values(&l.loads, l.l5s1.compression, l.l5s1.shear))
             .collect()
     });
     Ok(ProbeOutcome {
@@ -94,7 +96,6 @@ pub fn compare_case(
         &states,
         trajectory.as_deref(),
         spec.load,
-        &spec.options(),
         settings,
     )?;
     let series = probe.values.clone().map(|engine| CaseSeries {
@@ -150,6 +151,30 @@ pub fn replay_deviation(
     })
 }
 
+/// The case a sweep runs at refinement `r` of `base_step`, and the probe's dt there: a motion
+/// sampled r times as finely (its dt the sampling step), a static case as it is at
+/// `base_step / r`.
+pub fn refine(spec: &CaseSpec, base_step: f64, r: usize) -> (CaseSpec, f64) {
+    match &spec.shape {
+        crate::crosscheck::strategies::Shape::Motion {
+            from, to, duration, ..
+        } => {
+            let intervals = ((duration / base_step).round() as usize).max(1);
+            let refined = CaseSpec {
+                shape: crate::crosscheck::strategies::Shape::Motion {
+                    from: *from,
+                    to: *to,
+                    duration: *duration,
+                    samples: r * intervals + 1,
+                },
+                ..spec.clone()
+            };
+            (refined, duration / (r * intervals) as f64)
+        }
+        crate::crosscheck::strategies::Shape::Static(_) => (spec.clone(), base_step / r as f64),
+    }
+}
+
 /// A dt sweep of an integrating probe on a motion: for each refinement r the motion is
 /// sampled r times as finely as `base_step` and the probe run at dt equal to that sampling
 /// step, so that every step lands on a sample (the motor targets between samples come from the
@@ -166,32 +191,12 @@ pub fn dt_sweep(
     iterations: usize,
 ) -> anyhow::Result<Vec<(f64, Result<CaseSeries, Health>)>> {
     let body = spec.body()?;
-    let options = spec.options();
     refinements
         .iter()
         .map(|&r| {
-            let (refined, dt) = match &spec.shape {
-                crate::crosscheck::strategies::Shape::Motion {
-                    from, to, duration, ..
-                } => {
-                    let intervals = ((duration / base_step).round() as usize).max(1);
-                    let refined = CaseSpec {
-                        shape: crate::crosscheck::strategies::Shape::Motion {
-                            from: *from,
-                            to: *to,
-                            duration: *duration,
-                            samples: r * intervals + 1,
-                        },
-                        ..spec.clone()
-                    };
-                    (refined, duration / (r * intervals) as f64)
-                }
-                crate::crosscheck::strategies::Shape::Static(_) => {
-                    (spec.clone(), base_step / r as f64)
-                }
-            };
+            let (refined, dt) = refine(spec, base_step, r);
             let states = refined.states(&body)?;
-            let settings = ProbeSettings { dt, iterations };
+            let settings = ProbeSettings::fixed(dt, iterations);
             let model = model_values(&body, &states, spec.load, model_options)?;
             let trajectory = refined.trajectory(&body)?;
             let probe = probe_values(
@@ -200,7 +205,6 @@ pub fn dt_sweep(
                 &states,
                 trajectory.as_deref(),
                 spec.load,
-                &options,
                 &settings,
             )?;
             let series = match probe.values {

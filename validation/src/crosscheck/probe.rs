@@ -18,8 +18,8 @@ use serde::Serialize;
 
 /// Where a `simulate` document's numbers come from.
 pub const SOURCES: &str =
-    "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads through \
-    the model's muscle rule; positions and link table: the model's geometry of the posture \
+    "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads along the probe's own \
+    torso orientation, by the sim's erector rule; positions and link table: the model's geometry of the posture \
     (the probes report loads only); link states: the motion (the model's inputs)";
 
 /// What a probe run produced: the loads per instant, with the replay's followed motion.
@@ -114,7 +114,7 @@ pub fn run_probe(
 
 #[derive(Debug, Serialize)]
 pub struct HealthJson {
-    /// `ok`, `non-finite` or `diverged`.
+    /// `ok`, `non-finite`, `diverged` or `not-converged`.
     pub status: &'static str,
     pub message: String,
     /// s, where the probe failed.
@@ -157,6 +157,18 @@ impl From<&Health> for HealthJson {
                 value: Some(*value),
                 limit: Some(*limit),
             },
+            Health::NotConverged {
+                residual,
+                tolerance,
+                ..
+            } => HealthJson {
+                status: "not-converged",
+                message,
+                t: None,
+                quantity: Some("joint-load change between the last two iteration counts".into()),
+                value: Some(*residual),
+                limit: Some(*tolerance),
+            },
         }
     }
 }
@@ -171,6 +183,10 @@ pub struct MetadataJson {
     /// s: the largest step actually taken.
     pub dt: f64,
     pub iterations: usize,
+    /// The converging constraint probe's achieved residual: the largest change of the joint
+    /// loads between its last two iteration counts, relative to the largest load; absent
+    /// for a fixed count.
+    pub residual: Option<f64>,
     pub steps: usize,
     pub sampling: &'static str,
     /// s
@@ -186,6 +202,7 @@ impl From<&ProbeMetadata> for MetadataJson {
             requested_dt: m.requested_dt,
             dt: m.dt,
             iterations: m.iterations,
+            residual: m.residual,
             steps: m.steps,
             sampling: m.sampling,
             wall_time: m.wall_time.as_secs_f64(),
@@ -271,6 +288,15 @@ impl ProbeJson {
             m.wall_time,
             self.health.message
         );
+        if let Some(r) = m.residual {
+            let _ = writeln!(
+                s,
+                "Probe convergence: the joint loads change by {r:.2e} of the largest load from \
+                 {} to {} iterations",
+                m.iterations / 2,
+                m.iterations
+            );
+        }
         let _ = writeln!(s, "Probe sampling: {}", m.sampling);
         let _ = writeln!(s, "Sources: {}", self.sources);
         if let Some(t) = &self.torques_from {

@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use anyhow::Result;
 use plotters::prelude::*;
 
-use crate::crosscheck::metrics::{CaseSeries, Channel};
+use crate::crosscheck::metrics::{CaseSeries, Channel, Class};
 use crate::crosscheck::suite::{PlotData, ValidationReport};
 use crate::report::number::without_negative_zeros;
 
@@ -61,16 +61,28 @@ pub fn summary(r: &ValidationReport) -> String {
 pub fn markdown(r: &ValidationReport) -> String {
     let mut s = String::new();
     let m = &r.metadata;
+    // Cases per kind over the sections (a posture checked by two probes counts twice): the
+    // sections are named `<probe>-static` and `<probe>-motion`.
+    let counted = |kind: &str| -> usize {
+        r.sections
+            .iter()
+            .filter(|sec| sec.name.ends_with(kind))
+            .map(|sec| sec.cases)
+            .sum()
+    };
     let _ = writeln!(s, "# sagittal validation report\n");
     let _ = writeln!(
         s,
-        "**Overall: {}.** Seed {}, {} random static cases{}, sagittal {}, rapier2d {} ({}). \
+        "**Overall: {}.** Seed {}, {} random static cases{}; checked: {} static cases and {} \
+         motions over all sections. sagittal {}, rapier2d {} ({}). \
          Wall time is in `timing.json` (kept out of `report.json`, which is byte-identical for \
          the same arguments).\n",
         verdict(r.pass),
         m.seed,
         m.cases,
         if m.thorough { " (thorough: ×5)" } else { "" },
+        counted("static"),
+        counted("motion"),
         m.sagittal_version,
         m.rapier_version,
         m.precision
@@ -99,17 +111,21 @@ pub fn markdown(r: &ValidationReport) -> String {
     let _ = writeln!(s, "\n## Worst cases\n");
     for sec in &r.sections {
         if let Some(w) = &sec.worst_case {
+            let at = w
+                .worst
+                .as_ref()
+                .map(|p| {
+                    format!(
+                        " (worst at {} t = {} s: model {}, engine {})",
+                        p.channel, p.t, p.model, p.engine
+                    )
+                })
+                .unwrap_or_default();
             let _ = writeln!(
                 s,
-                "- **{}**: {} — relative error {:.2e} against {:.2e}. Reproduce with \
-                 `sagittal {}` and `sagittal simulate --probe {} {}`.",
-                sec.name,
-                w.label,
-                w.relative_error,
-                w.tolerance,
-                w.case.args,
-                sec.probe,
-                w.case.args.split_once(' ').map(|x| x.1).unwrap_or("")
+                "- **{}**: {} — relative error {:.2e} against {:.2e}{at}. Reproduce with \
+                 `{}` and `{}`.",
+                sec.name, w.label, w.relative_error, w.tolerance, w.model_command, w.engine_command
             );
         }
     }
@@ -119,6 +135,16 @@ pub fn markdown(r: &ValidationReport) -> String {
         "Per section and channel: max |error| (N or N·m) with the case and instant where it \
          occurs, RMS, NRMS (by the model's peak-to-peak), relative L2, and the largest \
          per-case relative error.\n"
+    );
+    let _ = writeln!(
+        s,
+        "A relative error is |engine − model| over the scale of the channel's class in its case: \
+         Fx and Fy over {}; moments over {}; the L5/S1 compression and shear over {}. The \
+         engine's compression and shear are its own: its L5/S1 load resolved along its own \
+         torso body by the erector rule (5 cm behind the disc, parallel to the torso).\n",
+        Class::Force.scale_name(),
+        Class::Moment.scale_name(),
+        Class::Disc.scale_name()
     );
     for sec in &r.sections {
         let _ = writeln!(s, "### {}\n", sec.name);
