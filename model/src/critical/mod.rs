@@ -7,16 +7,19 @@
 //! their reference heights, the [`grid`] of postures (each input angle an integer multiple of
 //! its increment, within the ranges of motion) and the filters a posture must pass to be kept
 //! ([`checks`]: balance, floor, clearance of the links drawn as capsules of [`clearance`]
-//! thickness). [`sweep`](mod@sweep) is the exhaustive, parallel sweep.
+//! thickness). [`sweep`](mod@sweep) is the exhaustive, parallel sweep; [`pruned`] finds the same
+//! band extremes by a bound-pruned search over the sweep's loops, without the counts.
 
 pub mod checks;
 pub mod clearance;
 pub mod grid;
+pub mod pruned;
 pub mod range;
 pub mod sweep;
 
 pub use checks::{posture_checks, PostureChecks};
 pub use clearance::{ClearancePairs, CAPSULE_RADIUS_FRACTION};
 pub use grid::{GridKey, Increments};
+pub use pruned::{pruned_search, BandExtremes, PrunedResult};
 pub use range::{LiftRange, ReferenceHeights};
 pub use sweep::{sweep, Band, BandResult, CriticalPosture, Extreme, SweepResult, SweepSpec};

@@ -29,6 +29,7 @@ use crate::critical::clearance::{
     CAPSULE_RADIUS_FRACTION,
 };
 use crate::critical::grid::{in_range, index_range, posture_of, GridKey, Increments};
+use crate::critical::pruned::{NoPruning, Prune, Trunk};
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
 use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
@@ -164,15 +165,15 @@ pub struct SweepResult {
 
 /// A posture a worker singled out, before its angles are filled in.
 #[derive(Debug, Clone, Copy)]
-struct Found {
-    key: GridKey,
-    grip_height: f64,
-    compression: f64,
-    max_load: f64,
+pub(super) struct Found {
+    pub(super) key: GridKey,
+    pub(super) grip_height: f64,
+    pub(super) compression: f64,
+    pub(super) max_load: f64,
 }
 
 impl Found {
-    const NONE: Found = Found {
+    pub(super) const NONE: Found = Found {
         key: [0; 6],
         grip_height: 0.0,
         compression: 0.0,
@@ -183,18 +184,18 @@ impl Found {
 /// Per-band running extremes inside a worker. NaN marks "none yet" for the safe loads, which
 /// may legitimately be ±∞.
 #[derive(Debug, Clone, Copy)]
-struct BandAcc {
-    kept: u64,
-    worst: f64,
-    worst_at: Found,
-    best: f64,
-    best_at: Found,
-    least: f64,
-    least_at: Found,
+pub(super) struct BandAcc {
+    pub(super) kept: u64,
+    pub(super) worst: f64,
+    pub(super) worst_at: Found,
+    pub(super) best: f64,
+    pub(super) best_at: Found,
+    pub(super) least: f64,
+    pub(super) least_at: Found,
 }
 
 impl BandAcc {
-    const EMPTY: BandAcc = BandAcc {
+    pub(super) const EMPTY: BandAcc = BandAcc {
         kept: 0,
         worst: f64::NEG_INFINITY,
         worst_at: Found::NONE,
@@ -207,7 +208,7 @@ impl BandAcc {
     /// Combines two workers' extremes; on a tie the smaller key wins, as it does within a
     /// worker (keys arrive in increasing order there), so the result is the same however rayon
     /// splits the work.
-    fn merge(mut self, o: &BandAcc) -> BandAcc {
+    pub(super) fn merge(mut self, o: &BandAcc) -> BandAcc {
         self.kept += o.kept;
         if o.worst > self.worst || (o.worst == self.worst && o.worst_at.key < self.worst_at.key) {
             self.worst = o.worst;
@@ -370,6 +371,19 @@ pub fn sweep(
     spec: &SweepSpec,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<SweepResult, ModelError> {
+    sweep_with(body, options, spec, progress, &NoPruning)
+}
+
+/// The sweep's loops with `pruner` asked, at each trunk, upper-arm and forearm posture,
+/// whether the subtree below it can be skipped ([`crate::critical::pruned`]); with
+/// [`NoPruning`] it is the exhaustive sweep.
+pub(super) fn sweep_with<P: Prune>(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    progress: &(dyn Fn(u64, u64) + Sync),
+    pruner: &P,
+) -> Result<SweepResult, ModelError> {
     let a = &body.anthropometry;
     let heights = ReferenceHeights::of(body);
     let (grip_low, grip_high) = heights.bounds(spec.range);
@@ -435,7 +449,7 @@ pub fn sweep(
         .fold(
             || Acc::new(bands, spec.critical_cap),
             |mut acc, &(k1, k2)| {
-                sweep_legs(body, options, &inc, &frame, k1, k2, &mut acc);
+                sweep_legs(body, options, &inc, &frame, k1, k2, &mut acc, pruner);
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
                 acc
             },
@@ -487,22 +501,40 @@ pub fn sweep(
     })
 }
 
+/// The largest safe load of a posture from its L5/S1 moment of the body alone `m0`, the grip's
+/// lever about L5/S1 `arm`, the force along the torso of the body alone `fs0`, the torso's
+/// sine `s4` and the limit: the closed form of [`SafeLoadInterval`], `+∞` when every load is
+/// safe, `−∞` when none is. Every operation in it is monotone, so it is non-increasing in `m0`
+/// and in `arm` as computed, not only in exact arithmetic — the bounds of the pruned search
+/// rely on that.
+#[inline(always)]
+pub(super) fn leaf_max_load(m0: f64, arm: f64, fs0: f64, s4: f64, limit: f64) -> f64 {
+    let inv_d = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
+    let safe = SafeLoadInterval::affine_at_most(m0 * inv_d + fs0, arm * inv_d + s4, limit)
+        .intersect(SafeLoadInterval::affine_at_most(fs0, s4, limit));
+    if safe.is_empty() {
+        f64::NEG_INFINITY
+    } else {
+        safe.hi
+    }
+}
+
 /// The grid indices of θ5 for torso angle θ4 (shoulder range of motion).
 #[inline]
-fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
+pub(super) fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
     index_range(inc, 3, t4 - 240.0, t4, |t5| in_range(4, t5 - t4 + 180.0))
 }
 #[inline]
-fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
+pub(super) fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
     index_range(inc, 4, t5, t5 + 150.0, |t6| in_range(5, t6 - t5))
 }
 #[inline]
-fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
+pub(super) fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
     index_range(inc, 5, t6 - 80.0, t6 + 80.0, |t7| in_range(6, t7 - t6))
 }
 
 #[inline]
-fn span((first, last): (i32, i32)) -> u64 {
+pub(super) fn span((first, last): (i32, i32)) -> u64 {
     if last >= first {
         (last - first + 1) as u64
     } else {
@@ -527,7 +559,8 @@ fn count_from_theta5(inc: &Increments, t4: f64) -> u64 {
 }
 
 /// All postures with the given θ1, θ2: the loops over θ8 and the arm.
-fn sweep_legs(
+#[allow(clippy::too_many_arguments)]
+fn sweep_legs<P: Prune>(
     body: &Body,
     options: &Options,
     inc: &Increments,
@@ -535,7 +568,9 @@ fn sweep_legs(
     k1: i32,
     k2: i32,
     acc: &mut Acc,
+    pruner: &P,
 ) {
+    let mut scratch = pruner.scratch();
     let l = &body.anthropometry.lengths;
     let (t1, t2) = (inc.angle(0, k1), inc.angle(1, k2));
     let ankle = Vec2::zeros();
@@ -591,7 +626,9 @@ fn sweep_legs(
                 .iter()
                 .any(|&(i, j)| j <= Link::Torso.index() && !f.pair_clear(i, j, &seg));
         if prune {
-            acc.considered += count_from_theta5(inc, t4);
+            if P::COUNTS_SKIPPED {
+                acc.considered += count_from_theta5(inc, t4);
+            }
             continue;
         }
 
@@ -602,8 +639,21 @@ fn sweep_legs(
         let f0 = g * (f.mass[4] + f.mass[5] + f.mass[6] + f.mass[7]);
         let s4 = d4.y;
         let key3 = [k1, k2, k8];
+        let node = Trunk {
+            l5s1,
+            shoulder,
+            sx: sx_trunk,
+            moment: m_trunk,
+            f0,
+            s4,
+            t4,
+        };
+        if pruner.skip_trunk(&mut scratch, &acc.bands, key3, &node) {
+            continue;
+        }
         sweep_arm(
-            f, inc, t4, key3, &mut seg, shoulder, l5s1, sx_trunk, m_trunk, f0, s4, acc,
+            f, inc, t4, key3, &mut seg, shoulder, l5s1, sx_trunk, m_trunk, f0, s4, acc, pruner,
+            &scratch, &node,
         );
     }
 }
@@ -611,7 +661,7 @@ fn sweep_legs(
 /// The loops over θ5, θ6, θ7 for one leg-and-trunk posture.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn sweep_arm(
+fn sweep_arm<P: Prune>(
     f: &LoopConstants,
     inc: &Increments,
     t4: f64,
@@ -624,6 +674,9 @@ fn sweep_arm(
     f0: f64,
     s4: f64,
     acc: &mut Acc,
+    pruner: &P,
+    scratch: &P::Scratch,
+    node: &Trunk,
 ) {
     let g = GRAVITY;
     let inv_d = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
@@ -657,7 +710,12 @@ fn sweep_arm(
                 .iter()
                 .any(|&(i, j)| j == upper_arm && !f.pair_clear(i, j, seg))
         {
-            acc.considered += count_from_theta6(inc, t5);
+            if P::COUNTS_SKIPPED {
+                acc.considered += count_from_theta6(inc, t5);
+            }
+            continue;
+        }
+        if pruner.skip_upper_arm(scratch, [key3[0], key3[1], key3[2], k5], node) {
             continue;
         }
         let sx5 = sx_trunk + f.mass[5] * com5.x;
@@ -682,10 +740,20 @@ fn sweep_arm(
             {
                 continue;
             }
-            acc.visited += n7;
             let com6 = elbow + f.com_fraction[6] * (f.length[6] * d6);
             let sx6 = sx5 + f.mass[6] * com6.x;
             let m6 = m5 + f.mass[6] * g * (com6.x - l5s1.x);
+            if pruner.skip_forearm(
+                scratch,
+                [key3[0], key3[1], key3[2], k5, k6],
+                node,
+                wrist,
+                sx6,
+                m6,
+            ) {
+                continue;
+            }
+            acc.visited += n7;
 
             // Hand pairs that no hand angle can bring to touch: every point of the hand is
             // within its length of the wrist, so a link farther than that (with a margin twice
@@ -726,14 +794,7 @@ fn sweep_arm(
                 let m0 = m6 + hand_weight * arm;
                 let moment = m0 + load * arm;
                 let compression = moment.max(0.0) * inv_d + fs_loaded;
-                let safe =
-                    SafeLoadInterval::affine_at_most(m0 * inv_d + fs0, arm * inv_d + s4, f.limit)
-                        .intersect(SafeLoadInterval::affine_at_most(fs0, s4, f.limit));
-                let max_load = if safe.is_empty() {
-                    f64::NEG_INFINITY
-                } else {
-                    safe.hi
-                };
+                let max_load = leaf_max_load(m0, arm, fs0, s4, f.limit);
 
                 acc.kept += 1;
                 let b = &mut acc.bands[f.band_of(h)];

@@ -1,0 +1,832 @@
+//! The band extremes of a lifting range by a bound-pruned search (menu option 5, §2.2 last
+//! paragraph, at grids finer than an exhaustive sweep can afford): per band of grip height the
+//! worst posture (highest L5/S1 compression at the load), the most favourable (largest safe
+//! load) and the load safe in every kept posture — the same postures and figures as
+//! [`sweep`](super::sweep::sweep), ties broken by the same rule (the smaller grid key), but not
+//! the counts of kept and critical postures, which only visiting every posture gives.
+//!
+//! It is the sweep's own loops ([`sweep_with`]) asked at each trunk posture (θ1, θ2, θ8), each
+//! upper arm (θ5) and each forearm (θ6) whether the postures below can change any band's
+//! extreme; every posture that is evaluated passes the sweep's filters and gets its figures
+//! exactly as the sweep computes them. What makes skipping sound:
+//!
+//! - Below a node the rest of the arm (or the hand) is a rigid function of the remaining
+//!   angles, relative to the node's last joint R (the shoulder or the wrist). Tables built once
+//!   per run give, for each θ5 (or θ6) and each thin bin of grip height relative to R, the range
+//!   of the remaining links' mass moment `P = Σ m_i (x_i − x_R)`, of the grip's reach
+//!   `G = x_grip − x_R` and of `Q = P + (W/g)·G`. A sparse table over θ5 gives the same ranges for
+//!   every θ5 a trunk admits.
+//! - At a posture, the balance sum is affine in `Q`, the L5/S1 moment at the load is affine in
+//!   `Q` with a positive slope, the moment of the body alone is affine in `P` and the grip's
+//!   lever about L5/S1 is affine in `G`. The compression is non-decreasing in the moment; the
+//!   largest safe load is non-increasing in the body's moment and in the lever (a larger
+//!   moment at every load shrinks the safe set), and every operation of its closed form
+//!   ([`leaf_max_load`]) is monotone, so this holds as computed, not only in exact arithmetic.
+//!   A kept posture is balanced, which caps `Q` from both sides.
+//! - So each band's figures over a subtree are bounded by evaluating the same closed forms at
+//!   the ends of those ranges, widened by a margin (`1e-9` of the scale of each quantity) far
+//!   above the rounding by which a posture's own sums can differ from the tables'.
+//! - A subtree is skipped only when, in every band it can reach, no figure can beat the best
+//!   found so far (kept by all workers in one shared table) or tie it with a smaller key. A
+//!   posture that is an extreme, or ties one, is therefore never skipped, and the merge of the
+//!   workers' results is the sweep's.
+//!
+//! Filters are used only through balance (the cap on `Q`) and the range of grip heights; the
+//! others (floor, clearance, ranges of motion) are applied exactly, at the posture, by the
+//! sweep's code, and ignoring them in a bound only makes it looser.
+//!
+//! Incumbents start from the same search on the grid of twice the increment when that grid
+//! is exactly a subset of this one (its angles the same floating-point numbers), so good
+//! extremes are known before the fine grid is entered.
+
+use std::sync::Mutex;
+
+use crate::body::Body;
+use crate::compression::ERECTOR_SPINAE_LEVER_ARM;
+use crate::critical::grid::{in_range, index_range, Increments};
+use crate::critical::range::{height_above_floor, ReferenceHeights};
+use crate::critical::sweep::{
+    leaf_max_load, span, sweep_with, theta5_range, theta6_range, theta7_range, Band, BandAcc,
+    Extreme, Found, SweepSpec,
+};
+use crate::error::ModelError;
+use crate::evaluation::Options;
+use crate::kinematics::{direction, Vec2};
+use crate::links::{Link, LINK_COUNT};
+use crate::posture::Posture;
+use crate::units::GRAVITY;
+
+/// What the sweep knows at a trunk posture (θ1, θ2, θ8), in the sweep's own numbers.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Trunk {
+    pub(super) l5s1: Vec2,
+    pub(super) shoulder: Vec2,
+    /// Σ m·x of the legs and trunk (the balance sum so far), kg·m.
+    pub(super) sx: f64,
+    /// The torso's moment about L5/S1, N·m.
+    pub(super) moment: f64,
+    /// Force along the torso at L5/S1 of the body alone, before the torso's sine, N.
+    pub(super) f0: f64,
+    /// The torso's sine.
+    pub(super) s4: f64,
+    /// θ4, degrees.
+    pub(super) t4: f64,
+}
+
+/// Asked by the sweep's loops whether a subtree can be skipped. `COUNTS_SKIPPED` says whether
+/// the sweep counts the postures its own rules skip (the exhaustive sweep does; the pruned
+/// search counts the grid once, from tables).
+pub(super) trait Prune: Sync {
+    const COUNTS_SKIPPED: bool;
+    /// Per-worker state, created once per unit of work.
+    type Scratch;
+    fn scratch(&self) -> Self::Scratch;
+    /// At a trunk posture, with the worker's band results so far.
+    fn skip_trunk(
+        &self,
+        scratch: &mut Self::Scratch,
+        bands: &[BandAcc],
+        key: [i32; 3],
+        trunk: &Trunk,
+    ) -> bool;
+    /// At an upper-arm angle θ5 (`key[3]`).
+    fn skip_upper_arm(&self, scratch: &Self::Scratch, key: [i32; 4], trunk: &Trunk) -> bool;
+    /// At a forearm angle θ6 (`key[4]`), with the wrist, the balance sum and the L5/S1 moment
+    /// through the forearm.
+    fn skip_forearm(
+        &self,
+        scratch: &Self::Scratch,
+        key: [i32; 5],
+        trunk: &Trunk,
+        wrist: Vec2,
+        sx: f64,
+        moment: f64,
+    ) -> bool;
+}
+
+/// The exhaustive sweep: nothing skipped.
+pub(super) struct NoPruning;
+
+impl Prune for NoPruning {
+    const COUNTS_SKIPPED: bool = true;
+    type Scratch = ();
+    #[inline(always)]
+    fn scratch(&self) {}
+    #[inline(always)]
+    fn skip_trunk(&self, _: &mut (), _: &[BandAcc], _: [i32; 3], _: &Trunk) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn skip_upper_arm(&self, _: &(), _: [i32; 4], _: &Trunk) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn skip_forearm(&self, _: &(), _: [i32; 5], _: &Trunk, _: Vec2, _: f64, _: f64) -> bool {
+        false
+    }
+}
+
+/// The band extremes the pruned search finds. It does not have the counts of kept postures
+/// (in the range or per band) nor the critical postures: those need every posture visited
+/// (`sweep`, `--exhaustive`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrunedResult {
+    pub spec: SweepSpec,
+    pub heights: ReferenceHeights,
+    pub grip_low: f64,
+    pub grip_high: f64,
+    pub load: f64,
+    pub limit: f64,
+    /// Every posture of the grid (as the exhaustive sweep's `considered`).
+    pub considered: u64,
+    /// Postures whose figures were computed; the rest were skipped by a bound or by the
+    /// sweep's own rules.
+    pub evaluated: u64,
+    pub bands: Vec<BandExtremes>,
+}
+
+/// One band's extremes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandExtremes {
+    pub band: Band,
+    pub worst: Option<Extreme>,
+    pub best: Option<Extreme>,
+    pub safe_in_every: Option<Extreme>,
+}
+
+impl PrunedResult {
+    /// The share of the grid whose figures were not computed.
+    pub fn skipped_share(&self) -> f64 {
+        if self.considered == 0 {
+            0.0
+        } else {
+            1.0 - self.evaluated as f64 / self.considered as f64
+        }
+    }
+}
+
+/// The increment below which the search first runs on the grid of twice the increment to
+/// start from good extremes (degrees): coarser grids are cheap enough to search cold.
+const SEED_BELOW: f64 = 6.0;
+
+/// The band extremes of `spec.range` for `body` under `options`, by the bound-pruned search.
+/// `progress` is called with (done, total) units of the fine grid as they finish.
+pub fn pruned_search(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> Result<PrunedResult, ModelError> {
+    let seeds = match coarser_subgrid(&spec.increments) {
+        Some(coarse) => {
+            let coarse_spec = SweepSpec {
+                increments: coarse,
+                ..*spec
+            };
+            let r = pruned_search(body, options, &coarse_spec, &|_, _| {})?;
+            Some(seed_bands(&r, 2))
+        }
+        None => None,
+    };
+    let pruner = BoundPruner::new(body, options, spec, seeds)?;
+    let inner = SweepSpec {
+        critical_cap: 0,
+        ..*spec
+    };
+    let r = sweep_with(body, options, &inner, progress, &pruner)?;
+    Ok(PrunedResult {
+        spec: *spec,
+        heights: r.heights,
+        grip_low: r.grip_low,
+        grip_high: r.grip_high,
+        load: r.load,
+        limit: r.limit,
+        considered: pruner.grid_postures,
+        evaluated: r.visited,
+        bands: r
+            .bands
+            .iter()
+            .map(|b| BandExtremes {
+                band: b.band,
+                worst: b.worst,
+                best: b.best,
+                safe_in_every: b.safe_in_every,
+            })
+            .collect(),
+    })
+}
+
+/// The grid of twice the increments, when searching it first is worth it and its every angle
+/// is bit for bit an angle of this grid (so its postures are this grid's, with the same
+/// figures).
+fn coarser_subgrid(inc: &Increments) -> Option<Increments> {
+    let finest = inc.0.iter().cloned().fold(f64::INFINITY, f64::min);
+    if finest >= SEED_BELOW {
+        return None;
+    }
+    let coarse = Increments::new(inc.0.map(|v| 2.0 * v)).ok()?;
+    let reach = (720.0 / finest).ceil() as i32 + 2;
+    let exact = (0..6).all(|i| (-reach..=reach).all(|k| coarse.angle(i, k) == inc.angle(i, 2 * k)));
+    exact.then_some(coarse)
+}
+
+/// A coarse result's extremes as starting incumbents of the grid `factor` times finer.
+fn seed_bands(r: &PrunedResult, factor: i32) -> Vec<BandAcc> {
+    let found = |e: &Extreme| Found {
+        key: e.key.map(|k| k * factor),
+        grip_height: e.grip_height,
+        compression: e.compression,
+        max_load: e.max_load,
+    };
+    r.bands
+        .iter()
+        .map(|b| {
+            let mut acc = BandAcc::EMPTY;
+            if let Some(w) = &b.worst {
+                acc.kept = 1;
+                acc.worst = w.compression;
+                acc.worst_at = found(w);
+            }
+            if let Some(e) = &b.best {
+                acc.best = e.max_load;
+                acc.best_at = found(e);
+            }
+            if let Some(e) = &b.safe_in_every {
+                acc.least = e.max_load;
+                acc.least_at = found(e);
+            }
+            acc
+        })
+        .collect()
+}
+
+/// Ranges of the remaining links' quantities over a set of postures (see the module doc):
+/// `q` = P + (W/g)·G, `p` = P, `g` = G. Empty when `q_max < q_min`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Span {
+    q_min: f64,
+    q_max: f64,
+    p_min: f64,
+    p_max: f64,
+    g_min: f64,
+    g_max: f64,
+}
+
+impl Span {
+    const EMPTY: Span = Span {
+        q_min: f64::INFINITY,
+        q_max: f64::NEG_INFINITY,
+        p_min: f64::INFINITY,
+        p_max: f64::NEG_INFINITY,
+        g_min: f64::INFINITY,
+        g_max: f64::NEG_INFINITY,
+    };
+
+    #[inline]
+    fn is_empty(&self) -> bool {
+        !(self.q_max >= self.q_min)
+    }
+
+    #[inline]
+    fn join(&self, o: &Span) -> Span {
+        Span {
+            q_min: self.q_min.min(o.q_min),
+            q_max: self.q_max.max(o.q_max),
+            p_min: self.p_min.min(o.p_min),
+            p_max: self.p_max.max(o.p_max),
+            g_min: self.g_min.min(o.g_min),
+            g_max: self.g_max.max(o.g_max),
+        }
+    }
+
+    fn add(&mut self, q: f64, p: f64, g: f64) {
+        *self = self.join(&Span {
+            q_min: q,
+            q_max: q,
+            p_min: p,
+            p_max: p,
+            g_min: g,
+            g_max: g,
+        });
+    }
+}
+
+/// Spans by node (a θ5 or θ6 grid index) and by bin of relative grip height, each entry the
+/// join of `window` consecutive bins, so that a band's heights are one look-up; level `l` of
+/// the sparse table joins `2^l` consecutive nodes.
+struct BinTable {
+    first: i32,
+    nodes: usize,
+    bins: usize,
+    dy0: f64,
+    width: f64,
+    window: usize,
+    /// `levels[l][node * bins + bin]`.
+    levels: Vec<Vec<Span>>,
+    /// Per node, the lowest and highest relative grip height.
+    reach: Vec<(f64, f64)>,
+}
+
+impl BinTable {
+    /// `points(k, add)` calls `add(dy, q, p, g)` for every posture below node `k`.
+    #[allow(clippy::too_many_arguments)]
+    fn build(
+        first: i32,
+        last: i32,
+        dy_limit: f64,
+        width: f64,
+        window: usize,
+        sparse: bool,
+        points: impl Fn(i32, &mut dyn FnMut(f64, f64, f64, f64)),
+    ) -> BinTable {
+        let nodes = (last - first + 1).max(0) as usize;
+        let dy0 = -dy_limit - width;
+        let bins = ((2.0 * dy_limit + 2.0 * width) / width).ceil() as usize + 1;
+        let mut raw = vec![Span::EMPTY; nodes * bins];
+        let mut reach = vec![(f64::INFINITY, f64::NEG_INFINITY); nodes];
+        for n in 0..nodes {
+            let row = &mut raw[n * bins..(n + 1) * bins];
+            let r = &mut reach[n];
+            points(first + n as i32, &mut |dy, q, p, g| {
+                let j = (((dy - dy0) / width).floor().max(0.0) as usize).min(bins - 1);
+                row[j].add(q, p, g);
+                r.0 = r.0.min(dy);
+                r.1 = r.1.max(dy);
+            });
+        }
+        let mut windowed = vec![Span::EMPTY; nodes * bins];
+        for n in 0..nodes {
+            for j in 0..bins {
+                let mut s = Span::EMPTY;
+                for jj in j..(j + window).min(bins) {
+                    s = s.join(&raw[n * bins + jj]);
+                }
+                windowed[n * bins + j] = s;
+            }
+        }
+        let mut levels = vec![windowed];
+        if sparse {
+            let mut size = 1;
+            while 2 * size <= nodes {
+                let prev = levels.last().expect("level 0 exists");
+                let mut next = vec![Span::EMPTY; nodes * bins];
+                for n in 0..=(nodes - 2 * size) {
+                    for j in 0..bins {
+                        next[n * bins + j] = prev[n * bins + j].join(&prev[(n + size) * bins + j]);
+                    }
+                }
+                levels.push(next);
+                size *= 2;
+            }
+        }
+        BinTable {
+            first,
+            nodes,
+            bins,
+            dy0,
+            width,
+            window,
+            levels,
+            reach,
+        }
+    }
+
+    /// The node range [a, b] (grid indices) as row indices; `None` when it is empty or not
+    /// all in the table (then nothing is skipped).
+    #[inline]
+    fn rows(&self, a: i32, b: i32) -> Option<(usize, usize)> {
+        let (a, b) = (a - self.first, b - self.first);
+        (0 <= a && a <= b && b < self.nodes as i32).then_some((a as usize, b as usize))
+    }
+
+    /// The lowest and highest relative grip height over rows [a, b].
+    fn reach(&self, a: usize, b: usize) -> (f64, f64) {
+        self.reach[a..=b]
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |r, s| {
+                (r.0.min(s.0), r.1.max(s.1))
+            })
+    }
+
+    /// The span of every posture below rows [a, b] whose relative grip height lies in
+    /// [lo, hi] (and perhaps a little more: whole bins).
+    #[inline]
+    fn query(&self, a: usize, b: usize, lo: f64, hi: f64) -> Span {
+        let j0 = ((lo - self.dy0) / self.width).floor();
+        let j1 = ((hi - self.dy0) / self.width).floor();
+        if j1 < 0.0 || j0 >= self.bins as f64 {
+            return Span::EMPTY;
+        }
+        let j0 = j0.max(0.0) as usize;
+        let j1 = (j1 as usize).min(self.bins - 1);
+        let (level, size) = if a == b {
+            (0, 1)
+        } else {
+            let l = (usize::BITS - 1 - (b - a + 1).leading_zeros()) as usize;
+            (l, 1usize << l)
+        };
+        let rows = &self.levels[level];
+        let mut s = Span::EMPTY;
+        let mut j = j0;
+        while j <= j1 {
+            s = s.join(&rows[a * self.bins + j]);
+            if a != b {
+                s = s.join(&rows[(b + 1 - size) * self.bins + j]);
+            }
+            j += self.window;
+        }
+        s
+    }
+}
+
+/// A node of the search for the bounds: its last joint R and what is fixed above it.
+struct Node {
+    /// R's height above the floor, m.
+    height: f64,
+    /// Q range that keeps the posture balanced.
+    q_lo: f64,
+    q_hi: f64,
+    /// The L5/S1 moment at the load is `moment_base + g·Q`.
+    moment_base: f64,
+    /// The body's L5/S1 moment is `m0_base + g·P`; the grip's lever `lever + G`.
+    m0_base: f64,
+    lever: f64,
+    fs0: f64,
+    fs_loaded: f64,
+    s4: f64,
+}
+
+/// The bounds on every band of the sweep, with the tables and the shared incumbents.
+struct BoundPruner {
+    inc: Increments,
+    grid_postures: u64,
+    upper_arm: BinTable,
+    hand: BinTable,
+    mass: [f64; LINK_COUNT],
+    load: f64,
+    load_mass: f64,
+    heel_moment: f64,
+    toe_moment: f64,
+    ankle_height: f64,
+    limit: f64,
+    grip_low: f64,
+    grip_high: f64,
+    band: f64,
+    bands: usize,
+    /// Margins: heights and reaches (m), mass moments (kg·m), L5/S1 moments (N·m).
+    eps_x: f64,
+    eps_q: f64,
+    eps_m: f64,
+    /// The best found so far by any worker, merged by the sweep's tie rule.
+    incumbents: Mutex<Vec<BandAcc>>,
+}
+
+impl BoundPruner {
+    fn new(
+        body: &Body,
+        options: &Options,
+        spec: &SweepSpec,
+        seeds: Option<Vec<BandAcc>>,
+    ) -> Result<BoundPruner, ModelError> {
+        let a = &body.anthropometry;
+        let seg = &body.segments;
+        let inc = spec.increments;
+        let heights = ReferenceHeights::of(body);
+        let (grip_low, grip_high) = heights.bounds(spec.range);
+        let bands = ((grip_high - grip_low) / spec.band).ceil().max(1.0) as usize;
+        let length: [f64; LINK_COUNT] = std::array::from_fn(|i| seg[i].length);
+        let com: [f64; LINK_COUNT] = std::array::from_fn(|i| seg[i].com_fraction);
+        let mass: [f64; LINK_COUNT] = std::array::from_fn(|i| seg[i].mass);
+        let hand = Link::Hand.index();
+        let to_grip = com[hand] * length[hand];
+        let load = spec.load.unwrap_or(0.0);
+        let load_mass = load / GRAVITY;
+        let m_total: f64 = mass.iter().sum::<f64>() + load_mass;
+        let heel = Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
+        let toe = heel + Vec2::new(a.foot_length, 0.0);
+
+        // The trunk postures of the grid and their θ4, as the sweep enumerates them: the
+        // θ5 nodes the tables need and the grid's size.
+        let l = &a.lengths;
+        let mut trunks = Vec::new();
+        let (k1_first, k1_last) = index_range(&inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
+        for k1 in k1_first..=k1_last {
+            let t1 = inc.angle(0, k1);
+            let (f2, l2) = index_range(&inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
+            for k2 in f2..=l2 {
+                let t2 = inc.angle(1, k2);
+                let (f8, l8) =
+                    index_range(&inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8));
+                for k8 in f8..=l8 {
+                    let trunk = Posture {
+                        theta1: t1,
+                        theta2: t2,
+                        theta8: inc.angle(2, k8),
+                        ..Posture::UPRIGHT
+                    };
+                    let (t3, t4) = options
+                        .trunk_split
+                        .trunk_link_angles(&trunk, l.pelvis, l.torso);
+                    if in_range(3, t4 - t3) {
+                        trunks.push(theta5_range(&inc, t4));
+                    }
+                }
+            }
+        }
+        let k5_first = trunks.iter().map(|r| r.0).min().unwrap_or(0);
+        let k5_last = trunks.iter().map(|r| r.1).max().unwrap_or(-1);
+
+        let [l5, l6] = [length[5], length[6]];
+        let [c5, c6] = [com[5], com[6]];
+        let [m5, m6, m7] = [mass[5], mass[6], mass[hand]];
+        let dir = |i: usize, k: i32| direction(inc.angle(i, k).to_radians());
+        // Bins a quarter of a band: a band's heights cover at most six of them.
+        let width = spec.band / 4.0;
+        let window = 6;
+        let arm_reach = l5 + l6 + to_grip;
+        let mut arm_counts = Vec::new();
+        let upper_arm = BinTable::build(
+            k5_first,
+            k5_last,
+            arm_reach,
+            width,
+            window,
+            true,
+            |k5, add| {
+                let t5 = inc.angle(3, k5);
+                let d5 = dir(3, k5);
+                let elbow = l5 * d5;
+                let com5 = c5 * (l5 * d5);
+                let (f6, l6i) = theta6_range(&inc, t5);
+                for k6 in f6..=l6i {
+                    let d6 = dir(4, k6);
+                    let wrist = elbow + l6 * d6;
+                    let com6 = elbow + c6 * (l6 * d6);
+                    let (f7, l7) = theta7_range(&inc, inc.angle(4, k6));
+                    for k7 in f7..=l7 {
+                        let grip = wrist + to_grip * dir(5, k7);
+                        let p = m5 * com5.x + m6 * com6.x + m7 * grip.x;
+                        add(grip.y, p + load_mass * grip.x, p, grip.x);
+                    }
+                }
+            },
+        );
+        for k5 in k5_first..=k5_last {
+            arm_counts.push(
+                (theta6_range(&inc, inc.angle(3, k5)).0..=theta6_range(&inc, inc.angle(3, k5)).1)
+                    .map(|k6| span(theta7_range(&inc, inc.angle(4, k6))))
+                    .sum::<u64>(),
+            );
+        }
+        let mut prefix = vec![0u64; arm_counts.len() + 1];
+        for (i, c) in arm_counts.iter().enumerate() {
+            prefix[i + 1] = prefix[i] + c;
+        }
+        let grid_postures = trunks
+            .iter()
+            .map(|&(f5, l5i)| {
+                if l5i < f5 {
+                    0
+                } else {
+                    prefix[(l5i - k5_first + 1) as usize] - prefix[(f5 - k5_first) as usize]
+                }
+            })
+            .sum();
+
+        let k6_first = theta6_range(&inc, inc.angle(3, k5_first)).0;
+        let k6_last = theta6_range(&inc, inc.angle(3, k5_last)).1;
+        let hand_table = BinTable::build(
+            k6_first,
+            k6_last,
+            to_grip,
+            width,
+            window,
+            false,
+            |k6, add| {
+                let (f7, l7) = theta7_range(&inc, inc.angle(4, k6));
+                for k7 in f7..=l7 {
+                    let reach = to_grip * dir(5, k7);
+                    let p = m7 * reach.x;
+                    add(reach.y, p + load_mass * reach.x, p, reach.x);
+                }
+            },
+        );
+
+        // Margins: the sums here and at a posture add the same terms in other orders, each
+        // within an ulp (≈ 1e-16) of terms no larger than the body's mass times its size (or
+        // that times g, or the load times its lever); 1e-9 of those scales is seven orders
+        // above the rounding and far below any difference between grid postures.
+        let size = length.iter().sum::<f64>() + a.stature;
+        let eps_x = 1e-9 * size;
+        let eps_q = 1e-9 * m_total * size;
+        let eps_m = 1e-9 * (GRAVITY * m_total + load) * size;
+        let incumbents = seeds.unwrap_or_else(|| vec![BandAcc::EMPTY; bands]);
+        Ok(BoundPruner {
+            inc,
+            grid_postures,
+            upper_arm,
+            hand: hand_table,
+            mass,
+            load,
+            load_mass,
+            heel_moment: heel.x * m_total,
+            toe_moment: toe.x * m_total,
+            ankle_height: a.ankle_height,
+            limit: options.limit.newtons(a.sex),
+            grip_low,
+            grip_high,
+            band: spec.band,
+            bands,
+            eps_x,
+            eps_q,
+            eps_m,
+            incumbents: Mutex::new(incumbents),
+        })
+    }
+
+    /// The node whose last joint is `r`, with `remaining` kg of links below it, the balance
+    /// sum `sx` and the L5/S1 moment `moment` of everything above it.
+    #[inline]
+    fn node(&self, trunk: &Trunk, r: Vec2, remaining: f64, sx: f64, moment: f64) -> Node {
+        let g = GRAVITY;
+        let base_sx = sx + (remaining + self.load_mass) * r.x;
+        let lever = r.x - trunk.l5s1.x;
+        Node {
+            height: height_above_floor(r.y, self.ankle_height),
+            q_lo: self.heel_moment - base_sx,
+            q_hi: self.toe_moment - base_sx,
+            moment_base: moment + g * (remaining + self.load_mass) * lever,
+            m0_base: moment + g * remaining * lever,
+            lever,
+            // As the sweep computes them.
+            fs0: trunk.f0 * trunk.s4,
+            fs_loaded: (trunk.f0 + self.load) * trunk.s4,
+            s4: trunk.s4,
+        }
+    }
+
+    /// Whether some posture below `rows` of `table` at `node` could change a band's extreme,
+    /// given the incumbents; `prefix` is the subtree's key prefix (every key below it is
+    /// larger than any key whose prefix is smaller).
+    fn can_change(
+        &self,
+        table: &BinTable,
+        rows: (usize, usize),
+        node: &Node,
+        prefix: &[i32],
+        incumbents: &[BandAcc],
+    ) -> bool {
+        let (dy_lo, dy_hi) = table.reach(rows.0, rows.1);
+        if dy_hi < dy_lo {
+            return false;
+        }
+        let eps = self.eps_x;
+        let (h_lo, h_hi) = (node.height + dy_lo - eps, node.height + dy_hi + eps);
+        if h_hi < self.grip_low || h_lo > self.grip_high {
+            return false;
+        }
+        let band_at = |h: f64| {
+            (((h - self.grip_low) / self.band).floor().max(0.0) as usize).min(self.bands - 1)
+        };
+        let later = |key: &[i32; 6]| prefix > &key[..prefix.len()];
+        let inv_d = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
+        let g = GRAVITY;
+        let lm = self.load_mass;
+        for (b, inc) in incumbents
+            .iter()
+            .enumerate()
+            .take(band_at(h_hi) + 1)
+            .skip(band_at(h_lo))
+        {
+            let low = self.grip_low + b as f64 * self.band;
+            let high = if b + 1 == self.bands {
+                self.grip_high
+            } else {
+                self.grip_low + (b + 1) as f64 * self.band
+            };
+            let s = table.query(
+                rows.0,
+                rows.1,
+                low - eps - node.height,
+                high + eps - node.height,
+            );
+            // No posture of this band here, or none balanced: nothing kept to change it.
+            if s.is_empty() || s.q_max < node.q_lo - self.eps_q || s.q_min > node.q_hi + self.eps_q
+            {
+                continue;
+            }
+            // Highest compression: the moment at the load grows with Q, capped by balance.
+            let q_hi = s.q_max.min(node.q_hi + self.eps_q) + self.eps_q;
+            let moment = node.moment_base + g * q_hi + self.eps_m;
+            let compression = moment.max(0.0) * inv_d + node.fs_loaded;
+            if compression > inc.worst || (compression == inc.worst && !later(&inc.worst_at.key)) {
+                return true;
+            }
+            // Largest safe load: at the smallest body moment and lever.
+            let p_lo = s.p_min.max(node.q_lo - lm * s.g_max) - self.eps_q;
+            let best = leaf_max_load(
+                node.m0_base + g * p_lo - self.eps_m,
+                node.lever + s.g_min - 2.0 * eps,
+                node.fs0,
+                node.s4,
+                self.limit,
+            );
+            if inc.best.is_nan()
+                || best > inc.best
+                || (best == inc.best && !later(&inc.best_at.key))
+            {
+                return true;
+            }
+            // Smallest of the largest safe loads: at the largest body moment and lever.
+            let p_hi = s.p_max.min(node.q_hi - lm * s.g_min) + self.eps_q;
+            let least = leaf_max_load(
+                node.m0_base + g * p_hi + self.eps_m,
+                node.lever + s.g_max + 2.0 * eps,
+                node.fs0,
+                node.s4,
+                self.limit,
+            );
+            if inc.least.is_nan()
+                || least < inc.least
+                || (least == inc.least && !later(&inc.least_at.key))
+            {
+                return true;
+            }
+        }
+        false
+    }
+
+    fn arm_mass(&self) -> f64 {
+        self.mass[5] + self.mass[6] + self.mass[7]
+    }
+}
+
+impl Prune for BoundPruner {
+    const COUNTS_SKIPPED: bool = false;
+    type Scratch = Vec<BandAcc>;
+
+    fn scratch(&self) -> Vec<BandAcc> {
+        self.incumbents.lock().expect("no worker panics").clone()
+    }
+
+    fn skip_trunk(
+        &self,
+        scratch: &mut Vec<BandAcc>,
+        bands: &[BandAcc],
+        key: [i32; 3],
+        trunk: &Trunk,
+    ) -> bool {
+        {
+            // Share this worker's extremes and take everyone's.
+            let mut shared = self.incumbents.lock().expect("no worker panics");
+            for (s, own) in shared.iter_mut().zip(bands) {
+                let kept = s.kept.max(own.kept);
+                *s = s.merge(own);
+                s.kept = kept;
+            }
+            scratch.copy_from_slice(&shared);
+        }
+        let (f5, l5) = theta5_range(&self.inc, trunk.t4);
+        let Some(rows) = self.upper_arm.rows(f5, l5) else {
+            return false;
+        };
+        let node = self.node(
+            trunk,
+            trunk.shoulder,
+            self.arm_mass(),
+            trunk.sx,
+            trunk.moment,
+        );
+        !self.can_change(&self.upper_arm, rows, &node, &key, scratch)
+    }
+
+    fn skip_upper_arm(&self, scratch: &Vec<BandAcc>, key: [i32; 4], trunk: &Trunk) -> bool {
+        let Some(rows) = self.upper_arm.rows(key[3], key[3]) else {
+            return false;
+        };
+        let node = self.node(
+            trunk,
+            trunk.shoulder,
+            self.arm_mass(),
+            trunk.sx,
+            trunk.moment,
+        );
+        !self.can_change(&self.upper_arm, rows, &node, &key, scratch)
+    }
+
+    fn skip_forearm(
+        &self,
+        scratch: &Vec<BandAcc>,
+        key: [i32; 5],
+        trunk: &Trunk,
+        wrist: Vec2,
+        sx: f64,
+        moment: f64,
+    ) -> bool {
+        let Some(rows) = self.hand.rows(key[4], key[4]) else {
+            return false;
+        };
+        let node = self.node(trunk, wrist, self.mass[7], sx, moment);
+        !self.can_change(&self.hand, rows, &node, &key, scratch)
+    }
+}

@@ -1,0 +1,134 @@
+//! The bound-pruned search against the exhaustive sweep: on every lifting range, at 10° and
+//! 5°, with and without a load, under each trunk split and each choice of clearance pairs, the
+//! same grid size and, per band, the same worst posture, most favourable posture and load safe
+//! in every kept posture — the same grid keys and the same figures to the bit, since a posture
+//! the pruned search evaluates is evaluated by the sweep's own code. A bound that skipped an
+//! extreme would show as a different key or figure here.
+
+use sagittal_model::critical::{
+    pruned_search, sweep, ClearancePairs, Extreme, Increments, LiftRange, PrunedResult,
+    SweepResult, SweepSpec,
+};
+use sagittal_model::{Body, Options, Percentile, PresetSet, SegmentChoices, Sex, TrunkSplit};
+
+fn body(sex: Sex) -> Body {
+    Body::preset(
+        sex,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        SegmentChoices::default(),
+    )
+    .unwrap()
+}
+
+/// Key and figures, compared exactly (`==` on f64 also equates ±∞ with itself).
+fn same(a: &Option<Extreme>, b: &Option<Extreme>) -> bool {
+    match (a, b) {
+        (None, None) => true,
+        (Some(a), Some(b)) => {
+            a.key == b.key
+                && a.compression == b.compression
+                && a.max_load == b.max_load
+                && a.grip_height == b.grip_height
+        }
+        _ => false,
+    }
+}
+
+fn agree(exhaustive: &SweepResult, pruned: &PrunedResult, what: &str) {
+    assert_eq!(
+        exhaustive.considered, pruned.considered,
+        "{what}: grid size"
+    );
+    assert_eq!(exhaustive.bands.len(), pruned.bands.len(), "{what}: bands");
+    for (i, (e, p)) in exhaustive.bands.iter().zip(&pruned.bands).enumerate() {
+        assert_eq!(e.band, p.band, "{what}: band {i}");
+        assert!(
+            same(&e.worst, &p.worst),
+            "{what}: band {i} worst {:?} vs {:?}",
+            e.worst,
+            p.worst
+        );
+        assert!(
+            same(&e.best, &p.best),
+            "{what}: band {i} best {:?} vs {:?}",
+            e.best,
+            p.best
+        );
+        assert!(
+            same(&e.safe_in_every, &p.safe_in_every),
+            "{what}: band {i} safe in every {:?} vs {:?}",
+            e.safe_in_every,
+            p.safe_in_every
+        );
+    }
+    assert!(
+        pruned.evaluated <= exhaustive.visited,
+        "{what}: evaluated more than the sweep"
+    );
+}
+
+fn check(range: LiftRange, step: f64, load: Option<f64>, split: TrunkSplit, pairs: ClearancePairs) {
+    let b = body(Sex::Male);
+    let options = Options {
+        trunk_split: split,
+        ..Options::default()
+    };
+    let spec = SweepSpec::new(
+        range,
+        Increments::uniform(step).unwrap(),
+        0.05,
+        load,
+        pairs,
+        10,
+    )
+    .unwrap();
+    let e = sweep(&b, &options, &spec, &|_, _| {}).unwrap();
+    let p = pruned_search(&b, &options, &spec, &|_, _| {}).unwrap();
+    let what = format!(
+        "{} at {step}° load {load:?} {} {}",
+        range.name(),
+        split.name(),
+        pairs.name()
+    );
+    agree(&e, &p, &what);
+    eprintln!(
+        "{what}: skipped {:.4} of {} (the sweep's own rules: {:.4})",
+        p.skipped_share(),
+        p.considered,
+        1.0 - e.visited as f64 / e.considered as f64
+    );
+}
+
+const SPLITS: [TrunkSplit; 2] = [TrunkSplit::Rigid, TrunkSplit::PelvicRhythm];
+const PAIRS: [ClearancePairs; 2] = [ClearancePairs::LateralArms, ClearancePairs::All];
+
+#[test]
+fn agrees_with_the_sweep_at_10_degrees_on_every_choice() {
+    for range in LiftRange::ALL {
+        for load in [None, Some(200.0)] {
+            for split in SPLITS {
+                for pairs in PAIRS {
+                    check(range, 10.0, load, split, pairs);
+                }
+            }
+        }
+    }
+}
+
+/// At 5° the exhaustive sweep is the expensive side: every range with and without a load,
+/// the trunk splits and clearance choices taken in turn so each range meets both of each.
+#[test]
+fn agrees_with_the_sweep_at_5_degrees() {
+    for (i, range) in LiftRange::ALL.into_iter().enumerate() {
+        for (j, load) in [None, Some(200.0)].into_iter().enumerate() {
+            check(
+                range,
+                5.0,
+                load,
+                SPLITS[(i + j) % 2],
+                PAIRS[(i / 2 + j) % 2],
+            );
+        }
+    }
+}
