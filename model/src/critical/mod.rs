@@ -15,11 +15,15 @@ pub mod clearance;
 pub mod grid;
 pub mod pruned;
 pub mod range;
+pub mod shard;
 pub mod sweep;
 
 pub use checks::{posture_checks, PostureChecks};
 pub use clearance::{ClearancePairs, CAPSULE_RADIUS_FRACTION};
 pub use grid::{GridKey, Increments};
-pub use pruned::{pruned_search, BandExtremes, PrunedResult};
+pub use pruned::{pruned_search, pruned_search_shard, BandExtremes, PrunedResult};
 pub use range::{LiftRange, ReferenceHeights};
-pub use sweep::{sweep, Band, BandResult, CriticalPosture, Extreme, SweepResult, SweepSpec};
+pub use shard::{merge_pruned, merge_sweeps, Shard};
+pub use sweep::{
+    sweep, sweep_shard, Band, BandResult, CriticalPosture, Extreme, SweepResult, SweepSpec,
+};

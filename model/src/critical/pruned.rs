@@ -43,17 +43,17 @@ use std::sync::Mutex;
 
 use crate::body::Body;
 use crate::compression::ERECTOR_SPINAE_LEVER_ARM;
-use crate::critical::grid::{in_range, index_range, Increments};
+use crate::critical::grid::{GridKey, Increments};
 use crate::critical::range::{height_above_floor, ReferenceHeights};
+use crate::critical::shard::{for_each_trunk, work_units, ArmCounts, Shard};
 use crate::critical::sweep::{
-    leaf_max_load, span, sweep_with, theta5_range, theta6_range, theta7_range, Band, BandAcc,
-    Extreme, Found, SweepSpec,
+    leaf_max_load, sweep_with, theta5_range, theta6_range, theta7_range, Band, BandAcc, Extreme,
+    Found, SweepSpec,
 };
 use crate::error::ModelError;
 use crate::evaluation::Options;
 use crate::kinematics::{direction, Vec2};
 use crate::links::{Link, LINK_COUNT};
-use crate::posture::Posture;
 use crate::units::GRAVITY;
 
 /// What the sweep knows at a trunk posture (θ1, θ2, θ8), in the sweep's own numbers.
@@ -177,6 +177,21 @@ pub fn pruned_search(
     spec: &SweepSpec,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<PrunedResult, ModelError> {
+    pruned_search_shard(body, options, spec, Shard::WHOLE, progress)
+}
+
+/// Shard `shard` of the pruned search: the exact band extremes of its part of the grid
+/// ([`crate::critical::shard`]), so that [`crate::critical::merge_pruned`] of every shard's
+/// result is the result of [`pruned_search`] (apart from `evaluated`, which depends on how
+/// soon good incumbents are found).
+pub fn pruned_search_shard(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    shard: Shard,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> Result<PrunedResult, ModelError> {
+    let units = work_units(body, options, &spec.increments, shard);
     let seeds = match coarser_subgrid(&spec.increments) {
         Some(coarse) => {
             let coarse_spec = SweepSpec {
@@ -184,16 +199,20 @@ pub fn pruned_search(
                 ..*spec
             };
             let r = pruned_search(body, options, &coarse_spec, &|_, _| {})?;
-            Some(seed_bands(&r, 2))
+            // Only seeds inside the shard: each shard's result is then the exact extremes of
+            // its own part, whatever the timing of its workers.
+            Some(seed_bands(&r, 2, |key| {
+                units.binary_search(&(key[0], key[1])).is_ok()
+            }))
         }
         None => None,
     };
-    let pruner = BoundPruner::new(body, options, spec, seeds)?;
+    let pruner = BoundPruner::new(body, options, spec, &units, seeds)?;
     let inner = SweepSpec {
         critical_cap: 0,
         ..*spec
     };
-    let r = sweep_with(body, options, &inner, progress, &pruner)?;
+    let r = sweep_with(body, options, &inner, shard, progress, &pruner)?;
     Ok(PrunedResult {
         spec: *spec,
         heights: r.heights,
@@ -231,7 +250,7 @@ fn coarser_subgrid(inc: &Increments) -> Option<Increments> {
 }
 
 /// A coarse result's extremes as starting incumbents of the grid `factor` times finer.
-fn seed_bands(r: &PrunedResult, factor: i32) -> Vec<BandAcc> {
+fn seed_bands(r: &PrunedResult, factor: i32, inside: impl Fn(&GridKey) -> bool) -> Vec<BandAcc> {
     let found = |e: &Extreme| Found {
         key: e.key.map(|k| k * factor),
         grip_height: e.grip_height,
@@ -242,16 +261,17 @@ fn seed_bands(r: &PrunedResult, factor: i32) -> Vec<BandAcc> {
         .iter()
         .map(|b| {
             let mut acc = BandAcc::EMPTY;
-            if let Some(w) = &b.worst {
+            let inside = |e: &&Extreme| inside(&e.key.map(|k| k * factor));
+            if let Some(w) = b.worst.as_ref().filter(inside) {
                 acc.kept = 1;
                 acc.worst = w.compression;
                 acc.worst_at = found(w);
             }
-            if let Some(e) = &b.best {
+            if let Some(e) = b.best.as_ref().filter(inside) {
                 acc.best = e.max_load;
                 acc.best_at = found(e);
             }
-            if let Some(e) = &b.safe_in_every {
+            if let Some(e) = b.safe_in_every.as_ref().filter(inside) {
                 acc.least = e.max_load;
                 acc.least_at = found(e);
             }
@@ -486,6 +506,7 @@ impl BoundPruner {
         body: &Body,
         options: &Options,
         spec: &SweepSpec,
+        units: &[(i32, i32)],
         seeds: Option<Vec<BandAcc>>,
     ) -> Result<BoundPruner, ModelError> {
         let a = &body.anthropometry;
@@ -505,37 +526,7 @@ impl BoundPruner {
         let heel = Vec2::new(-a.heel_behind_ankle(), -a.ankle_height);
         let toe = heel + Vec2::new(a.foot_length, 0.0);
 
-        // The trunk postures of the grid and their θ4, as the sweep enumerates them: the
-        // θ5 nodes the tables need and the grid's size.
-        let l = &a.lengths;
-        let mut trunks = Vec::new();
-        let (k1_first, k1_last) = index_range(&inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
-        for k1 in k1_first..=k1_last {
-            let t1 = inc.angle(0, k1);
-            let (f2, l2) = index_range(&inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
-            for k2 in f2..=l2 {
-                let t2 = inc.angle(1, k2);
-                let (f8, l8) =
-                    index_range(&inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8));
-                for k8 in f8..=l8 {
-                    let trunk = Posture {
-                        theta1: t1,
-                        theta2: t2,
-                        theta8: inc.angle(2, k8),
-                        ..Posture::UPRIGHT
-                    };
-                    let (t3, t4) = options
-                        .trunk_split
-                        .trunk_link_angles(&trunk, l.pelvis, l.torso);
-                    if in_range(3, t4 - t3) {
-                        trunks.push(theta5_range(&inc, t4));
-                    }
-                }
-            }
-        }
-        let k5_first = trunks.iter().map(|r| r.0).min().unwrap_or(0);
-        let k5_last = trunks.iter().map(|r| r.1).max().unwrap_or(-1);
-
+        let (k5_first, k5_last) = ArmCounts::theta5_span(body, options, &inc);
         let [l5, l6] = [length[5], length[6]];
         let [c5, c6] = [com[5], com[6]];
         let [m5, m6, m7] = [mass[5], mass[6], mass[hand]];
@@ -544,7 +535,6 @@ impl BoundPruner {
         let width = spec.band / 4.0;
         let window = 6;
         let arm_reach = l5 + l6 + to_grip;
-        let mut arm_counts = Vec::new();
         let upper_arm = BinTable::build(
             k5_first,
             k5_last,
@@ -571,27 +561,14 @@ impl BoundPruner {
                 }
             },
         );
-        for k5 in k5_first..=k5_last {
-            arm_counts.push(
-                (theta6_range(&inc, inc.angle(3, k5)).0..=theta6_range(&inc, inc.angle(3, k5)).1)
-                    .map(|k6| span(theta7_range(&inc, inc.angle(4, k6))))
-                    .sum::<u64>(),
-            );
-        }
-        let mut prefix = vec![0u64; arm_counts.len() + 1];
-        for (i, c) in arm_counts.iter().enumerate() {
-            prefix[i + 1] = prefix[i] + c;
-        }
-        let grid_postures = trunks
-            .iter()
-            .map(|&(f5, l5i)| {
-                if l5i < f5 {
-                    0
-                } else {
-                    prefix[(l5i - k5_first + 1) as usize] - prefix[(f5 - k5_first) as usize]
-                }
-            })
-            .sum();
+        // The size of the grid's part in `units`, as the exhaustive sweep counts it.
+        let counts = ArmCounts::new(&inc, k5_first, k5_last);
+        let mut grid_postures = 0;
+        for_each_trunk(body, options, &inc, |k1, k2, t4| {
+            if units.binary_search(&(k1, k2)).is_ok() {
+                grid_postures += counts.below_trunk(&inc, t4)
+            }
+        });
 
         let k6_first = theta6_range(&inc, inc.angle(3, k5_first)).0;
         let k6_last = theta6_range(&inc, inc.angle(3, k5_last)).1;

@@ -31,6 +31,7 @@ use crate::critical::clearance::{
 use crate::critical::grid::{in_range, index_range, posture_of, GridKey, Increments};
 use crate::critical::pruned::{NoPruning, Prune, Trunk};
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
+use crate::critical::shard::{work_units, Shard};
 use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
 use crate::kinematics::{direction, Vec2};
@@ -371,7 +372,20 @@ pub fn sweep(
     spec: &SweepSpec,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<SweepResult, ModelError> {
-    sweep_with(body, options, spec, progress, &NoPruning)
+    sweep_with(body, options, spec, Shard::WHOLE, progress, &NoPruning)
+}
+
+/// Shard `shard` of the sweep: its part of the grid's (θ1, θ2) pairs
+/// ([`crate::critical::shard`]); [`crate::critical::merge_sweeps`] of every shard's result is
+/// the result of [`sweep`].
+pub fn sweep_shard(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    shard: Shard,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> Result<SweepResult, ModelError> {
+    sweep_with(body, options, spec, shard, progress, &NoPruning)
 }
 
 /// The sweep's loops with `pruner` asked, at each trunk, upper-arm and forearm posture,
@@ -381,6 +395,7 @@ pub(super) fn sweep_with<P: Prune>(
     body: &Body,
     options: &Options,
     spec: &SweepSpec,
+    shard: Shard,
     progress: &(dyn Fn(u64, u64) + Sync),
     pruner: &P,
 ) -> Result<SweepResult, ModelError> {
@@ -434,14 +449,8 @@ pub(super) fn sweep_with<P: Prune>(
         dir,
     };
 
-    // Work units: the (θ1, θ2) pairs of the grid.
-    let (k1_first, k1_last) = index_range(&inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
-    let mut units = Vec::new();
-    for k1 in k1_first..=k1_last {
-        let t1 = inc.angle(0, k1);
-        let (f, l) = index_range(&inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
-        units.extend((f..=l).map(|k2| (k1, k2)));
-    }
+    // Work units: the (θ1, θ2) pairs of the grid, or of the shard.
+    let units = work_units(body, options, &inc, shard);
     let total = units.len() as u64;
     let done = AtomicU64::new(0);
     let acc = units
