@@ -633,6 +633,7 @@ fn cli_critical_postures_reevaluate_through_static() {
         "--band",
         "0.1",
         "--json",
+        "--exhaustive",
         "--plot",
         &plot_path,
     ]);

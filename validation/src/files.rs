@@ -80,3 +80,29 @@ pub fn check_writable(option: &str, path: &std::path::Path) -> Result<(), ModelE
         ))
     }
 }
+
+/// Writes `bytes` to `path` through a temporary file beside it and a rename, so that a failed
+/// or interrupted run leaves no partial file.
+pub fn write_file_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    check_writable("--out", path)?;
+    if path.is_dir() {
+        return Err(
+            ModelError::new("--out", path.display(), "a file path (this is a directory)").into(),
+        );
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    let unwritable = |e: std::io::Error| {
+        ModelError::new(
+            "--out",
+            path.display(),
+            format!("a writable file path ({e})"),
+        )
+    };
+    std::fs::write(&tmp, bytes).map_err(unwritable)?;
+    std::fs::rename(&tmp, path).map_err(unwritable)?;
+    Ok(())
+}

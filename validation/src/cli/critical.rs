@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use sagittal_model::critical::sweep::DEFAULT_CRITICAL_CAP;
-use sagittal_model::critical::{ClearancePairs, Increments};
+use sagittal_model::critical::{ClearancePairs, Increments, Shard};
 use sagittal_model::{ModelError, Posture};
 
 use crate::cli::inputs::{self, parse_number};
@@ -64,6 +64,31 @@ pub struct CriticalArgs {
     /// Write an SVG of the compression envelope against grip height, the worst posture drawn.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+
+    /// Visit every posture (the exhaustive sweep), for the counts of kept and critical
+    /// postures; by default a bound-pruned search finds the same band extremes without them.
+    #[arg(long)]
+    pub exhaustive: bool,
+
+    /// Sweep only shard K of N (K from 0): a deterministic part of the grid, balanced by the
+    /// number of postures. Prints a partial result (JSON) for `sagittal merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+/// `--shard K/N`: two whole numbers, K below N.
+pub fn shard(text: &str) -> Result<Shard, ModelError> {
+    let bad = || {
+        ModelError::new(
+            "--shard",
+            format!("'{text}'"),
+            "K/N, whole numbers with 0 ≤ K < N",
+        )
+    };
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let k: u32 = k.trim().parse().map_err(|_| bad())?;
+    let n: u32 = n.trim().parse().map_err(|_| bad())?;
+    Shard::new(k, n)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -53,6 +53,21 @@ pub enum Command {
     /// The cross-validation suite: the model against the rapier2d probes on the paper's
     /// cases and a seeded random sample, written as a report (json, md, html).
     Validate(validate::ValidateArgs),
+    /// Merge the partial results of `critical --shard K/N` or `validate --shard K/N` (all N
+    /// shards of one run) into what one unsharded run writes.
+    Merge(MergeArgs),
+}
+
+/// Options of `merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The parts, one per shard, in any order.
+    #[arg(required = true, value_name = "PART")]
+    pub parts: Vec<PathBuf>,
+    /// Where to write the merged result: a file for `critical`, a report directory for
+    /// `validate` (as its --out).
+    #[arg(long, value_name = "PATH")]
+    pub out: PathBuf,
 }
 
 /// Options of `static` and `max-load`.

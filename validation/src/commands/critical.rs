@@ -1,21 +1,37 @@
-//! `sagittal critical`: parse, sweep with a progress bar, print or write the report. The sweep
-//! is `sagittal_model::critical`; the report is `crate::report::critical`.
+//! `sagittal critical`: parse, search with a progress bar (the bound-pruned search, or every
+//! posture with `--exhaustive`), print or write the report; with `--shard K/N` only that part
+//! of the grid, printed as a part for `sagittal merge`, which rebuilds the report one run
+//! prints. The search is `sagittal_model::critical`; the report is `crate::report::critical`.
 
 use std::io::Write;
+use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use sagittal_model::critical::{sweep, LiftRange, SweepSpec};
-use sagittal_model::ModelError;
+use sagittal_model::critical::{
+    merge_pruned, merge_sweeps, pruned_search_shard, sweep_shard, LiftRange, ReferenceHeights,
+    Shard, SweepSpec,
+};
+use sagittal_model::{Body, ModelError, Options};
 
-use crate::cli::critical::{band, increments, CriticalArgs};
+use crate::cli::critical::{band, increments, shard, CriticalArgs};
 use crate::cli::inputs;
 use crate::progress::progress_bar;
-use crate::report::critical::{to_json, to_text, write_plot};
+use crate::report::critical::{
+    from_part, to_json, to_part, to_text, write_plot, CriticalPart, Outcome, RunFrame,
+};
+use crate::report::part::{arguments_without_shard, Part, ShardJson, SCHEMA, VERSION};
 use crate::units::Units;
 
-/// Runs `critical`.
-pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
+/// The model's inputs from the command's arguments.
+struct Inputs {
+    units: Units,
+    body: Body,
+    options: Options,
+    spec: SweepSpec,
+}
+
+fn inputs(args: &CriticalArgs) -> Result<Inputs> {
     let units: Units = args.output.units.into();
     let range = LiftRange::from_name(&args.range)?;
     let increments = increments(&args.step)?;
@@ -35,29 +51,172 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
         args.critical_cap,
     )
     .map_err(|e| rename_field(e, units))?;
+    Ok(Inputs {
+        units,
+        body,
+        options,
+        spec,
+    })
+}
 
+/// Runs `critical`.
+pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
+    let shard = match &args.shard {
+        Some(text) => Some(shard(text)?),
+        None => None,
+    };
+    if let (Some(_), Some(plot)) = (shard, &args.plot) {
+        return Err(ModelError::new(
+            "--plot",
+            plot.display(),
+            "no --plot with --shard (every shard would draw its own part; plot an unsharded run)",
+        )
+        .into());
+    }
+    let inp = inputs(args)?;
     let bar = progress_bar(0);
-    bar.set_message("postures");
-    let started = Instant::now();
-    let result = sweep(&body, &options, &spec, &|done, total| {
+    bar.set_message(match shard {
+        Some(s) => format!("shard {}/{}", s.index, s.count),
+        None => "postures".into(),
+    });
+    let progress = |done, total| {
         bar.set_length(total);
         bar.set_position(done);
-    })
-    .map_err(|e| rename_field(e, units))?;
+    };
+    let started = Instant::now();
+    let part = shard.unwrap_or(Shard::WHOLE);
+    let named = |e| rename_field(e, inp.units);
+    let outcome = if args.exhaustive {
+        Outcome::Exhaustive(
+            sweep_shard(&inp.body, &inp.options, &inp.spec, part, &progress).map_err(named)?,
+        )
+    } else {
+        Outcome::Pruned(
+            pruned_search_shard(&inp.body, &inp.options, &inp.spec, part, &progress)
+                .map_err(named)?,
+        )
+    };
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
+    if let Some(s) = shard {
+        let doc = Part {
+            schema: SCHEMA.into(),
+            version: VERSION.into(),
+            command: "critical".into(),
+            shard: ShardJson {
+                index: s.index,
+                count: s.count,
+            },
+            arguments: arguments_without_shard(std::env::args()),
+            elapsed_seconds: elapsed,
+            result: to_part(&outcome),
+        };
+        serde_json::to_writer(&mut *out, &doc)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    out.write_all(&render(args, &inp, &outcome, elapsed)?)?;
+    Ok(())
+}
+
+/// The output of an unsharded run (and the plot, if asked for).
+fn render(args: &CriticalArgs, inp: &Inputs, outcome: &Outcome, elapsed: f64) -> Result<Vec<u8>> {
     if let Some(path) = &args.plot {
-        write_plot(path, &body, &options, &result)
+        write_plot(path, &inp.body, &inp.options, outcome)
             .with_context(|| format!("--plot {}", path.display()))?;
     }
+    let mut bytes = Vec::new();
     if args.output.json {
-        serde_json::to_writer_pretty(&mut *out, &to_json(&body, &options, &result, elapsed))?;
-        writeln!(out)?;
+        serde_json::to_writer_pretty(
+            &mut bytes,
+            &to_json(&inp.body, &inp.options, outcome, elapsed),
+        )?;
+        writeln!(bytes)?;
     } else {
-        write!(out, "{}", to_text(&body, &options, &result, elapsed, units))?;
+        write!(
+            bytes,
+            "{}",
+            to_text(&inp.body, &inp.options, outcome, elapsed, inp.units)
+        )?;
     }
-    Ok(())
+    Ok(bytes)
+}
+
+/// The report of one unsharded run from the parts of `critical` (already checked to be the N
+/// shards of one run with `args`), written to `out`. The wall time is the parts' sum.
+pub fn merge(args: &CriticalArgs, parts: &[(&Path, Part<CriticalPart>)], out: &Path) -> Result<()> {
+    let inp = inputs(args)?;
+    let frame = RunFrame {
+        spec: inp.spec,
+        heights: ReferenceHeights::of(&inp.body),
+        load: inp.spec.load.unwrap_or(0.0),
+        limit: inp.options.limit.newtons(inp.body.anthropometry.sex),
+    };
+    let mut outcomes = Vec::new();
+    for (path, p) in parts {
+        let o =
+            from_part(&p.result, &frame).map_err(|e| ModelError::new("PART", path.display(), e))?;
+        let bands = o.bands().len();
+        let expected = frame.heights.bounds(frame.spec.range);
+        let expected = ((expected.1 - expected.0) / frame.spec.band)
+            .ceil()
+            .max(1.0) as usize;
+        if bands != expected {
+            return Err(ModelError::new(
+                "PART",
+                path.display(),
+                format!("{expected} bands for this run's range and band (it has {bands})"),
+            )
+            .into());
+        }
+        outcomes.push(o);
+    }
+    let merged = match (args.exhaustive, &outcomes[..]) {
+        (true, _) => {
+            let all: Vec<_> = outcomes
+                .iter()
+                .filter_map(|o| match o {
+                    Outcome::Exhaustive(r) => Some(r.clone()),
+                    Outcome::Pruned(_) => None,
+                })
+                .collect();
+            check_kind(parts, all.len())?;
+            Outcome::Exhaustive(merge_sweeps(&all)?)
+        }
+        (false, _) => {
+            let all: Vec<_> = outcomes
+                .iter()
+                .filter_map(|o| match o {
+                    Outcome::Pruned(r) => Some(r.clone()),
+                    Outcome::Exhaustive(_) => None,
+                })
+                .collect();
+            check_kind(parts, all.len())?;
+            Outcome::Pruned(merge_pruned(&all)?)
+        }
+    };
+    let elapsed = parts.iter().map(|(_, p)| p.elapsed_seconds).sum();
+    let bytes = render(args, &inp, &merged, elapsed)?;
+    crate::files::write_file_atomically(out, &bytes)
+}
+
+fn check_kind(parts: &[(&Path, Part<CriticalPart>)], matching: usize) -> Result<(), ModelError> {
+    if matching == parts.len() {
+        return Ok(());
+    }
+    let odd = parts
+        .iter()
+        .find(|(_, p)| {
+            let exhaustive = p.arguments.iter().any(|a| a == "--exhaustive");
+            (p.result.search == "exhaustive") != exhaustive
+        })
+        .map_or(parts[0].0, |(path, _)| *path);
+    Err(ModelError::new(
+        "PART",
+        odd.display(),
+        "a part whose search (pruned or exhaustive) matches its arguments",
+    ))
 }
 
 fn rename_field(e: ModelError, units: Units) -> ModelError {

@@ -14,6 +14,7 @@ mod critical;
 mod diff;
 mod dynamic;
 mod golden;
+mod merge;
 mod reproduce;
 mod simulate;
 mod static_posture;
@@ -99,6 +100,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
         Command::Diff(args) => diff::run(&args, out),
         Command::Simulate(args) => simulate::run(&args, out),
         Command::Validate(args) => validate::run(&args, out),
+        Command::Merge(args) => merge::run(&args, out),
         Command::Reproduce(args) => reproduce::run(args.what, out),
     }
 }

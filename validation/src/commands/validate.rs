@@ -60,3 +60,20 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
         .into())
     }
 }
+
+/// The merge of `validate --shard` parts (not yet sharded: refused).
+pub fn merge(
+    _args: &ValidateArgs,
+    parts: &[(
+        &std::path::Path,
+        crate::report::part::Part<serde_json::Value>,
+    )],
+    _out: &std::path::Path,
+) -> Result<()> {
+    Err(sagittal_model::ModelError::new(
+        format!("part {}", parts[0].0.display()),
+        "a part of validate",
+        "a part of critical (validate is not sharded yet)",
+    )
+    .into())
+}

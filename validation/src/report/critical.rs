@@ -8,15 +8,112 @@ use std::path::Path;
 use anyhow::Result;
 use plotters::prelude::*;
 use sagittal_model::critical::checks::posture_checks;
+use sagittal_model::critical::grid::posture_of;
 use sagittal_model::critical::range::height_above_floor;
-use sagittal_model::critical::{ClearancePairs, Extreme, SweepResult};
+use sagittal_model::critical::{
+    Band, BandExtremes, BandResult, ClearancePairs, CriticalPosture, Extreme, PrunedResult,
+    ReferenceHeights, SweepResult, SweepSpec,
+};
 use sagittal_model::{evaluate_static, Body, Evaluation, Kinematics, Link, Options, Posture};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
+use crate::report::part::extended;
 use crate::units::Units;
 
 /// The JSON schema identifier of `critical --json`.
-pub const SCHEMA: &str = "sagittal/critical/1";
+pub const SCHEMA: &str = "sagittal/critical/2";
+
+/// What `critical` found: every posture visited (`--exhaustive`), or the band extremes of the
+/// bound-pruned search, which has no counts of kept or critical postures.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    Exhaustive(SweepResult),
+    Pruned(PrunedResult),
+}
+
+/// One band as both searches report it; `kept` only from the exhaustive sweep.
+#[derive(Debug, Clone, Copy)]
+pub struct BandView {
+    pub band: Band,
+    pub kept: Option<u64>,
+    pub worst: Option<Extreme>,
+    pub best: Option<Extreme>,
+    pub safe_in_every: Option<Extreme>,
+}
+
+impl Outcome {
+    pub fn spec(&self) -> &SweepSpec {
+        match self {
+            Outcome::Exhaustive(r) => &r.spec,
+            Outcome::Pruned(r) => &r.spec,
+        }
+    }
+    pub fn heights(&self) -> ReferenceHeights {
+        match self {
+            Outcome::Exhaustive(r) => r.heights,
+            Outcome::Pruned(r) => r.heights,
+        }
+    }
+    pub fn grip(&self) -> (f64, f64) {
+        match self {
+            Outcome::Exhaustive(r) => (r.grip_low, r.grip_high),
+            Outcome::Pruned(r) => (r.grip_low, r.grip_high),
+        }
+    }
+    pub fn load(&self) -> f64 {
+        match self {
+            Outcome::Exhaustive(r) => r.load,
+            Outcome::Pruned(r) => r.load,
+        }
+    }
+    pub fn limit(&self) -> f64 {
+        match self {
+            Outcome::Exhaustive(r) => r.limit,
+            Outcome::Pruned(r) => r.limit,
+        }
+    }
+    pub fn considered(&self) -> u64 {
+        match self {
+            Outcome::Exhaustive(r) => r.considered,
+            Outcome::Pruned(r) => r.considered,
+        }
+    }
+    pub fn search(&self) -> &'static str {
+        match self {
+            Outcome::Exhaustive(_) => "exhaustive",
+            Outcome::Pruned(_) => "pruned",
+        }
+    }
+    pub fn bands(&self) -> Vec<BandView> {
+        match self {
+            Outcome::Exhaustive(r) => r
+                .bands
+                .iter()
+                .map(|b| BandView {
+                    band: b.band,
+                    kept: Some(b.kept),
+                    worst: b.worst,
+                    best: b.best,
+                    safe_in_every: b.safe_in_every,
+                })
+                .collect(),
+            Outcome::Pruned(r) => r
+                .bands
+                .iter()
+                .map(|b| BandView {
+                    band: b.band,
+                    kept: None,
+                    worst: b.worst,
+                    best: b.best,
+                    safe_in_every: b.safe_in_every,
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The figures the pruned search does not have, as `not_computed` names them.
+pub const NOT_COMPUTED_BY_PRUNED: [&str; 4] = ["kept", "visited", "bands[].kept", "critical"];
 
 #[derive(Debug, Serialize)]
 pub struct PostureAngles {
@@ -97,15 +194,23 @@ pub struct CriticalReport {
     pub load: Option<f64>,
     /// N
     pub limit: f64,
+    /// `exhaustive` (every posture visited) or `pruned` (the band extremes by a bound-pruned
+    /// search; the same postures and figures, without the counts).
+    pub search: &'static str,
+    /// The figures this search does not have (null below): empty for the exhaustive sweep.
+    pub not_computed: Vec<&'static str>,
     /// Grid postures considered (all of them).
     pub considered: u64,
-    /// Of those, the ones that reached the innermost loop.
-    pub visited: u64,
+    /// Of those, the ones that reached the innermost loop (exhaustive sweep).
+    pub visited: Option<u64>,
+    /// Postures whose figures the pruned search computed: like the wall time, it depends on
+    /// the run (how soon good extremes were found), not only on the inputs.
+    pub evaluated: Option<u64>,
     /// Postures that passed every filter with the grip in the range.
-    pub kept: u64,
+    pub kept: Option<u64>,
     pub elapsed_seconds: f64,
     pub bands: Vec<BandJson>,
-    pub critical: CriticalJson,
+    pub critical: Option<CriticalJson>,
 }
 
 #[derive(Debug, Serialize)]
@@ -134,7 +239,7 @@ pub struct CriticalChoices {
 pub struct BandJson {
     pub grip_low: f64,
     pub grip_high: f64,
-    pub kept: u64,
+    pub kept: Option<u64>,
     /// The highest compression at the load.
     pub worst: Option<ExtremeJson>,
     /// The most favourable posture: the largest safe load.
@@ -199,19 +304,43 @@ fn load_status(v: f64) -> (Option<f64>, &'static str) {
     }
 }
 
-pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) -> CriticalReport {
+pub fn to_json(body: &Body, options: &Options, r: &Outcome, elapsed: f64) -> CriticalReport {
     let a = &body.anthropometry;
-    let inc = r.spec.increments.0;
+    let spec = r.spec();
+    let inc = spec.increments.0;
+    let heights = r.heights();
+    let (grip_low, grip_high) = r.grip();
+    let (visited, evaluated, kept, critical) = match r {
+        Outcome::Exhaustive(r) => (
+            Some(r.visited),
+            None,
+            Some(r.kept),
+            Some(CriticalJson {
+                total: r.critical_total,
+                cap: r.spec.critical_cap,
+                postures: r
+                    .critical
+                    .iter()
+                    .map(|c| CriticalPostureJson {
+                        posture: c.posture.into(),
+                        compression: c.compression,
+                        grip_height: c.grip_height,
+                    })
+                    .collect(),
+            }),
+        ),
+        Outcome::Pruned(r) => (None, Some(r.evaluated), None, None),
+    };
     CriticalReport {
         schema: SCHEMA,
-        range: r.spec.range.name(),
-        grip_low: r.grip_low,
-        grip_high: r.grip_high,
+        range: spec.range.name(),
+        grip_low,
+        grip_high,
         reference_heights: HeightsJson {
-            floor: r.heights.floor,
-            knuckle: r.heights.knuckle,
-            shoulder: r.heights.shoulder,
-            reach: r.heights.reach,
+            floor: heights.floor,
+            knuckle: heights.knuckle,
+            shoulder: heights.shoulder,
+            reach: heights.reach,
         },
         body: BodySummary {
             sex: a.sex.name(),
@@ -221,7 +350,7 @@ pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) ->
         choices: CriticalChoices {
             trunk_split: options.trunk_split.name(),
             limit: options.limit.name(),
-            clearance: r.spec.clearance.name(),
+            clearance: spec.clearance.name(),
         },
         increments: PostureAngles {
             theta1: inc[0],
@@ -231,15 +360,21 @@ pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) ->
             theta6: inc[4],
             theta7: inc[5],
         },
-        band: r.spec.band,
-        load: r.spec.load,
-        limit: r.limit,
-        considered: r.considered,
-        visited: r.visited,
-        kept: r.kept,
+        band: spec.band,
+        load: spec.load,
+        limit: r.limit(),
+        search: r.search(),
+        not_computed: match r {
+            Outcome::Exhaustive(_) => vec![],
+            Outcome::Pruned(_) => NOT_COMPUTED_BY_PRUNED.to_vec(),
+        },
+        considered: r.considered(),
+        visited,
+        evaluated,
+        kept,
         elapsed_seconds: elapsed,
         bands: r
-            .bands
+            .bands()
             .iter()
             .map(|b| BandJson {
                 grip_low: b.band.low,
@@ -250,19 +385,7 @@ pub fn to_json(body: &Body, options: &Options, r: &SweepResult, elapsed: f64) ->
                 safe_in_every: b.safe_in_every.as_ref().map(extreme_json),
             })
             .collect(),
-        critical: CriticalJson {
-            total: r.critical_total,
-            cap: r.spec.critical_cap,
-            postures: r
-                .critical
-                .iter()
-                .map(|c| CriticalPostureJson {
-                    posture: c.posture.into(),
-                    compression: c.compression,
-                    grip_height: c.grip_height,
-                })
-                .collect(),
-        },
+        critical,
     }
 }
 
@@ -280,10 +403,14 @@ fn load_text(v: f64, units: Units) -> String {
 pub fn to_text(
     body: &Body,
     options: &Options,
-    r: &SweepResult,
+    outcome: &Outcome,
     elapsed: f64,
     units: Units,
 ) -> String {
+    let spec = outcome.spec();
+    let heights = outcome.heights();
+    let (grip_low, grip_high) = outcome.grip();
+    let limit = outcome.limit();
     let (len, force) = (units.length(), units.force());
     let mut s = String::new();
     let _ = writeln!(
@@ -294,13 +421,13 @@ pub fn to_text(
     let _ = writeln!(
         s,
         "Range {}: grip {:.3}–{:.3} {} above the floor (knuckle {:.3}, shoulder {:.3}, reach {:.3})",
-        r.spec.range.name(),
-        len.to_user(r.grip_low),
-        len.to_user(r.grip_high),
+        spec.range.name(),
+        len.to_user(grip_low),
+        len.to_user(grip_high),
         len.symbol,
-        len.to_user(r.heights.knuckle),
-        len.to_user(r.heights.shoulder),
-        len.to_user(r.heights.reach),
+        len.to_user(heights.knuckle),
+        len.to_user(heights.shoulder),
+        len.to_user(heights.reach),
     );
     let _ = writeln!(
         s,
@@ -309,23 +436,39 @@ pub fn to_text(
         len.to_user(a.stature),
         len.symbol,
         options.trunk_split.name(),
-        r.spec.clearance.name(),
-        force.to_user(r.limit),
+        spec.clearance.name(),
+        force.to_user(limit),
         force.symbol,
-        match r.spec.load {
+        match spec.load {
             Some(w) => format!("{:.1} {}", force.to_user(w), force.symbol),
             None => "none (body alone)".into(),
         }
     );
-    let _ = writeln!(
-        s,
-        "Increments (deg) {}; {} grid postures considered, {} kept, in {:.2} s ({:.3e} per second)",
-        r.spec.increments.0.map(|v| format!("{v}")).join(","),
-        r.considered,
-        r.kept,
-        elapsed,
-        r.considered as f64 / elapsed.max(1e-9)
-    );
+    let steps = spec.increments.0.map(|v| format!("{v}")).join(",");
+    match outcome {
+        Outcome::Exhaustive(r) => {
+            let _ = writeln!(
+                s,
+                "Increments (deg) {steps}; {} grid postures considered, {} kept, in {:.2} s \
+                 ({:.3e} per second)",
+                r.considered,
+                r.kept,
+                elapsed,
+                r.considered as f64 / elapsed.max(1e-9)
+            );
+        }
+        Outcome::Pruned(r) => {
+            let _ = writeln!(
+                s,
+                "Increments (deg) {steps}; {} grid postures, band extremes by the pruned search \
+                 in {:.2} s ({} evaluated, {:.6} of the grid skipped by bounds and rules)",
+                r.considered,
+                elapsed,
+                r.evaluated,
+                r.skipped_share()
+            );
+        }
+    }
     let _ = writeln!(s);
     let _ = writeln!(
         s,
@@ -338,7 +481,7 @@ pub fn to_text(
         "most favourable posture",
         format!("all {}", force.symbol),
     );
-    for b in &r.bands {
+    for b in outcome.bands() {
         let band = format!(
             "{:.3}–{:.3}",
             len.to_user(b.band.low),
@@ -356,29 +499,40 @@ pub fn to_text(
         let every = b
             .safe_in_every
             .map_or("—".into(), |w| load_text(w.max_load, units));
+        let kept = b.kept.map_or("—".into(), |k| k.to_string());
         let _ = writeln!(
             s,
-            "{band:>15} {:>10} {wc:>9}  {wp:<28} {bl:>9}  {bp:<28} {every:>9}",
-            b.kept
+            "{band:>15} {kept:>10} {wc:>9}  {wp:<28} {bl:>9}  {bp:<28} {every:>9}"
         );
     }
     let _ = writeln!(s);
-    let _ = writeln!(
-        s,
-        "Critical postures (compression at or over the limit): {} ({} listed)",
-        r.critical_total,
-        r.critical.len()
-    );
-    for c in r.critical.iter().take(10) {
-        let _ = writeln!(
-            s,
-            "  {:>7.0} {}  grip {:.3} {}  posture {}",
-            force.to_user(c.compression),
-            force.symbol,
-            len.to_user(c.grip_height),
-            len.symbol,
-            angles(&c.posture)
-        );
+    match outcome {
+        Outcome::Exhaustive(r) => {
+            let _ = writeln!(
+                s,
+                "Critical postures (compression at or over the limit): {} ({} listed)",
+                r.critical_total,
+                r.critical.len()
+            );
+            for c in r.critical.iter().take(10) {
+                let _ = writeln!(
+                    s,
+                    "  {:>7.0} {}  grip {:.3} {}  posture {}",
+                    force.to_user(c.compression),
+                    force.symbol,
+                    len.to_user(c.grip_height),
+                    len.symbol,
+                    angles(&c.posture)
+                );
+            }
+        }
+        Outcome::Pruned(_) => {
+            let _ = writeln!(
+                s,
+                "Kept and critical postures: not counted by the pruned search (--exhaustive \
+                 visits every posture and counts them)."
+            );
+        }
     }
     let _ = writeln!(
         s,
@@ -390,21 +544,22 @@ pub fn to_text(
 
 /// The SVG: per band, the worst posture's compression (the upper envelope) against grip
 /// height with the limit, and beside it the overall worst posture as a stick figure.
-pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) -> Result<()> {
-    let points: Vec<(f64, f64)> = r
-        .bands
+pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &Outcome) -> Result<()> {
+    let bands = r.bands();
+    let (grip_low, grip_high) = r.grip();
+    let (limit, load, spec) = (r.limit(), r.load(), r.spec());
+    let points: Vec<(f64, f64)> = bands
         .iter()
         .filter_map(|b| {
             b.worst
                 .map(|w| (0.5 * (b.band.low + b.band.high), w.compression))
         })
         .collect();
-    let worst = r
-        .bands
+    let worst = bands
         .iter()
         .filter_map(|b| b.worst)
         .max_by(|a, b| a.compression.total_cmp(&b.compression));
-    let y_max = points.iter().map(|p| p.1).fold(r.limit, f64::max).max(1.0) * 1.1;
+    let y_max = points.iter().map(|p| p.1).fold(limit, f64::max).max(1.0) * 1.1;
     let y_min = points.iter().map(|p| p.1).fold(0.0, f64::min);
 
     let root = SVGBackend::new(path, (1000, 560)).into_drawing_area();
@@ -414,15 +569,15 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) 
         .caption(
             format!(
                 "{}: worst L5/S1 compression per {:.0} cm band",
-                r.spec.range.name(),
-                r.spec.band * 100.0
+                spec.range.name(),
+                spec.band * 100.0
             ),
             ("sans-serif", 18),
         )
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d(r.grip_low..r.grip_high.max(r.grip_low + 1e-3), y_min..y_max)?;
+        .build_cartesian_2d(grip_low..grip_high.max(grip_low + 1e-3), y_min..y_max)?;
     chart
         .configure_mesh()
         .x_desc("grip height above the floor (m)")
@@ -438,10 +593,10 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) 
     chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))?;
     chart
         .draw_series(LineSeries::new(
-            [(r.grip_low, r.limit), (r.grip_high, r.limit)],
+            [(grip_low, limit), (grip_high, limit)],
             RED.stroke_width(2),
         ))?
-        .label(format!("limit {:.0} N", r.limit))
+        .label(format!("limit {:.0} N", limit))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
     chart
         .configure_series_labels()
@@ -450,7 +605,7 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &SweepResult) 
         .draw()?;
 
     if let Some(w) = worst {
-        let e = evaluate_static(body, &w.posture, r.load, options)?;
+        let e = evaluate_static(body, &w.posture, load, options)?;
         draw_stick(
             &right,
             &e.kinematics,
@@ -510,4 +665,184 @@ where
     area.draw(&Circle::new(px(k.grip.x, k.grip.y), 5, RED.filled()))
         .map_err(|e| anyhow::anyhow!("{e}"))?;
     Ok(())
+}
+
+/// What one shard of `critical` found, as its part carries it: grid keys and the figures bit
+/// for bit, so that the merge rebuilds the model's results exactly.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CriticalPart {
+    /// `exhaustive` or `pruned`.
+    pub search: String,
+    pub considered: u64,
+    pub visited: Option<u64>,
+    pub evaluated: Option<u64>,
+    pub kept: Option<u64>,
+    pub critical_total: Option<u64>,
+    pub bands: Vec<PartBand>,
+    pub critical: Vec<PartCritical>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PartBand {
+    pub low: f64,
+    pub high: f64,
+    pub kept: Option<u64>,
+    pub worst: Option<PartExtreme>,
+    pub best: Option<PartExtreme>,
+    pub safe_in_every: Option<PartExtreme>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct PartExtreme {
+    pub key: [i32; 6],
+    pub compression: f64,
+    #[serde(with = "extended")]
+    pub max_load: f64,
+    pub grip_height: f64,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct PartCritical {
+    pub key: [i32; 6],
+    pub compression: f64,
+    pub grip_height: f64,
+}
+
+fn part_extreme(e: &Extreme) -> PartExtreme {
+    PartExtreme {
+        key: e.key,
+        compression: e.compression,
+        max_load: e.max_load,
+        grip_height: e.grip_height,
+    }
+}
+
+/// A shard's outcome as its part.
+pub fn to_part(r: &Outcome) -> CriticalPart {
+    let bands = r
+        .bands()
+        .iter()
+        .map(|b| PartBand {
+            low: b.band.low,
+            high: b.band.high,
+            kept: b.kept,
+            worst: b.worst.as_ref().map(part_extreme),
+            best: b.best.as_ref().map(part_extreme),
+            safe_in_every: b.safe_in_every.as_ref().map(part_extreme),
+        })
+        .collect();
+    match r {
+        Outcome::Exhaustive(s) => CriticalPart {
+            search: r.search().into(),
+            considered: s.considered,
+            visited: Some(s.visited),
+            evaluated: None,
+            kept: Some(s.kept),
+            critical_total: Some(s.critical_total),
+            bands,
+            critical: s
+                .critical
+                .iter()
+                .map(|c| PartCritical {
+                    key: c.key,
+                    compression: c.compression,
+                    grip_height: c.grip_height,
+                })
+                .collect(),
+        },
+        Outcome::Pruned(p) => CriticalPart {
+            search: r.search().into(),
+            considered: p.considered,
+            visited: None,
+            evaluated: Some(p.evaluated),
+            kept: None,
+            critical_total: None,
+            bands,
+            critical: vec![],
+        },
+    }
+}
+
+/// The run's fixed figures, which the merge takes from the model on the run's arguments.
+pub struct RunFrame {
+    pub spec: SweepSpec,
+    pub heights: ReferenceHeights,
+    pub load: f64,
+    pub limit: f64,
+}
+
+/// A part back as the model's result; `Err` names what is missing or inconsistent.
+pub fn from_part(p: &CriticalPart, frame: &RunFrame) -> Result<Outcome, String> {
+    let inc = &frame.spec.increments;
+    let extreme = |e: &PartExtreme| Extreme {
+        key: e.key,
+        posture: posture_of(&e.key, inc),
+        compression: e.compression,
+        max_load: e.max_load,
+        grip_height: e.grip_height,
+    };
+    let (grip_low, grip_high) = frame.heights.bounds(frame.spec.range);
+    let band = |b: &PartBand| Band {
+        low: b.low,
+        high: b.high,
+    };
+    let missing = |what: &str| format!("an {} part without '{what}'", p.search);
+    match p.search.as_str() {
+        "exhaustive" => Ok(Outcome::Exhaustive(SweepResult {
+            spec: frame.spec,
+            heights: frame.heights,
+            grip_low,
+            grip_high,
+            load: frame.load,
+            limit: frame.limit,
+            considered: p.considered,
+            visited: p.visited.ok_or_else(|| missing("visited"))?,
+            kept: p.kept.ok_or_else(|| missing("kept"))?,
+            bands: p
+                .bands
+                .iter()
+                .map(|b| {
+                    Ok(BandResult {
+                        band: band(b),
+                        kept: b.kept.ok_or_else(|| missing("bands[].kept"))?,
+                        worst: b.worst.as_ref().map(extreme),
+                        best: b.best.as_ref().map(extreme),
+                        safe_in_every: b.safe_in_every.as_ref().map(extreme),
+                    })
+                })
+                .collect::<Result<_, String>>()?,
+            critical: p
+                .critical
+                .iter()
+                .map(|c| CriticalPosture {
+                    key: c.key,
+                    posture: posture_of(&c.key, inc),
+                    compression: c.compression,
+                    grip_height: c.grip_height,
+                })
+                .collect(),
+            critical_total: p.critical_total.ok_or_else(|| missing("critical_total"))?,
+        })),
+        "pruned" => Ok(Outcome::Pruned(PrunedResult {
+            spec: frame.spec,
+            heights: frame.heights,
+            grip_low,
+            grip_high,
+            load: frame.load,
+            limit: frame.limit,
+            considered: p.considered,
+            evaluated: p.evaluated.ok_or_else(|| missing("evaluated"))?,
+            bands: p
+                .bands
+                .iter()
+                .map(|b| BandExtremes {
+                    band: band(b),
+                    worst: b.worst.as_ref().map(extreme),
+                    best: b.best.as_ref().map(extreme),
+                    safe_in_every: b.safe_in_every.as_ref().map(extreme),
+                })
+                .collect(),
+        })),
+        other => Err(format!("search '{other}', not exhaustive or pruned")),
+    }
 }

@@ -4,4 +4,5 @@
 pub mod critical;
 pub mod dynamic_case;
 pub mod figure;
+pub mod part;
 pub mod static_case;
