@@ -34,4 +34,9 @@ pub struct ValidateArgs {
     /// that it can.
     #[arg(long, value_name = "FAULT")]
     pub inject_fault: Option<String>,
+
+    /// Run only shard K of N (K from 0): every N-th case of the suite. Prints a partial
+    /// result (JSON) for `sagittal merge` instead of writing the report.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
 }

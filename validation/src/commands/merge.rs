@@ -20,8 +20,16 @@ fn bad_part(path: &Path, got: impl std::fmt::Display, expected: impl Into<String
 }
 
 /// Runs `merge`.
-pub fn run(args: &MergeArgs, _out: &mut dyn Write) -> Result<()> {
+pub fn run(args: &MergeArgs, out: &mut dyn Write) -> Result<()> {
     crate::files::check_writable("--out", &args.out)?;
+    if args.parts.iter().any(|p| p == &args.out) {
+        return Err(ModelError::new(
+            "--out",
+            args.out.display(),
+            "a path that is not one of the parts",
+        )
+        .into());
+    }
     let mut parts: Vec<(&PathBuf, String, Envelope)> = Vec::new();
     for path in &args.parts {
         let text = std::fs::read_to_string(path)
@@ -133,7 +141,7 @@ pub fn run(args: &MergeArgs, _out: &mut dyn Write) -> Result<()> {
                 .iter()
                 .map(|(p, part)| (p.as_path(), part.clone()))
                 .collect();
-            validate::merge(&run, &full, &args.out)
+            validate::merge(&run, &full, &args.out, out)
         }
         _ => Err(bad_part(
             first_path,

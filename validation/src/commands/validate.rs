@@ -2,40 +2,126 @@
 //! when a section fails or a fault goes undetected.
 
 use std::io::Write;
+use std::path::Path;
 use std::time::Instant;
 
 use anyhow::Result;
+use serde::{Deserialize, Serialize};
 
+use crate::cli::critical::shard;
 use crate::cli::validate::ValidateArgs;
 use crate::crosscheck::report::{html, markdown, summary};
-use crate::crosscheck::suite::{run_suite, SuiteConfig, SuiteOptions};
+use crate::crosscheck::suite::{
+    assemble, run_cases, run_suite, ShardCase, SuiteConfig, SuiteOptions,
+};
 use crate::error::Finding;
 use crate::files::{check_out, write_report};
+use crate::report::part::{arguments_without_shard, Part, ShardJson, SCHEMA, VERSION};
 
-/// `sagittal validate`.
-pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
-    let config = SuiteConfig::from_options(&SuiteOptions {
+/// What one shard of `validate` carries: its cases' results and its section times.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ValidatePart {
+    pub cases: Vec<ShardCase>,
+    pub sections_s: Vec<(String, f64)>,
+}
+
+fn config(args: &ValidateArgs) -> Result<SuiteConfig> {
+    Ok(SuiteConfig::from_options(&SuiteOptions {
         cases: args.cases.clone(),
         seed: args.seed.clone(),
         thorough: args.thorough,
         faults: args.faults,
         inject_fault: args.inject_fault.clone(),
-    })?;
+    })?)
+}
+
+/// `sagittal validate`.
+pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
+    let config = config(args)?;
+    if let Some(text) = &args.shard {
+        let s = shard(text)?;
+        let started = Instant::now();
+        let mut timing = Vec::new();
+        let cases = run_cases(&config, s, &mut timing)?;
+        let doc = Part {
+            schema: SCHEMA.into(),
+            version: VERSION.into(),
+            command: "validate".into(),
+            shard: ShardJson {
+                index: s.index,
+                count: s.count,
+            },
+            arguments: arguments_without_shard(std::env::args()),
+            elapsed_seconds: started.elapsed().as_secs_f64(),
+            result: ValidatePart {
+                cases,
+                sections_s: timing,
+            },
+        };
+        serde_json::to_writer(&mut *out, &doc)?;
+        writeln!(out)?;
+        return Ok(());
+    }
     check_out(&args.out)?;
     let started = Instant::now();
     let mut timing = Vec::new();
     let (report, plots) = run_suite(&config, &mut timing)?;
     let wall = started.elapsed().as_secs_f64();
-    let mut json = serde_json::to_vec_pretty(&report)?;
+    finish(&report, &plots, wall, &timing, &args.out, out)
+}
+
+/// The report of one unsharded run from the parts of `validate` (checked to be the N shards
+/// of one run with `args`), written to `dir` with its summary on `out`. Wall times are the
+/// parts' sums.
+pub fn merge(
+    args: &ValidateArgs,
+    parts: &[(&Path, Part<ValidatePart>)],
+    dir: &Path,
+    out: &mut dyn Write,
+) -> Result<()> {
+    let config = config(args)?;
+    check_out(dir)?;
+    let mut cases = Vec::new();
+    let mut timing: Vec<(String, f64)> = Vec::new();
+    for (_, p) in parts {
+        cases.extend(p.result.cases.iter().cloned());
+        for (name, t) in &p.result.sections_s {
+            match timing.iter_mut().find(|(n, _)| n == name) {
+                Some(entry) => entry.1 += t,
+                None => timing.push((name.clone(), *t)),
+            }
+        }
+    }
+    let (report, plots) = assemble(&config, cases, &mut timing).map_err(|e| {
+        sagittal_model::ModelError::new(
+            "PARTS",
+            format!("{e:#}"),
+            "the cases of one validate run, each once",
+        )
+    })?;
+    let wall = parts.iter().map(|(_, p)| p.elapsed_seconds).sum();
+    finish(&report, &plots, wall, &timing, dir, out)
+}
+
+fn finish(
+    report: &crate::crosscheck::suite::ValidationReport,
+    plots: &crate::crosscheck::suite::PlotData,
+    wall: f64,
+    timing: &[(String, f64)],
+    dir: &Path,
+    out: &mut dyn Write,
+) -> Result<()> {
+    let args_out = dir;
+    let mut json = serde_json::to_vec_pretty(report)?;
     json.push(b'\n');
     let timing_json = serde_json::to_vec_pretty(&serde_json::json!({
         "wall_time_s": wall,
         "sections_s": timing.iter().map(|(n, t)| serde_json::json!({"section": n, "wall_time_s": t})).collect::<Vec<_>>(),
     }))?;
-    let md = markdown(&report);
-    let html = html(&report, &plots)?;
+    let md = markdown(report);
+    let html = html(report, plots)?;
     write_report(
-        &args.out,
+        args_out,
         &[
             ("report.json", json),
             ("report.md", md.into_bytes()),
@@ -43,11 +129,11 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
             ("timing.json", timing_json),
         ],
     )?;
-    write!(out, "{}", summary(&report))?;
+    write!(out, "{}", summary(report))?;
     writeln!(
         out,
         "report: {} ({:.1} s)",
-        args.out.join("report.md").display(),
+        args_out.join("report.md").display(),
         wall
     )?;
     if report.pass {
@@ -55,25 +141,8 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
     } else {
         Err(Finding(format!(
             "a discrepancy exceeds its tolerance or a fault went undetected: see {}",
-            args.out.join("report.md").display()
+            args_out.join("report.md").display()
         ))
         .into())
     }
-}
-
-/// The merge of `validate --shard` parts (not yet sharded: refused).
-pub fn merge(
-    _args: &ValidateArgs,
-    parts: &[(
-        &std::path::Path,
-        crate::report::part::Part<serde_json::Value>,
-    )],
-    _out: &std::path::Path,
-) -> Result<()> {
-    Err(sagittal_model::ModelError::new(
-        format!("part {}", parts[0].0.display()),
-        "a part of validate",
-        "a part of critical (validate is not sharded yet)",
-    )
-    .into())
 }

@@ -106,7 +106,7 @@ pub fn channel_values(loads: &JointLoads, compression: f64) -> ChannelValues {
 }
 
 /// One case (a posture, or a motion's instants) seen by the model and by an engine probe.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CaseSeries {
     /// s, per instant.
     pub t: Vec<f64>,

@@ -26,12 +26,13 @@ use rayon::prelude::*;
 
 use crate::progress::progress_bar;
 use sagittal_model::anthropometry::{fractions, preset, Percentile, PresetSet};
+use sagittal_model::critical::Shard;
 use sagittal_model::{
     CompressionLimit, Fault, Formulation, ModelError, Options, Posture, SegmentChoices, Sex,
     TrunkSplit,
 };
 use sagittal_sim::{ProbeKind, ProbeSettings};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::crosscheck::compare::{dt_sweep, model_values, probe_values};
 use crate::crosscheck::metrics::{
@@ -349,12 +350,14 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
     ]
 }
 
-/// One case's result in a section.
-#[derive(Debug, Clone)]
-struct CaseResult {
+/// One case's result in a section: what a shard's part carries for each of its cases.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CaseResult {
     series: Option<CaseSeries>,
     health: String,
+    #[serde(with = "crate::report::part::extended")]
     relative_error: f64,
+    #[serde(with = "crate::report::part::extended")]
     tolerance: f64,
     /// The sweep's worst relative errors, finest dt first.
     sweep_errors: Option<Vec<f64>>,
@@ -568,28 +571,111 @@ pub fn run_suite(
     config: &SuiteConfig,
     timing: &mut Vec<(String, f64)>,
 ) -> Result<(ValidationReport, PlotData)> {
+    let cases = run_cases(config, Shard::WHOLE, timing)?;
+    assemble(config, cases, timing)
+}
+
+/// A case of the suite by its section (`plan`) and its index there, with its result.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ShardCase {
+    pub plan: usize,
+    pub case: usize,
+    pub result: CaseResult,
+}
+
+/// Runs the cases of `shard`: the suite's cases numbered across its sections in order, case
+/// `g` in shard `g mod N` (round robin, so every shard gets its share of each section's
+/// cost). Section times go to `timing`.
+pub fn run_cases(
+    config: &SuiteConfig,
+    shard: Shard,
+    timing: &mut Vec<(String, f64)>,
+) -> Result<Vec<ShardCase>> {
     let plans = plans(config);
-    let total: usize = plans.iter().map(|p| p.cases.len()).sum();
-    let bar = progress_bar(total as u64);
-    let mut sections = Vec::new();
-    let mut convergence_json = Vec::new();
-    let mut worst_series = Vec::new();
-    // Engine numbers of the inverse sections, for the faults.
-    let mut inverse_cases: Vec<(Labelled, CaseSeries)> = Vec::new();
-    for plan in &plans {
+    let mut mine = Vec::new();
+    let mut g = 0u64;
+    for (p, plan) in plans.iter().enumerate() {
+        for c in 0..plan.cases.len() {
+            if g % shard.count as u64 == shard.index as u64 {
+                mine.push((p, c));
+            }
+            g += 1;
+        }
+    }
+    let bar = progress_bar(mine.len() as u64);
+    let mut out = Vec::new();
+    for (p, plan) in plans.iter().enumerate() {
         bar.set_message(plan.name);
         let started = Instant::now();
-        let results: Vec<CaseResult> = plan
-            .cases
+        let here: Vec<usize> = mine.iter().filter(|m| m.0 == p).map(|m| m.1).collect();
+        let results: Vec<CaseResult> = here
             .par_iter()
-            .map(|c| {
-                let r = run_case(plan, &c.spec, &config.model);
+            .map(|&c| {
+                let r = run_case(plan, &plan.cases[c].spec, &config.model);
                 bar.inc(1);
                 r
             })
             .collect::<Result<_>>()?;
         timing.push((plan.name.to_string(), started.elapsed().as_secs_f64()));
+        out.extend(
+            here.into_iter()
+                .zip(results)
+                .map(|(case, result)| ShardCase {
+                    plan: p,
+                    case,
+                    result,
+                }),
+        );
+    }
+    bar.finish_and_clear();
+    Ok(out)
+}
 
+/// The report from every case's result (one run's, or the merged shards'): sections,
+/// convergence, faults and the paper's results. `Err` when a case is missing or repeated.
+pub fn assemble(
+    config: &SuiteConfig,
+    mut cases: Vec<ShardCase>,
+    timing: &mut Vec<(String, f64)>,
+) -> Result<(ValidationReport, PlotData)> {
+    let plans = plans(config);
+    cases.sort_by_key(|c| (c.plan, c.case));
+    let mut by_plan: Vec<Vec<CaseResult>> = vec![Vec::new(); plans.len()];
+    for c in cases {
+        let expected = by_plan.get(c.plan).map(|v| v.len());
+        if expected != Some(c.case) || c.case >= plans[c.plan].cases.len() {
+            return Err(ModelError::new(
+                "cases",
+                format!("case {} of section {}", c.case, c.plan),
+                "each case of the run's sections once",
+            )
+            .into());
+        }
+        by_plan[c.plan].push(c.result);
+    }
+    if let Some((p, _)) = plans
+        .iter()
+        .enumerate()
+        .find(|(p, plan)| by_plan[*p].len() != plan.cases.len())
+    {
+        return Err(ModelError::new(
+            "cases",
+            format!(
+                "{} of {} in section {}",
+                by_plan[p].len(),
+                plans[p].cases.len(),
+                plans[p].name
+            ),
+            "every case of the run",
+        )
+        .into());
+    }
+    let mut sections = Vec::new();
+    let mut convergence_json = Vec::new();
+    let mut worst_series = Vec::new();
+    // Engine numbers of the inverse sections, for the faults.
+    let mut inverse_cases: Vec<(Labelled, CaseSeries)> = Vec::new();
+    for (plan, results) in plans.iter().zip(by_plan) {
         let series: Vec<CaseSeries> = results.iter().filter_map(|r| r.series.clone()).collect();
         let case_errors: Vec<CaseErrorJson> = results
             .iter()
@@ -656,7 +742,6 @@ pub fn run_suite(
             case_errors,
         });
     }
-    bar.finish_and_clear();
 
     let faults = if config.faults {
         let started = Instant::now();
