@@ -72,7 +72,7 @@ pub struct CriticalArgs {
 
     /// Sweep only shard K of N (K from 0): a deterministic part of the grid, balanced by the
     /// number of postures. Prints a partial result (JSON) for `sagittal merge`.
-    #[arg(long, value_name = "K/N")]
+    #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
 }
 

@@ -37,6 +37,6 @@ pub struct ValidateArgs {
 
     /// Run only shard K of N (K from 0): every N-th case of the suite. Prints a partial
     /// result (JSON) for `sagittal merge` instead of writing the report.
-    #[arg(long, value_name = "K/N")]
+    #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
 }
