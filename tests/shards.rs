@@ -13,7 +13,7 @@ use std::process::Command;
 
 use support::{rejected, sagittal};
 
-const BIN: &str = env!("CARGO_BIN_EXE_sagittal");
+const BIN: &str = env!("CARGO_BIN_EXE_sagittal-under-test");
 
 /// Runs `args … --shard {}/4 > dir/part{}.json` for the four shards under GNU parallel.
 fn four_shards_under_parallel(args: &str, dir: &Path) {
