@@ -304,7 +304,7 @@ impl Span {
 
     #[inline]
     fn is_empty(&self) -> bool {
-        !(self.q_max >= self.q_min)
+        self.q_max < self.q_min
     }
 
     #[inline]
