@@ -69,6 +69,17 @@ fn agree(exhaustive: &SweepResult, pruned: &PrunedResult, what: &str) {
 }
 
 fn check(range: LiftRange, step: f64, load: Option<f64>, split: TrunkSplit, pairs: ClearancePairs) {
+    check_band(range, step, 0.05, load, split, pairs)
+}
+
+fn check_band(
+    range: LiftRange,
+    step: f64,
+    band: f64,
+    load: Option<f64>,
+    split: TrunkSplit,
+    pairs: ClearancePairs,
+) {
     let b = body(Sex::Male);
     let options = Options {
         trunk_split: split,
@@ -77,7 +88,7 @@ fn check(range: LiftRange, step: f64, load: Option<f64>, split: TrunkSplit, pair
     let spec = SweepSpec::new(
         range,
         Increments::uniform(step).unwrap(),
-        0.05,
+        band,
         load,
         pairs,
         10,
@@ -86,7 +97,7 @@ fn check(range: LiftRange, step: f64, load: Option<f64>, split: TrunkSplit, pair
     let e = sweep(&b, &options, &spec, &|_, _| {}).unwrap();
     let p = pruned_search(&b, &options, &spec, &|_, _| {}).unwrap();
     let what = format!(
-        "{} at {step}° load {load:?} {} {}",
+        "{} at {step}° band {band} load {load:?} {} {}",
         range.name(),
         split.name(),
         pairs.name()
@@ -131,4 +142,34 @@ fn agrees_with_the_sweep_at_5_degrees() {
             );
         }
     }
+}
+
+/// Bands narrower than the tables' bins (a band then meets fewer bins than a table entry
+/// joins) and wider (a band then needs several entries), and an uneven step per angle.
+#[test]
+fn agrees_with_the_sweep_at_other_bands_and_steps() {
+    for band in [0.013, 0.2, 1.0] {
+        check_band(
+            LiftRange::FloorReach,
+            10.0,
+            band,
+            Some(120.0),
+            TrunkSplit::Rigid,
+            ClearancePairs::LateralArms,
+        );
+    }
+    let b = body(Sex::Female);
+    let spec = SweepSpec::new(
+        LiftRange::KnuckleReach,
+        Increments::new([10.0, 5.0, 10.0, 5.0, 10.0, 5.0]).unwrap(),
+        0.05,
+        Some(80.0),
+        ClearancePairs::All,
+        10,
+    )
+    .unwrap();
+    let options = Options::default();
+    let e = sweep(&b, &options, &spec, &|_, _| {}).unwrap();
+    let p = pruned_search(&b, &options, &spec, &|_, _| {}).unwrap();
+    agree(&e, &p, "knuckle-reach, uneven steps, female");
 }

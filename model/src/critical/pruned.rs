@@ -47,8 +47,8 @@ use crate::critical::grid::{GridKey, Increments};
 use crate::critical::range::{height_above_floor, ReferenceHeights};
 use crate::critical::shard::{for_each_trunk, work_units, ArmCounts, Shard};
 use crate::critical::sweep::{
-    leaf_max_load, sweep_with, theta5_range, theta6_range, theta7_range, Band, BandAcc, Extreme,
-    Found, SweepSpec,
+    band_count, leaf_max_load, sweep_with, theta5_range, theta6_range, theta7_range, Band, BandAcc,
+    Extreme, Found, SweepSpec,
 };
 use crate::error::ModelError;
 use crate::evaluation::Options;
@@ -514,7 +514,7 @@ impl BoundPruner {
         let inc = spec.increments;
         let heights = ReferenceHeights::of(body);
         let (grip_low, grip_high) = heights.bounds(spec.range);
-        let bands = ((grip_high - grip_low) / spec.band).ceil().max(1.0) as usize;
+        let bands = band_count(spec, grip_low, grip_high)?;
         let length: [f64; LINK_COUNT] = std::array::from_fn(|i| seg[i].length);
         let com: [f64; LINK_COUNT] = std::array::from_fn(|i| seg[i].com_fraction);
         let mass: [f64; LINK_COUNT] = std::array::from_fn(|i| seg[i].mass);
@@ -531,9 +531,10 @@ impl BoundPruner {
         let [c5, c6] = [com[5], com[6]];
         let [m5, m6, m7] = [mass[5], mass[6], mass[hand]];
         let dir = |i: usize, k: i32| direction(inc.angle(i, k).to_radians());
-        // Bins a quarter of a band: a band's heights cover at most six of them.
-        let width = spec.band / 4.0;
-        let window = 6;
+        // Bins a quarter of a band, but no thinner than a centimetre (finer bins would only
+        // cost memory); each table entry joins the bins a band's heights can cover.
+        let width = (spec.band / 4.0).max(0.01);
+        let window = (spec.band / width).ceil() as usize + 2;
         let arm_reach = l5 + l6 + to_grip;
         let upper_arm = BinTable::build(
             k5_first,

@@ -353,6 +353,23 @@ impl LoopConstants {
     }
 }
 
+/// The number of bands over grip heights `low`–`high`: at least one, at most [`MAX_BANDS`].
+pub(super) fn band_count(spec: &SweepSpec, low: f64, high: f64) -> Result<usize, ModelError> {
+    let bands_f = ((high - low) / spec.band).ceil().max(1.0);
+    if bands_f > MAX_BANDS as f64 {
+        return Err(ModelError::new(
+            "band",
+            spec.band,
+            format!(
+                "a band of at least {:.3e} m (at most {MAX_BANDS} bands over the {:.3} m range)",
+                (high - low) / MAX_BANDS as f64,
+                high - low
+            ),
+        ));
+    }
+    Ok(bands_f as usize)
+}
+
 /// The band that grip height `h` (m above the floor, within the range) falls in, for a range
 /// starting at `low` with bands of `band` m and `count` bands.
 #[inline]
@@ -402,19 +419,7 @@ pub(super) fn sweep_with<P: Prune>(
     let a = &body.anthropometry;
     let heights = ReferenceHeights::of(body);
     let (grip_low, grip_high) = heights.bounds(spec.range);
-    let bands_f = ((grip_high - grip_low) / spec.band).ceil().max(1.0);
-    if bands_f > MAX_BANDS as f64 {
-        return Err(ModelError::new(
-            "band",
-            spec.band,
-            format!(
-                "a band of at least {:.3e} m (at most {MAX_BANDS} bands over the {:.3} m range)",
-                (grip_high - grip_low) / MAX_BANDS as f64,
-                grip_high - grip_low
-            ),
-        ));
-    }
-    let bands = bands_f as usize;
+    let bands = band_count(spec, grip_low, grip_high)?;
     let load = spec.load.unwrap_or(0.0);
     let inc = spec.increments;
     let min_step = inc.0[3..].iter().cloned().fold(f64::INFINITY, f64::min);
