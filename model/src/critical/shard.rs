@@ -9,9 +9,12 @@
 //! parts' lists — each part keeps its own highest `critical_cap`, which contain the union's.
 
 use crate::body::Body;
-use crate::critical::grid::{in_range, index_range, Increments};
+use crate::critical::grid::Increments;
 use crate::critical::pruned::{BandExtremes, PrunedResult};
-use crate::critical::sweep::{span, theta5_range, theta6_range, theta7_range};
+use crate::critical::sweep::{
+    l5s1_in_range, span, theta1_range, theta2_range, theta5_range, theta6_range, theta7_range,
+    theta8_range,
+};
 use crate::critical::sweep::{BandResult, Extreme, SweepResult};
 use crate::error::ModelError;
 use crate::evaluation::Options;
@@ -83,13 +86,13 @@ pub(super) fn for_each_trunk(
     mut f: impl FnMut(i32, i32, f64),
 ) {
     let l = &body.anthropometry.lengths;
-    let (k1_first, k1_last) = index_range(inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
+    let (k1_first, k1_last) = theta1_range(inc);
     for k1 in k1_first..=k1_last {
         let t1 = inc.angle(0, k1);
-        let (f2, l2) = index_range(inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
+        let (f2, l2) = theta2_range(inc, t1);
         for k2 in f2..=l2 {
             let t2 = inc.angle(1, k2);
-            let (f8, l8) = index_range(inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8));
+            let (f8, l8) = theta8_range(inc, t2);
             for k8 in f8..=l8 {
                 let trunk = Posture {
                     theta1: t1,
@@ -100,7 +103,7 @@ pub(super) fn for_each_trunk(
                 let (t3, t4) = options
                     .trunk_split
                     .trunk_link_angles(&trunk, l.pelvis, l.torso);
-                if in_range(3, t4 - t3) {
+                if l5s1_in_range(t3, t4) {
                     f(k1, k2, t4);
                 }
             }
@@ -160,11 +163,10 @@ pub(super) fn work_units(
     inc: &Increments,
     shard: Shard,
 ) -> Vec<(i32, i32)> {
-    let (k1_first, k1_last) = index_range(inc, 0, 45.0, 130.0, |t1| in_range(0, t1));
+    let (k1_first, k1_last) = theta1_range(inc);
     let mut units = Vec::new();
     for k1 in k1_first..=k1_last {
-        let t1 = inc.angle(0, k1);
-        let (f, l) = index_range(inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1));
+        let (f, l) = theta2_range(inc, inc.angle(0, k1));
         units.extend((f..=l).map(|k2| (k1, k2)));
     }
     if shard.is_whole() {

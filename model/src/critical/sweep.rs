@@ -533,6 +533,29 @@ pub(super) fn leaf_max_load(m0: f64, arm: f64, fs0: f64, s4: f64, limit: f64) ->
     }
 }
 
+/// The grid indices of θ1 (ankle range of motion). With [`theta2_range`], [`theta8_range`]
+/// and [`l5s1_in_range`], the one enumeration of the grid's trunk postures that the sweep,
+/// the shards and the pruned search's counts share.
+#[inline]
+pub(super) fn theta1_range(inc: &Increments) -> (i32, i32) {
+    index_range(inc, 0, 45.0, 130.0, |t1| in_range(0, t1))
+}
+/// The grid indices of θ2 for θ1 (knee range of motion).
+#[inline]
+pub(super) fn theta2_range(inc: &Increments, t1: f64) -> (i32, i32) {
+    index_range(inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1))
+}
+/// The grid indices of θ8 for θ2 (hip range of motion).
+#[inline]
+pub(super) fn theta8_range(inc: &Increments, t2: f64) -> (i32, i32) {
+    index_range(inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8))
+}
+/// Whether the trunk links' angles θ3, θ4 put L5/S1 within its range of motion.
+#[inline]
+pub(super) fn l5s1_in_range(t3: f64, t4: f64) -> bool {
+    in_range(3, t4 - t3)
+}
+
 /// The grid indices of θ5 for torso angle θ4 (shoulder range of motion).
 #[inline]
 pub(super) fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
@@ -597,7 +620,7 @@ fn sweep_legs<P: Prune>(
     let sx_legs = f.mass[0] * f.foot_com_x + f.mass[1] * com1.x + f.mass[2] * com2.x;
     let legs_above_floor = knee.y >= f.floor_y && hip.y >= f.floor_y;
 
-    let (f8, l8) = index_range(inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8));
+    let (f8, l8) = theta8_range(inc, t2);
     for k8 in f8..=l8 {
         let t8 = inc.angle(2, k8);
         let trunk = Posture {
@@ -609,7 +632,7 @@ fn sweep_legs<P: Prune>(
         let (t3, t4) = options
             .trunk_split
             .trunk_link_angles(&trunk, l.pelvis, l.torso);
-        if !in_range(3, t4 - t3) {
+        if !l5s1_in_range(t3, t4) {
             continue; // not a grid posture: L5/S1 out of its range of motion
         }
         let d3 = direction(t3.to_radians());
