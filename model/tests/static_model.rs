@@ -12,7 +12,7 @@
 use proptest::prelude::*;
 use sagittal_model::anthropometry::{Anthropometry, Percentile, PresetSet, Sex};
 use sagittal_model::evaluation::evaluate;
-use sagittal_model::posture::{pelvic_rhythm, RANGES_OF_MOTION};
+use sagittal_model::posture::{pelvic_rhythm, range_index, RANGES_OF_MOTION};
 use sagittal_model::units::{GRAVITY, KG_PER_LB};
 use sagittal_model::{
     evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion, MaxLoad,
@@ -221,19 +221,23 @@ fn seeded_faults_are_caught_by_the_closed_forms() {
 }
 
 /// Postures with every joint inside its range of motion (checked, not assumed).
+/// Postures inside the ranges of motion, the absolute angles built from the relative ones
+/// as the chain adds them up, θ8 kept inside the trunk's range for its θ2.
 fn postures_within_rom() -> impl Strategy<Value = Posture> {
+    let r = |i: usize| RANGES_OF_MOTION[i].min..=RANGES_OF_MOTION[i].max;
     (
-        45.0..130.0f64,
-        0.0..160.0f64,
-        -30.0..160.0f64,
-        -60.0..180.0f64,
-        0.0..150.0f64,
-        -80.0..80.0f64,
+        r(range_index::ANKLE),
+        r(range_index::KNEE),
+        r(range_index::HIP),
+        r(range_index::SHOULDER),
+        r(range_index::ELBOW),
+        r(range_index::WRIST),
     )
         .prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
             let theta1 = ankle;
             let theta2 = theta1 + knee;
-            let theta8 = theta2 - hip;
+            let (lo, hi) = sagittal_model::posture::trunk_angle_limits(theta2);
+            let theta8 = (theta2 - hip).clamp(lo, hi);
             let theta5 = shoulder + theta8 - 180.0;
             let theta6 = theta5 + elbow;
             let theta7 = theta6 + wrist;
@@ -331,14 +335,22 @@ fn pelvic_rhythm_is_the_identity_upright_and_splits_flexion_otherwise() {
     assert_eq!((up[3], up[4]), (90.0, 90.0));
     let stoop = posture([90.0, 90.0, 0.0, -90.0, -90.0, -90.0]);
     let a = stoop.link_angles(TrunkSplit::PelvicRhythm, l.pelvis, l.torso);
-    let expected_pelvis = 90.0 - pelvic_rhythm::P_STRAIGHT * 90.0;
-    assert!((a[3] - expected_pelvis).abs() < 1e-12);
-    assert!(a[4] < 0.0 && a[4] > -20.0, "torso at {}", a[4]);
-    let l5s1 = &RANGES_OF_MOTION[3];
+    // Trunk horizontal: 90° of flexion, of which Esola's rhythm puts λ(90°) ≈ 42.5° in the
+    // lumbar spine; the pelvis is then less inclined than the hip–shoulder line, the torso more.
+    let lumbar = pelvic_rhythm::lumbar_flexion(90.0).0;
+    assert!((a[3] - a[4] - lumbar).abs() < 1e-12);
+    assert!((42.0..43.0).contains(&lumbar), "λ(90°) = {lumbar}");
     assert!(
-        a[4] - a[3] >= l5s1.min,
+        a[3] > 0.0 && a[4] < 0.0 && a[4] > -20.0,
+        "pelvis {} torso {}",
+        a[3],
+        a[4]
+    );
+    let l5s1 = &RANGES_OF_MOTION[range_index::L5S1];
+    assert!(
+        (l5s1.min..=l5s1.max).contains(&(a[3] - a[4])),
         "lumbar flexion {} past its range",
-        a[4] - a[3]
+        a[3] - a[4]
     );
 }
 

@@ -11,8 +11,9 @@
 //! and finishes the sums. The largest safe load is the closed form of
 //! [`SafeLoadInterval`]. Subtrees whose every posture fails a rule that does not depend on the
 //! inner angles (a joint below the floor, two trunk links overlapping, a grip that cannot reach
-//! the range) are counted, not visited. The (θ1, θ2) pairs are spread over the cores with
-//! rayon; each worker keeps one accumulator per band, so memory does not grow with the grid.
+//! the range or cannot come forward of L5/S1) are counted, not visited. The (θ1, θ2) pairs are
+//! spread over the cores with rayon; each worker keeps one accumulator per band, so memory
+//! does not grow with the grid.
 //!
 //! The figures equal the static model's up to rounding (summation order differs); positions
 //! and grip heights are computed with the same operations as [`crate::kinematics`], bit for
@@ -24,11 +25,12 @@ use rayon::prelude::*;
 
 use crate::body::Body;
 use crate::compression::ERECTOR_SPINAE_LEVER_ARM;
+use crate::critical::checks::{grip_in_front, point_above_floor};
 use crate::critical::clearance::{
     capsules_intersect_fast, point_segment_distance, ClearancePairs, AMBIGUITY,
     CAPSULE_RADIUS_FRACTION,
 };
-use crate::critical::grid::{in_range, index_range, posture_of, GridKey, Increments};
+use crate::critical::grid::{in_range, index_range, posture_of, range_limits, GridKey, Increments};
 use crate::critical::pruned::{NoPruning, Prune, Trunk};
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
 use crate::critical::shard::{work_units, Shard};
@@ -36,6 +38,7 @@ use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
 use crate::kinematics::{direction, Vec2};
 use crate::links::{Link, LINK_COUNT};
+use crate::posture::range_index::{ANKLE, ELBOW, HIP, KNEE, L5S1, SHOULDER, TRUNK, WRIST};
 use crate::posture::Posture;
 use crate::safe_load::SafeLoadInterval;
 use crate::units::GRAVITY;
@@ -538,36 +541,53 @@ pub(super) fn leaf_max_load(m0: f64, arm: f64, fs0: f64, s4: f64, limit: f64) ->
 /// the shards and the pruned search's counts share.
 #[inline]
 pub(super) fn theta1_range(inc: &Increments) -> (i32, i32) {
-    index_range(inc, 0, 45.0, 130.0, |t1| in_range(0, t1))
+    let (ankle_min, ankle_max) = range_limits(ANKLE);
+    index_range(inc, 0, ankle_min, ankle_max, |t1| in_range(ANKLE, t1))
 }
 /// The grid indices of θ2 for θ1 (knee range of motion).
 #[inline]
 pub(super) fn theta2_range(inc: &Increments, t1: f64) -> (i32, i32) {
-    index_range(inc, 1, t1, t1 + 160.0, |t2| in_range(1, t2 - t1))
+    let (knee_min, knee_max) = range_limits(KNEE);
+    index_range(inc, 1, t1 + knee_min, t1 + knee_max, |t2| {
+        in_range(KNEE, t2 - t1)
+    })
 }
-/// The grid indices of θ8 for θ2 (hip range of motion).
+/// The grid indices of θ8 for θ2: within the trunk's range and the hip's (θ2 − θ8).
 #[inline]
 pub(super) fn theta8_range(inc: &Increments, t2: f64) -> (i32, i32) {
-    index_range(inc, 2, t2 - 160.0, t2 + 30.0, |t8| in_range(2, t2 - t8))
+    let (hip_min, hip_max) = range_limits(HIP);
+    let (trunk_min, trunk_max) = range_limits(TRUNK);
+    index_range(
+        inc,
+        2,
+        (t2 - hip_max).max(trunk_min),
+        (t2 - hip_min).min(trunk_max),
+        |t8| in_range(HIP, t2 - t8) && in_range(TRUNK, t8),
+    )
 }
 /// Whether the trunk links' angles θ3, θ4 put L5/S1 within its range of motion.
 #[inline]
 pub(super) fn l5s1_in_range(t3: f64, t4: f64) -> bool {
-    in_range(3, t4 - t3)
+    in_range(L5S1, t3 - t4)
 }
 
 /// The grid indices of θ5 for torso angle θ4 (shoulder range of motion).
 #[inline]
 pub(super) fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
-    index_range(inc, 3, t4 - 240.0, t4, |t5| in_range(4, t5 - t4 + 180.0))
+    let (lo, hi) = range_limits(SHOULDER);
+    index_range(inc, 3, t4 - 180.0 + lo, t4 - 180.0 + hi, |t5| {
+        in_range(SHOULDER, t5 - t4 + 180.0)
+    })
 }
 #[inline]
 pub(super) fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
-    index_range(inc, 4, t5, t5 + 150.0, |t6| in_range(5, t6 - t5))
+    let (lo, hi) = range_limits(ELBOW);
+    index_range(inc, 4, t5 + lo, t5 + hi, |t6| in_range(ELBOW, t6 - t5))
 }
 #[inline]
 pub(super) fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
-    index_range(inc, 5, t6 - 80.0, t6 + 80.0, |t7| in_range(6, t7 - t6))
+    let (lo, hi) = range_limits(WRIST);
+    index_range(inc, 5, t6 + lo, t6 + hi, |t7| in_range(WRIST, t7 - t6))
 }
 
 #[inline]
@@ -768,9 +788,12 @@ fn sweep_arm<P: Prune>(
             let n7 = span((f7, l7));
             acc.considered += n7;
             let wrist_h = height_above_floor(wrist.y, f.ankle_height);
-            if wrist.y < f.floor_y
+            // The grip is within its distance of the wrist: if even straight ahead it is not
+            // forward of L5/S1, no hand angle makes this a lift. (The slack covers rounding.)
+            if !point_above_floor(wrist.y, f.floor_y)
                 || wrist_h + f.to_grip + 1e-9 < f.grip_low
                 || wrist_h - f.to_grip - 1e-9 > f.grip_high
+                || !grip_in_front(wrist.x + f.to_grip + 1e-9, l5s1.x)
                 || f.pairs
                     .iter()
                     .any(|&(i, j)| j == forearm && !f.pair_clear(i, j, seg))
@@ -812,7 +835,11 @@ fn sweep_arm<P: Prune>(
                 let d7 = f.dir(2, k7);
                 let grip = wrist + f.to_grip * d7;
                 let h = height_above_floor(grip.y, f.ankle_height);
-                if !(h >= f.grip_low && h <= f.grip_high) || grip.y < f.floor_y {
+                if !(h >= f.grip_low && h <= f.grip_high && grip_in_front(grip.x, l5s1.x)) {
+                    continue;
+                }
+                let fingertip = wrist + f.length[hand] * d7;
+                if !point_above_floor(fingertip.y, f.floor_y) {
                     continue;
                 }
                 let sx = sx6 + hand_and_load * grip.x;
@@ -820,7 +847,7 @@ fn sweep_arm<P: Prune>(
                     continue;
                 }
                 if n_near > 0 {
-                    seg[hand] = (wrist, wrist + f.length[hand] * d7);
+                    seg[hand] = (wrist, fingertip);
                     if near[..n_near].iter().any(|&i| !f.pair_clear(i, hand, seg)) {
                         continue;
                     }

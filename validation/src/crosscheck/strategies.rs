@@ -14,7 +14,7 @@ use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use sagittal_model::anthropometry::fractions;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::motion_analysis::link_motions;
-use sagittal_model::posture::RANGES_OF_MOTION;
+use sagittal_model::posture::{trunk_angle_limits, RANGES_OF_MOTION};
 use sagittal_model::{
     Anthropometry, Body, CompressionLimit, Gyration, LinkLengths, LinkMotion, MassResidual,
     ModelError, Motion, Options, Posture, Sampling, SegmentChoices, Sex, TrunkMassSplit,
@@ -280,6 +280,13 @@ pub fn bodies() -> impl Strategy<Value = BodySpec> {
         })
 }
 
+/// `theta8` moved to the nearest angle inside both the trunk's range and the hip's for this
+/// θ2 (see [`trunk_angle_limits`]).
+pub fn within_trunk_range(theta2: f64, theta8: f64) -> f64 {
+    let (lo, hi) = trunk_angle_limits(theta2);
+    theta8.clamp(lo, hi)
+}
+
 /// Postures whose relative joint angles lie inside [`RANGES_OF_MOTION`] (all but L5/S1, which
 /// the trunk split sets), the absolute angles built from them as the chain adds them up. The
 /// shoulder angle is built on the trunk line θ8, which is the torso with the rigid split; the
@@ -290,7 +297,7 @@ pub fn postures() -> impl Strategy<Value = Posture> {
     (r(0), r(1), r(2), r(4), r(5), r(6)).prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
         let theta1 = ankle;
         let theta2 = theta1 + knee;
-        let theta8 = theta2 - hip;
+        let theta8 = within_trunk_range(theta2, theta2 - hip);
         let theta5 = shoulder + theta8 - 180.0;
         let theta6 = theta5 + elbow;
         let theta7 = theta6 + wrist;
@@ -395,6 +402,18 @@ pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
                 },
             },
         )
+}
+
+/// [`short_motions`] whose link rates are continuous: under the rigid trunk split. The
+/// pelvic rhythm's lumbar flexion λ(φ) is piecewise linear (Esola et al. 1996), so where the
+/// trunk crosses 30°, 60° or 90° of flexion the rates of θ3 and θ4 jump and the model's
+/// accelerations omit the impulse: a test of a probe's convergence order in dt needs a motion
+/// without such jumps.
+pub fn smooth_short_motions() -> impl Strategy<Value = CaseSpec> {
+    short_motions().prop_map(|case| CaseSpec {
+        trunk_split: TrunkSplit::Rigid,
+        ..case
+    })
 }
 
 pub fn sample<S: Strategy>(strategy: S, n: usize, seed: u64) -> Vec<S::Value> {
