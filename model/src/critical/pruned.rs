@@ -688,8 +688,12 @@ impl BoundPruner {
                 low - eps - node.height,
                 high + eps - node.height,
             );
-            // No posture of this band here, or none balanced: nothing kept to change it.
-            if s.is_empty() || s.q_max < node.q_lo - self.eps_q || s.q_min > node.q_hi + self.eps_q
+            // No posture of this band here, none balanced, or none with the grip forward of
+            // L5/S1 (the lift rule, `checks::grip_in_front`): nothing kept to change it.
+            if s.is_empty()
+                || s.q_max < node.q_lo - self.eps_q
+                || s.q_min > node.q_hi + self.eps_q
+                || node.lever + s.g_max + 2.0 * eps <= 0.0
             {
                 continue;
             }
@@ -702,9 +706,11 @@ impl BoundPruner {
             }
             // Largest safe load: at the smallest body moment and lever.
             let p_lo = s.p_min.max(node.q_lo - lm * s.g_max) - self.eps_q;
+            // A kept posture's lever is above zero as computed (x_grip > x_L5/S1), which bounds
+            // it from below where the table cannot.
             let best = leaf_max_load(
                 node.m0_base + g * p_lo - self.eps_m,
-                node.lever + s.g_min - 2.0 * eps,
+                (node.lever + s.g_min - 2.0 * eps).max(0.0),
                 node.fs0,
                 node.s4,
                 self.limit,
