@@ -23,6 +23,12 @@ pub const MAX_CASES: f64 = 1e5;
 /// largest range is 1.2 × 10^9.
 pub const MAX_CRITICAL_POSTURES: f64 = 1e11;
 
+/// Grid postures of the bound-pruned search (`critical` without `--exhaustive`): it skips all
+/// but about 1e-4 of a fine grid and its memory grows with one angle's values, so the 1° grid
+/// of the largest range (about 4.7 × 10^12, 21–38 s here, BENCHMARKS.md) is well inside; a
+/// grid past 10^14 (a step under about 0.5°) is refused.
+pub const MAX_PRUNED_POSTURES: f64 = 1e14;
+
 /// Solver iterations per probe step (`simulate --iterations`): `validate` uses 16,000; ten
 /// times that still converges no better, and the work grows linearly with it.
 pub const MAX_ITERATIONS: f64 = 1e5;

@@ -31,7 +31,9 @@ use crate::critical::clearance::{
     CAPSULE_RADIUS_FRACTION,
 };
 use crate::critical::grid::{in_range, index_range, posture_of, range_limits, GridKey, Increments};
+use crate::critical::pruned::{NoPruning, Prune, Trunk};
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
+use crate::critical::shard::{work_units, Shard};
 use crate::error::ModelError;
 use crate::evaluation::{check_load, Options};
 use crate::kernels::Kernels;
@@ -168,15 +170,15 @@ pub struct SweepResult {
 
 /// A posture a worker singled out, before its angles are filled in.
 #[derive(Debug, Clone, Copy)]
-struct Found {
-    key: GridKey,
-    grip_height: f64,
-    compression: f64,
-    max_load: f64,
+pub(super) struct Found {
+    pub(super) key: GridKey,
+    pub(super) grip_height: f64,
+    pub(super) compression: f64,
+    pub(super) max_load: f64,
 }
 
 impl Found {
-    const NONE: Found = Found {
+    pub(super) const NONE: Found = Found {
         key: [0; 6],
         grip_height: 0.0,
         compression: 0.0,
@@ -187,18 +189,18 @@ impl Found {
 /// Per-band running extremes inside a worker. NaN marks "none yet" for the safe loads, which
 /// may legitimately be ±∞.
 #[derive(Debug, Clone, Copy)]
-struct BandAcc {
-    kept: u64,
-    worst: f64,
-    worst_at: Found,
-    best: f64,
-    best_at: Found,
-    least: f64,
-    least_at: Found,
+pub(super) struct BandAcc {
+    pub(super) kept: u64,
+    pub(super) worst: f64,
+    pub(super) worst_at: Found,
+    pub(super) best: f64,
+    pub(super) best_at: Found,
+    pub(super) least: f64,
+    pub(super) least_at: Found,
 }
 
 impl BandAcc {
-    const EMPTY: BandAcc = BandAcc {
+    pub(super) const EMPTY: BandAcc = BandAcc {
         kept: 0,
         worst: f64::NEG_INFINITY,
         worst_at: Found::NONE,
@@ -211,7 +213,7 @@ impl BandAcc {
     /// Combines two workers' extremes; on a tie the smaller key wins, as it does within a
     /// worker (keys arrive in increasing order there), so the result is the same however rayon
     /// splits the work.
-    fn merge(mut self, o: &BandAcc) -> BandAcc {
+    pub(super) fn merge(mut self, o: &BandAcc) -> BandAcc {
         self.kept += o.kept;
         if o.worst > self.worst || (o.worst == self.worst && o.worst_at.key < self.worst_at.key) {
             self.worst = o.worst;
@@ -355,6 +357,23 @@ impl LoopConstants {
     }
 }
 
+/// The number of bands over grip heights `low`–`high`: at least one, at most [`MAX_BANDS`].
+pub(super) fn band_count(spec: &SweepSpec, low: f64, high: f64) -> Result<usize, ModelError> {
+    let bands_f = ((high - low) / spec.band).ceil().max(1.0);
+    if bands_f > MAX_BANDS as f64 {
+        return Err(ModelError::new(
+            "band",
+            spec.band,
+            format!(
+                "a band of at least {:.3e} m (at most {MAX_BANDS} bands over the {:.3} m range)",
+                (high - low) / MAX_BANDS as f64,
+                high - low
+            ),
+        ));
+    }
+    Ok(bands_f as usize)
+}
+
 /// The band that grip height `h` (m above the floor, within the range) falls in, for a range
 /// starting at `low` with bands of `band` m and `count` bands.
 #[inline]
@@ -374,22 +393,37 @@ pub fn sweep(
     spec: &SweepSpec,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<SweepResult, ModelError> {
+    sweep_with(body, options, spec, Shard::WHOLE, progress, &NoPruning)
+}
+
+/// Shard `shard` of the sweep: its part of the grid's (θ1, θ2) pairs
+/// ([`crate::critical::shard`]); [`crate::critical::merge_sweeps`] of every shard's result is
+/// the result of [`sweep`].
+pub fn sweep_shard(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    shard: Shard,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> Result<SweepResult, ModelError> {
+    sweep_with(body, options, spec, shard, progress, &NoPruning)
+}
+
+/// The sweep's loops with `pruner` asked, at each trunk, upper-arm and forearm posture,
+/// whether the subtree below it can be skipped ([`crate::critical::pruned`]); with
+/// [`NoPruning`] it is the exhaustive sweep.
+pub(super) fn sweep_with<P: Prune>(
+    body: &Body,
+    options: &Options,
+    spec: &SweepSpec,
+    shard: Shard,
+    progress: &(dyn Fn(u64, u64) + Sync),
+    pruner: &P,
+) -> Result<SweepResult, ModelError> {
     let a = &body.anthropometry;
     let heights = ReferenceHeights::of(body);
     let (grip_low, grip_high) = heights.bounds(spec.range);
-    let bands_f = ((grip_high - grip_low) / spec.band).ceil().max(1.0);
-    if bands_f > MAX_BANDS as f64 {
-        return Err(ModelError::new(
-            "band",
-            spec.band,
-            format!(
-                "a band of at least {:.3e} m (at most {MAX_BANDS} bands over the {:.3} m range)",
-                (grip_high - grip_low) / MAX_BANDS as f64,
-                grip_high - grip_low
-            ),
-        ));
-    }
-    let bands = bands_f as usize;
+    let bands = band_count(spec, grip_low, grip_high)?;
     let load = spec.load.unwrap_or(0.0);
     let inc = spec.increments;
     let min_step = inc.0[3..].iter().cloned().fold(f64::INFINITY, f64::min);
@@ -424,18 +458,8 @@ pub fn sweep(
         dir,
     };
 
-    // Work units: the (θ1, θ2) pairs of the grid.
-    let (ankle_min, ankle_max) = range_limits(ANKLE);
-    let (k1_first, k1_last) = index_range(&inc, 0, ankle_min, ankle_max, |t1| in_range(ANKLE, t1));
-    let (knee_min, knee_max) = range_limits(KNEE);
-    let mut units = Vec::new();
-    for k1 in k1_first..=k1_last {
-        let t1 = inc.angle(0, k1);
-        let (f, l) = index_range(&inc, 1, t1 + knee_min, t1 + knee_max, |t2| {
-            in_range(KNEE, t2 - t1)
-        });
-        units.extend((f..=l).map(|k2| (k1, k2)));
-    }
+    // Work units: the (θ1, θ2) pairs of the grid, or of the shard.
+    let units = work_units(body, options, &inc, shard);
     let total = units.len() as u64;
     let done = AtomicU64::new(0);
     let kernels = Kernels::detected();
@@ -444,7 +468,9 @@ pub fn sweep(
         .fold(
             || Acc::new(bands, spec.critical_cap),
             |mut acc, &(k1, k2)| {
-                sweep_legs_detected(kernels, body, options, &inc, &frame, k1, k2, &mut acc);
+                sweep_legs_detected(
+                    kernels, body, options, &inc, &frame, k1, k2, &mut acc, pruner,
+                );
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
                 acc
             },
@@ -496,27 +522,80 @@ pub fn sweep(
     })
 }
 
+/// The largest safe load of a posture from its L5/S1 moment of the body alone `m0`, the grip's
+/// lever about L5/S1 `arm`, the force along the torso of the body alone `fs0`, the torso's
+/// sine `s4` and the limit: the closed form of [`SafeLoadInterval`], `+∞` when every load is
+/// safe, `−∞` when none is. Every operation in it is monotone, so it is non-increasing in `m0`
+/// and in `arm` as computed, not only in exact arithmetic — the bounds of the pruned search
+/// rely on that.
+#[inline(always)]
+pub(super) fn leaf_max_load(m0: f64, arm: f64, fs0: f64, s4: f64, limit: f64) -> f64 {
+    let inv_d = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
+    let safe = SafeLoadInterval::affine_at_most(m0 * inv_d + fs0, arm * inv_d + s4, limit)
+        .intersect(SafeLoadInterval::affine_at_most(fs0, s4, limit));
+    if safe.is_empty() {
+        f64::NEG_INFINITY
+    } else {
+        safe.hi
+    }
+}
+
+/// The grid indices of θ1 (ankle range of motion). With [`theta2_range`], [`theta8_range`]
+/// and [`l5s1_in_range`], the one enumeration of the grid's trunk postures that the sweep,
+/// the shards and the pruned search's counts share.
+#[inline]
+pub(super) fn theta1_range(inc: &Increments) -> (i32, i32) {
+    let (ankle_min, ankle_max) = range_limits(ANKLE);
+    index_range(inc, 0, ankle_min, ankle_max, |t1| in_range(ANKLE, t1))
+}
+/// The grid indices of θ2 for θ1 (knee range of motion).
+#[inline]
+pub(super) fn theta2_range(inc: &Increments, t1: f64) -> (i32, i32) {
+    let (knee_min, knee_max) = range_limits(KNEE);
+    index_range(inc, 1, t1 + knee_min, t1 + knee_max, |t2| {
+        in_range(KNEE, t2 - t1)
+    })
+}
+/// The grid indices of θ8 for θ2: within the trunk's range and the hip's (θ2 − θ8).
+#[inline]
+pub(super) fn theta8_range(inc: &Increments, t2: f64) -> (i32, i32) {
+    let (hip_min, hip_max) = range_limits(HIP);
+    let (trunk_min, trunk_max) = range_limits(TRUNK);
+    index_range(
+        inc,
+        2,
+        (t2 - hip_max).max(trunk_min),
+        (t2 - hip_min).min(trunk_max),
+        |t8| in_range(HIP, t2 - t8) && in_range(TRUNK, t8),
+    )
+}
+/// Whether the trunk links' angles θ3, θ4 put L5/S1 within its range of motion.
+#[inline]
+pub(super) fn l5s1_in_range(t3: f64, t4: f64) -> bool {
+    in_range(L5S1, t3 - t4)
+}
+
 /// The grid indices of θ5 for torso angle θ4 (shoulder range of motion).
 #[inline]
-fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
+pub(super) fn theta5_range(inc: &Increments, t4: f64) -> (i32, i32) {
     let (lo, hi) = range_limits(SHOULDER);
     index_range(inc, 3, t4 - 180.0 + lo, t4 - 180.0 + hi, |t5| {
         in_range(SHOULDER, t5 - t4 + 180.0)
     })
 }
 #[inline]
-fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
+pub(super) fn theta6_range(inc: &Increments, t5: f64) -> (i32, i32) {
     let (lo, hi) = range_limits(ELBOW);
     index_range(inc, 4, t5 + lo, t5 + hi, |t6| in_range(ELBOW, t6 - t5))
 }
 #[inline]
-fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
+pub(super) fn theta7_range(inc: &Increments, t6: f64) -> (i32, i32) {
     let (lo, hi) = range_limits(WRIST);
     index_range(inc, 5, t6 + lo, t6 + hi, |t7| in_range(WRIST, t7 - t6))
 }
 
 #[inline]
-fn span((first, last): (i32, i32)) -> u64 {
+pub(super) fn span((first, last): (i32, i32)) -> u64 {
     if last >= first {
         (last - first + 1) as u64
     } else {
@@ -545,7 +624,7 @@ fn count_from_theta5(inc: &Increments, t4: f64) -> u64 {
 /// rounding instruction (each `floor` and `ceil` is a library call) and no three-operand
 /// forms, which cost it a fifth more instructions (BENCHMARKS.md).
 #[allow(clippy::too_many_arguments)]
-fn sweep_legs_detected(
+fn sweep_legs_detected<P: Prune>(
     kernels: Kernels,
     body: &Body,
     options: &Options,
@@ -554,22 +633,24 @@ fn sweep_legs_detected(
     k1: i32,
     k2: i32,
     acc: &mut Acc,
+    pruner: &P,
 ) {
     #[cfg(target_arch = "x86_64")]
     if kernels.is_avx2_fma() {
         // SAFETY: a `Kernels` that is AVX2 and FMA comes only from detecting both.
-        unsafe { sweep_legs_avx2(body, options, inc, f, k1, k2, acc) };
+        unsafe { sweep_legs_avx2(body, options, inc, f, k1, k2, acc, pruner) };
         return;
     }
     let _ = kernels;
-    sweep_legs(body, options, inc, f, k1, k2, acc);
+    sweep_legs(body, options, inc, f, k1, k2, acc, pruner);
 }
 
 /// # Safety
 /// The processor must have AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn sweep_legs_avx2(
+#[allow(clippy::too_many_arguments)]
+unsafe fn sweep_legs_avx2<P: Prune>(
     body: &Body,
     options: &Options,
     inc: &Increments,
@@ -577,13 +658,15 @@ unsafe fn sweep_legs_avx2(
     k1: i32,
     k2: i32,
     acc: &mut Acc,
+    pruner: &P,
 ) {
-    sweep_legs(body, options, inc, f, k1, k2, acc);
+    sweep_legs(body, options, inc, f, k1, k2, acc, pruner);
 }
 
 /// All postures with the given θ1, θ2: the loops over θ8 and the arm.
 #[inline(always)]
-fn sweep_legs(
+#[allow(clippy::too_many_arguments)]
+fn sweep_legs<P: Prune>(
     body: &Body,
     options: &Options,
     inc: &Increments,
@@ -591,7 +674,9 @@ fn sweep_legs(
     k1: i32,
     k2: i32,
     acc: &mut Acc,
+    pruner: &P,
 ) {
+    let mut scratch = pruner.scratch();
     let l = &body.anthropometry.lengths;
     let (t1, t2) = (inc.angle(0, k1), inc.angle(1, k2));
     let ankle = Vec2::zeros();
@@ -604,16 +689,7 @@ fn sweep_legs(
     let sx_legs = f.mass[0] * f.foot_com_x + f.mass[1] * com1.x + f.mass[2] * com2.x;
     let legs_above_floor = knee.y >= f.floor_y && hip.y >= f.floor_y;
 
-    // θ8 within the trunk's range and the hip's (θ2 − θ8).
-    let (hip_min, hip_max) = range_limits(HIP);
-    let (trunk_min, trunk_max) = range_limits(TRUNK);
-    let (f8, l8) = index_range(
-        inc,
-        2,
-        (t2 - hip_max).max(trunk_min),
-        (t2 - hip_min).min(trunk_max),
-        |t8| in_range(HIP, t2 - t8) && in_range(TRUNK, t8),
-    );
+    let (f8, l8) = theta8_range(inc, t2);
     for k8 in f8..=l8 {
         let t8 = inc.angle(2, k8);
         let trunk = Posture {
@@ -625,7 +701,7 @@ fn sweep_legs(
         let (t3, t4) = options
             .trunk_split
             .trunk_link_angles(&trunk, l.pelvis, l.torso);
-        if !in_range(L5S1, t3 - t4) {
+        if !l5s1_in_range(t3, t4) {
             continue; // not a grid posture: L5/S1 out of its range of motion
         }
         let d3 = direction(t3.to_radians());
@@ -656,7 +732,9 @@ fn sweep_legs(
                 .iter()
                 .any(|&(i, j)| j <= Link::Torso.index() && !f.pair_clear(i, j, &seg));
         if prune {
-            acc.considered += count_from_theta5(inc, t4);
+            if P::COUNTS_SKIPPED {
+                acc.considered += count_from_theta5(inc, t4);
+            }
             continue;
         }
 
@@ -667,8 +745,21 @@ fn sweep_legs(
         let f0 = g * (f.mass[4] + f.mass[5] + f.mass[6] + f.mass[7]);
         let s4 = d4.y;
         let key3 = [k1, k2, k8];
+        let node = Trunk {
+            l5s1,
+            shoulder,
+            sx: sx_trunk,
+            moment: m_trunk,
+            f0,
+            s4,
+            t4,
+        };
+        if pruner.skip_trunk(&mut scratch, &acc.bands, key3, &node) {
+            continue;
+        }
         sweep_arm(
-            f, inc, t4, key3, &mut seg, shoulder, l5s1, sx_trunk, m_trunk, f0, s4, acc,
+            f, inc, t4, key3, &mut seg, shoulder, l5s1, sx_trunk, m_trunk, f0, s4, acc, pruner,
+            &scratch, &node,
         );
     }
 }
@@ -676,7 +767,7 @@ fn sweep_legs(
 /// The loops over θ5, θ6, θ7 for one leg-and-trunk posture.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn sweep_arm(
+fn sweep_arm<P: Prune>(
     f: &LoopConstants,
     inc: &Increments,
     t4: f64,
@@ -689,6 +780,9 @@ fn sweep_arm(
     f0: f64,
     s4: f64,
     acc: &mut Acc,
+    pruner: &P,
+    scratch: &P::Scratch,
+    node: &Trunk,
 ) {
     let g = GRAVITY;
     let inv_d = 1.0 / ERECTOR_SPINAE_LEVER_ARM;
@@ -722,7 +816,12 @@ fn sweep_arm(
                 .iter()
                 .any(|&(i, j)| j == upper_arm && !f.pair_clear(i, j, seg))
         {
-            acc.considered += count_from_theta6(inc, t5);
+            if P::COUNTS_SKIPPED {
+                acc.considered += count_from_theta6(inc, t5);
+            }
+            continue;
+        }
+        if pruner.skip_upper_arm(scratch, [key3[0], key3[1], key3[2], k5], node) {
             continue;
         }
         let sx5 = sx_trunk + f.mass[5] * com5.x;
@@ -750,10 +849,20 @@ fn sweep_arm(
             {
                 continue;
             }
-            acc.visited += n7;
             let com6 = elbow + f.com_fraction[6] * (f.length[6] * d6);
             let sx6 = sx5 + f.mass[6] * com6.x;
             let m6 = m5 + f.mass[6] * g * (com6.x - l5s1.x);
+            if pruner.skip_forearm(
+                scratch,
+                [key3[0], key3[1], key3[2], k5, k6],
+                node,
+                wrist,
+                sx6,
+                m6,
+            ) {
+                continue;
+            }
+            acc.visited += n7;
 
             // Hand pairs that no hand angle can bring to touch: every point of the hand is
             // within its length of the wrist, so a link farther than that (with a margin twice
@@ -798,14 +907,7 @@ fn sweep_arm(
                 let m0 = m6 + hand_weight * arm;
                 let moment = m0 + load * arm;
                 let compression = moment.max(0.0) * inv_d + fs_loaded;
-                let safe =
-                    SafeLoadInterval::affine_at_most(m0 * inv_d + fs0, arm * inv_d + s4, f.limit)
-                        .intersect(SafeLoadInterval::affine_at_most(fs0, s4, f.limit));
-                let max_load = if safe.is_empty() {
-                    f64::NEG_INFINITY
-                } else {
-                    safe.hi
-                };
+                let max_load = leaf_max_load(m0, arm, fs0, s4, f.limit);
 
                 acc.kept += 1;
                 let b = &mut acc.bands[f.band_of(h)];

@@ -1,41 +1,61 @@
-//! `sagittal critical`: parse, sweep with a progress bar, print or write the report. The sweep
-//! is `sagittal_model::critical`; the report is `crate::report::critical`.
+//! `sagittal critical`: parse, search with a progress bar (the bound-pruned search, or every
+//! posture with `--exhaustive`), print or write the report; with `--shard K/N` only that part
+//! of the grid, printed as a part for `sagittal merge`, which rebuilds the report one run
+//! prints. The search is `sagittal_model::critical`; the report is `crate::report::critical`.
 
 use std::io::Write;
+use std::path::Path;
 use std::time::Instant;
 
 use anyhow::Result;
 use sagittal_model::critical::grid::BOUNDING_JOINT;
-use sagittal_model::critical::{sweep, Increments, LiftRange, SweepSpec};
+use sagittal_model::critical::{
+    merge_pruned, merge_sweeps, pruned_search_shard, sweep_shard, Increments, LiftRange,
+    ReferenceHeights, Shard, SweepSpec,
+};
 use sagittal_model::posture::RANGES_OF_MOTION;
-use sagittal_model::ModelError;
+use sagittal_model::{Body, ModelError, Options};
 
-use crate::cli::critical::{band, increments, CriticalArgs};
+use crate::cli::critical::{band, increments, shard, CriticalArgs};
 use crate::cli::inputs;
 use crate::files::OutputFile;
 use crate::finite::check_output;
-use crate::limits::{self, MAX_CRITICAL_POSTURES};
+use crate::limits::{self, MAX_CRITICAL_POSTURES, MAX_PRUNED_POSTURES};
 use crate::progress::progress_bar;
-use crate::report::critical::{to_json, to_text, write_plot};
+use crate::report::critical::{
+    from_part, to_json, to_part, to_text, write_plot, CriticalPart, Outcome, RunFrame,
+};
+use crate::report::part::{arguments_without_shard, Part, ShardJson, SCHEMA, VERSION};
 use crate::units::Units;
 
-/// Runs `critical`.
-pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
+/// The model's inputs from the command's arguments.
+struct Inputs {
+    units: Units,
+    body: Body,
+    options: Options,
+    spec: SweepSpec,
+}
+
+fn inputs(args: &CriticalArgs) -> Result<Inputs> {
     let units: Units = args.output.units.into();
-    let plot = args
-        .plot
-        .as_deref()
-        .map(|path| OutputFile::create("--plot", path))
-        .transpose()?;
     let range = LiftRange::from_name(&args.range)?;
     let increments = increments(&args.step)?;
-    let postures = grid_postures(&increments);
+    // The exhaustive sweep's time grows with the grid; the pruned search's far more slowly
+    // (its memory with one angle's values), so it is allowed a grid a thousand times larger.
+    let (limit, what) = if args.exhaustive {
+        (
+            MAX_CRITICAL_POSTURES,
+            "grid postures of an exhaustive sweep",
+        )
+    } else {
+        (MAX_PRUNED_POSTURES, "grid postures")
+    };
     limits::check(
         "--step",
         &args.step,
-        "grid postures",
-        postures,
-        MAX_CRITICAL_POSTURES,
+        what,
+        grid_postures(&increments),
+        limit,
     )?;
     let band = band(&args.band, units)?;
     let load = match &args.load {
@@ -53,38 +73,170 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
         args.critical_cap,
     )
     .map_err(|e| rename_field(e, units))?;
-
-    let bar = progress_bar(0);
-    bar.set_message("postures");
-    let started = Instant::now();
-    let result = sweep(&body, &options, &spec, &|done, total| {
-        bar.set_length(total);
-        bar.set_position(done);
+    Ok(Inputs {
+        units,
+        body,
+        options,
+        spec,
     })
-    .map_err(|e| rename_field(e, units))?;
-    if result.considered == 0 {
+}
+
+/// Runs `critical`.
+pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
+    let shard = match &args.shard {
+        Some(text) => Some(shard(text)?),
+        None => None,
+    };
+    if let (Some(_), Some(plot)) = (shard, &args.plot) {
         return Err(ModelError::new(
-            "--step",
-            &args.step,
-            "increments that put at least one posture of the grid in the ranges of motion",
+            "--plot",
+            plot.display(),
+            "no --plot with --shard (every shard would draw its own part; plot an unsharded run)",
         )
         .into());
     }
+    // The plot's path is checked, and its temporary made, before any work.
+    let plot = args
+        .plot
+        .as_deref()
+        .map(|path| OutputFile::create("--plot", path))
+        .transpose()?;
+    let inp = inputs(args)?;
+    let bar = progress_bar(0);
+    bar.set_message(match shard {
+        Some(s) => format!("shard {}/{}", s.index, s.count),
+        None => "postures".into(),
+    });
+    let progress = |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    };
+    let started = Instant::now();
+    let part = shard.unwrap_or(Shard::WHOLE);
+    let named = |e| rename_field(e, inp.units);
+    let outcome = if args.exhaustive {
+        Outcome::Exhaustive(
+            sweep_shard(&inp.body, &inp.options, &inp.spec, part, &progress).map_err(named)?,
+        )
+    } else {
+        Outcome::Pruned(
+            pruned_search_shard(&inp.body, &inp.options, &inp.spec, part, &progress)
+                .map_err(named)?,
+        )
+    };
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
-    let document = to_json(&body, &options, &result, elapsed);
+    if let Some(s) = shard {
+        let doc = Part {
+            schema: SCHEMA.into(),
+            version: VERSION.into(),
+            command: "critical".into(),
+            shard: ShardJson {
+                index: s.index,
+                count: s.count,
+            },
+            arguments: arguments_without_shard(std::env::args()),
+            elapsed_seconds: elapsed,
+            result: to_part(&outcome),
+        };
+        serde_json::to_writer(&mut *out, &doc)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    out.write_all(&render(args, &inp, &outcome, elapsed, plot)?)?;
+    Ok(())
+}
+
+/// The output of an unsharded run (and the plot, if asked for).
+fn render(
+    args: &CriticalArgs,
+    inp: &Inputs,
+    outcome: &Outcome,
+    elapsed: f64,
+    plot: Option<OutputFile>,
+) -> Result<Vec<u8>> {
+    let document = to_json(&inp.body, &inp.options, outcome, elapsed);
     check_output(&document)?;
     if let Some(plot) = plot {
-        plot.write_with(|temp| write_plot(temp, &body, &options, &result))?;
+        plot.write_with(|temp| write_plot(temp, &inp.body, &inp.options, outcome))?;
     }
+    let mut bytes = Vec::new();
     if args.output.json {
-        serde_json::to_writer_pretty(&mut *out, &document)?;
-        writeln!(out)?;
+        serde_json::to_writer_pretty(&mut bytes, &document)?;
+        writeln!(bytes)?;
     } else {
-        write!(out, "{}", to_text(&body, &options, &result, elapsed, units))?;
+        write!(
+            bytes,
+            "{}",
+            to_text(&inp.body, &inp.options, outcome, elapsed, inp.units)
+        )?;
     }
-    Ok(())
+    Ok(bytes)
+}
+
+/// The report of one unsharded run from the parts of `critical` (already checked to be the N
+/// shards of one run with `args`), written to `out`. The wall time is the parts' sum.
+pub fn merge(args: &CriticalArgs, parts: &[(&Path, Part<CriticalPart>)], out: &Path) -> Result<()> {
+    let out = OutputFile::create("--out", out)?;
+    let inp = inputs(args)?;
+    let frame = RunFrame {
+        spec: inp.spec,
+        heights: ReferenceHeights::of(&inp.body),
+        load: inp.spec.load.unwrap_or(0.0),
+        limit: inp.options.limit.newtons(inp.body.anthropometry.sex),
+    };
+    let mut outcomes = Vec::new();
+    for (path, p) in parts {
+        let o =
+            from_part(&p.result, &frame).map_err(|e| ModelError::new("PART", path.display(), e))?;
+        let bands = o.bands().len();
+        let expected = frame.heights.bounds(frame.spec.range);
+        let expected = ((expected.1 - expected.0) / frame.spec.band)
+            .ceil()
+            .max(1.0) as usize;
+        if bands != expected {
+            return Err(ModelError::new(
+                "PART",
+                path.display(),
+                format!("{expected} bands for this run's range and band (it has {bands})"),
+            )
+            .into());
+        }
+        outcomes.push(o);
+    }
+    let merged = match (args.exhaustive, &outcomes[..]) {
+        (true, _) => {
+            let all: Vec<_> = outcomes
+                .iter()
+                .filter_map(|o| match o {
+                    Outcome::Exhaustive(r) => Some(r.clone()),
+                    Outcome::Pruned(_) => None,
+                })
+                .collect();
+            check_kind(parts, all.len())?;
+            Outcome::Exhaustive(merge_sweeps(&all)?)
+        }
+        (false, _) => {
+            let all: Vec<_> = outcomes
+                .iter()
+                .filter_map(|o| match o {
+                    Outcome::Pruned(r) => Some(r.clone()),
+                    Outcome::Exhaustive(_) => None,
+                })
+                .collect();
+            check_kind(parts, all.len())?;
+            Outcome::Pruned(merge_pruned(&all)?)
+        }
+    };
+    let elapsed = parts.iter().map(|(_, p)| p.elapsed_seconds).sum();
+    let plot = args
+        .plot
+        .as_deref()
+        .map(|path| OutputFile::create("--plot", path))
+        .transpose()?;
+    let bytes = render(args, &inp, &merged, elapsed, plot)?;
+    out.write_bytes(&bytes)
 }
 
 /// An upper estimate of the grid's size: each input angle's values over the span of the range
@@ -99,6 +251,24 @@ fn grid_postures(increments: &Increments) -> f64 {
             ((r.max - r.min) / step).floor() + 1.0
         })
         .product()
+}
+
+fn check_kind(parts: &[(&Path, Part<CriticalPart>)], matching: usize) -> Result<(), ModelError> {
+    if matching == parts.len() {
+        return Ok(());
+    }
+    let odd = parts
+        .iter()
+        .find(|(_, p)| {
+            let exhaustive = p.arguments.iter().any(|a| a == "--exhaustive");
+            (p.result.search == "exhaustive") != exhaustive
+        })
+        .map_or(parts[0].0, |(path, _)| *path);
+    Err(ModelError::new(
+        "PART",
+        odd.display(),
+        "a part whose search (pruned or exhaustive) matches its arguments",
+    ))
 }
 
 fn rename_field(e: ModelError, units: Units) -> ModelError {
