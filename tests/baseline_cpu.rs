@@ -149,7 +149,7 @@ fn the_binary_runs_and_agrees_on_a_processor_without_avx() {
             args[0],
             &native,
             &baseline,
-            &["elapsed_seconds"],
+            &["elapsed_seconds", "evaluated"],
             &mut worst,
         );
     }

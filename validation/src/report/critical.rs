@@ -223,19 +223,23 @@ pub struct CriticalReport {
     /// `exhaustive` (every posture visited) or `pruned` (the band extremes by a bound-pruned
     /// search; the same postures and figures, without the counts).
     pub search: &'static str,
-    /// The figures this search does not have (null below): empty for the exhaustive sweep.
+    /// The figures this search does not have (absent below): empty for the exhaustive sweep.
     pub not_computed: Vec<&'static str>,
     /// Grid postures considered (all of them).
     pub considered: u64,
     /// Of those, the ones that reached the innermost loop (exhaustive sweep).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub visited: Option<u64>,
     /// Postures whose figures the pruned search computed: like the wall time, it depends on
     /// the run (how soon good extremes were found), not only on the inputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluated: Option<u64>,
     /// Postures that passed every filter with the grip in the range.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub kept: Option<u64>,
     pub elapsed_seconds: f64,
     pub bands: Vec<BandJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub critical: Option<CriticalJson>,
 }
 
@@ -265,6 +269,7 @@ pub struct CriticalChoices {
 pub struct BandJson {
     pub grip_low: f64,
     pub grip_high: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub kept: Option<u64>,
     /// The highest compression at the load.
     pub worst: Option<ExtremeJson>,
