@@ -111,12 +111,9 @@ fn lift_strategy() -> impl Strategy<Value = (Motion, bool)> {
         -40.0..40.0f64,
     )
         .prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
-            let t1 = ankle;
-            let t2 = t1 + knee;
-            let t8 = t2 - hip;
-            let t5 = shoulder + t8 - 180.0;
-            let t6 = t5 + elbow;
-            posture([t1, t2, t8, t5, t6, t6 + wrist])
+            sagittal_model::posture::posture_from_joint_angles(
+                ankle, knee, hip, shoulder, elbow, wrist,
+            )
         });
     (posture.clone(), posture, 0.5..5.0f64, any::<bool>())
         .prop_map(|(a, b, t, pelvic)| (Motion::slote_stone(&a, &b, t).unwrap(), pelvic))

@@ -347,6 +347,36 @@ pub fn trunk_angle_limits(theta2: f64) -> (f64, f64) {
     )
 }
 
+/// The posture whose joint angles (the relative angles of [`RANGES_OF_MOTION`], degrees) are
+/// these, the absolute angles added up along the chain: θ1 the ankle's, θ2 = θ1 + knee,
+/// θ8 = θ2 − hip held to the trunk angles [`trunk_angle_limits`] allows, θ5 = shoulder + θ8 −
+/// 180 (the shoulder measured on the trunk line, which is the torso under the rigid split),
+/// θ6 = θ5 + elbow, θ7 = θ6 + wrist. The inverse of [`joint_angles`] under the rigid split,
+/// for postures built from joint ranges (the golden cases, the harness's strategies).
+pub fn posture_from_joint_angles(
+    ankle: f64,
+    knee: f64,
+    hip: f64,
+    shoulder: f64,
+    elbow: f64,
+    wrist: f64,
+) -> Posture {
+    let theta1 = ankle;
+    let theta2 = theta1 + knee;
+    let (lo, hi) = trunk_angle_limits(theta2);
+    let theta8 = (theta2 - hip).clamp(lo, hi);
+    let theta5 = shoulder + theta8 - 180.0;
+    let theta6 = theta5 + elbow;
+    Posture {
+        theta1,
+        theta2,
+        theta8,
+        theta5,
+        theta6,
+        theta7: theta6 + wrist,
+    }
+}
+
 /// The relative angles of [`RANGES_OF_MOTION`], degrees, from the link angles (chain order,
 /// degrees) and θ8. Plain differences: no wrapping, so inputs are expected on the
 /// conventional branch (legs and trunk near 90°, arms hanging at −90°).

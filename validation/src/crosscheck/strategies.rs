@@ -14,7 +14,7 @@ use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use sagittal_model::anthropometry::fractions;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::motion_analysis::link_motions;
-use sagittal_model::posture::{trunk_angle_limits, RANGES_OF_MOTION};
+use sagittal_model::posture::{posture_from_joint_angles, RANGES_OF_MOTION};
 use sagittal_model::{
     Anthropometry, Body, CompressionLimit, Gyration, LinkLengths, LinkMotion, MassResidual,
     ModelError, Motion, Options, Posture, Sampling, SegmentChoices, Sex, TrunkMassSplit,
@@ -280,13 +280,6 @@ pub fn bodies() -> impl Strategy<Value = BodySpec> {
         })
 }
 
-/// `theta8` moved to the nearest angle inside both the trunk's range and the hip's for this
-/// θ2 (see [`trunk_angle_limits`]).
-pub fn within_trunk_range(theta2: f64, theta8: f64) -> f64 {
-    let (lo, hi) = trunk_angle_limits(theta2);
-    theta8.clamp(lo, hi)
-}
-
 /// Postures whose relative joint angles lie inside [`RANGES_OF_MOTION`] (all but L5/S1, which
 /// the trunk split sets), the absolute angles built from them as the chain adds them up. The
 /// shoulder angle is built on the trunk line θ8, which is the torso with the rigid split; the
@@ -295,14 +288,7 @@ pub fn within_trunk_range(theta2: f64, theta8: f64) -> f64 {
 pub fn postures() -> impl Strategy<Value = Posture> {
     let r = |i: usize| RANGES_OF_MOTION[i].min..=RANGES_OF_MOTION[i].max;
     (r(0), r(1), r(2), r(4), r(5), r(6)).prop_map(|(ankle, knee, hip, shoulder, elbow, wrist)| {
-        let theta1 = ankle;
-        let theta2 = theta1 + knee;
-        let theta8 = within_trunk_range(theta2, theta2 - hip);
-        let theta5 = shoulder + theta8 - 180.0;
-        let theta6 = theta5 + elbow;
-        let theta7 = theta6 + wrist;
-        Posture::from_array([theta1, theta2, theta8, theta5, theta6, theta7])
-            .expect("finite angles")
+        posture_from_joint_angles(ankle, knee, hip, shoulder, elbow, wrist)
     })
 }
 

@@ -106,20 +106,7 @@ fn quasi_random_posture(k: u64, offset: usize) -> Posture {
         .collect();
     let (ankle, knee, hip, shoulder, elbow, wrist) =
         (rel[0], rel[1], rel[2], rel[3], rel[4], rel[5]);
-    let t1 = ankle;
-    let t2 = t1 + knee;
-    let (lo, hi) = sagittal_model::posture::trunk_angle_limits(t2);
-    let t8 = (t2 - hip).clamp(lo, hi);
-    let t5 = shoulder + t8 - 180.0;
-    let t6 = t5 + elbow;
-    Posture {
-        theta1: t1,
-        theta2: t2,
-        theta8: t8,
-        theta5: t5,
-        theta6: t6,
-        theta7: t6 + wrist,
-    }
+    sagittal_model::posture::posture_from_joint_angles(ankle, knee, hip, shoulder, elbow, wrist)
 }
 
 /// Computes every golden file from the model as it is now: file name → contents.
