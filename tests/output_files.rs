@@ -11,7 +11,7 @@ use std::path::Path;
 use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-use support::{rejected, sagittal};
+use support::{failed_io, rejected, sagittal, IO_FAILURE};
 
 /// The file names in `dir`, sorted.
 fn names(dir: &Path) -> Vec<String> {
@@ -217,30 +217,66 @@ fn outputs_are_replaced_whole_through_links_and_leave_no_temporary() {
 }
 
 #[test]
-fn a_failed_figure_write_is_an_error() {
-    // /dev/full takes no bytes: every write to it fails with "no space left on device".
+fn a_failed_write_is_an_io_failure_naming_the_path() {
+    // /dev/full takes no bytes: every write to it fails with "no space left on device". That
+    // is no fault of the command line: exit code 3, not 2, with the option and its path.
     if !Path::new("/dev/full").exists() {
         return;
     }
-    for args in [
-        vec![
-            "static",
-            "--posture",
-            "90,90,90,-90,-90,-90",
+    let upright = "90,90,90,-90,-90,-90";
+    let lift = [
+        "--from",
+        upright,
+        "--to",
+        "90,90,20,-90,-90,-90",
+        "--duration",
+        "1",
+    ];
+    for (args, option) in [
+        (
+            vec!["static", "--posture", upright, "--figure", "/dev/full"],
             "--figure",
-            "/dev/full",
-        ],
-        vec![
-            "max-load",
-            "--posture",
-            "90,90,90,-90,-90,-90",
+        ),
+        (
+            vec!["max-load", "--posture", upright, "--figure", "/dev/full"],
             "--figure",
-            "/dev/full",
-        ],
+        ),
+        (
+            [&["dynamic"][..], &lift, &["--csv", "/dev/full"]].concat(),
+            "--csv",
+        ),
     ] {
-        let stderr = rejected(&args);
-        assert!(stderr.contains("--figure"), "{args:?}: {stderr}");
+        let stderr = failed_io(&args);
+        assert!(
+            stderr.contains(&format!("{option} /dev/full")),
+            "{args:?}: {stderr}"
+        );
     }
+    // The same refusal of a value is still bad input.
+    rejected(&[
+        "static",
+        "--posture",
+        "90,90,90,-90,-90,x",
+        "--figure",
+        "/dev/full",
+    ]);
+}
+
+#[test]
+fn a_full_standard_output_is_an_io_failure() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return;
+    };
+    // assert_cmd captures the standard output; the plain process is given the device.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
+        .args(["static", "--posture", "90,90,90,-90,-90,-90"])
+        .stdout(full)
+        .stderr(Stdio::piped())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(IO_FAILURE));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("writing the standard output"), "{stderr}");
 }
 
 #[test]

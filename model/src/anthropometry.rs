@@ -6,7 +6,7 @@
 //! stature and mass presets as 3DSSPP tabulates NHANES, and link lengths from stature by
 //! Drillis & Contini's fractions.
 
-use crate::error::{require_within, Bounds, ModelError};
+use crate::error::{require_within, Bounds, Field, ModelError};
 
 /// The subject's sex: it selects the compression limit and the de Leva radii of gyration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -83,7 +83,7 @@ pub fn preset(sex: Sex, percentile: Percentile, set: PresetSet) -> Result<Statur
         (PresetSet::Nhanes2016, Sex::Female, P50) => (162.72, 72.08),
         (PresetSet::Nhanes2016, _, p) => {
             return Err(ModelError::new(
-                "percentile",
+                Field::Percentile,
                 p.value(),
                 "50 with the nhanes-2016 set (only its 50th percentile is recorded)",
             ))
@@ -138,10 +138,10 @@ impl LinkLengths {
     /// Lengths from stature by Drillis & Contini, with the pelvis a `pelvis_fraction` of
     /// stature and the torso the rest of the hip–shoulder distance.
     pub fn from_stature(stature: f64, pelvis_fraction: f64) -> Result<Self, ModelError> {
-        let stature = require_within("stature", stature, "a stature", STATURE_RANGE)?;
+        let stature = require_within(Field::Stature, stature, "a stature", STATURE_RANGE)?;
         if !(pelvis_fraction > 0.0 && pelvis_fraction <= fractions::HIP_TO_SHOULDER / 2.0) {
             return Err(ModelError::new(
-                "pelvis_length",
+                Field::PelvisLength,
                 pelvis_fraction,
                 format!(
                     "a fraction of stature greater than 0 and at most {}",
@@ -163,13 +163,13 @@ impl LinkLengths {
     /// Measured lengths in the order of [`LinkLengths::NAMES`]; each must be a finite length
     /// in [`LENGTH_RANGE`] (no link is shorter than 1 cm or longer than 1.5 m).
     pub fn from_array(values: [f64; 7]) -> Result<Self, ModelError> {
-        for (name, &v) in Self::NAMES.iter().zip(values.iter()) {
-            require_within(&format!("lengths.{name}"), v, "a length", LENGTH_RANGE)?;
+        for (i, &v) in values.iter().enumerate() {
+            require_within(Field::LinkLength(i), v, "a length", LENGTH_RANGE)?;
         }
         let [lower_leg, upper_leg, pelvis, torso, upper_arm, forearm, hand] = values;
         if pelvis >= torso {
             return Err(ModelError::new(
-                "lengths.pelvis",
+                Field::LinkLength(2),
                 pelvis,
                 format!("a pelvis shorter than the torso ({torso} m)"),
             ));
@@ -255,7 +255,7 @@ impl Anthropometry {
         pelvis_fraction: f64,
         lengths: Option<LinkLengths>,
     ) -> Result<Self, ModelError> {
-        let mass = require_within("weight", mass, "a body mass", MASS_RANGE)?;
+        let mass = require_within(Field::Weight, mass, "a body mass", MASS_RANGE)?;
         let derived = LinkLengths::from_stature(stature, pelvis_fraction)?;
         Ok(Anthropometry {
             sex,

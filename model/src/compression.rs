@@ -4,7 +4,7 @@
 //! with NIOSH 1981's as options.
 
 use crate::anthropometry::Sex;
-use crate::error::{require_positive, ModelError};
+use crate::error::{require_positive, Field, ModelError};
 use crate::fault::Fault;
 use crate::kinematics::Vec2;
 
@@ -35,7 +35,10 @@ pub enum CompressionLimit {
 
 impl CompressionLimit {
     pub fn new_newtons(value: f64) -> Result<Self, ModelError> {
-        Ok(CompressionLimit::Newtons(require_positive("limit", value)?))
+        Ok(CompressionLimit::Newtons(require_positive(
+            Field::Limit,
+            value,
+        )?))
     }
 
     pub fn newtons(self, sex: Sex) -> f64 {

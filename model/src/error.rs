@@ -1,20 +1,139 @@
 //! The model's one error type: every rejected input names the field, the value it had and what
-//! was expected, so that the CLI can print it on one line and exit with code 2.
+//! was expected, so that the CLI can print it on one line and exit with code 2. The field is
+//! typed ([`Field`], what the model checks), so that a program using the model names it in its
+//! own terms (the CLI's option table) without reading it back out of a string.
 
 use std::fmt;
+
+use crate::anthropometry::LinkLengths;
+use crate::posture::Posture;
 
 /// An input the model cannot accept.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("invalid {field}: got {value}, expected {expected}")]
 pub struct ModelError {
-    /// The input that was wrong, as the user names it (`weight`, `posture.theta1`, …).
-    pub field: String,
+    /// The input that was wrong.
+    pub field: Field,
     /// The value it had, formatted for the message.
     pub value: String,
     /// What would have been accepted.
     pub expected: String,
     /// The accepted range where there is one, in SI, for restating it in other units.
     pub bounds: Option<Bounds>,
+}
+
+/// What the model checks, one variant per input (or part of an input) it can refuse. Its
+/// `Display` is the model's own name (`weight`, `posture.theta1`, …), for a library user; a
+/// program with other names for its inputs maps the variants (the CLI: `cli::fields`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Field {
+    /// Stature, m.
+    Stature,
+    /// Body mass, kg.
+    Weight,
+    /// The percentile of a preset.
+    Percentile,
+    /// The pelvis length as a fraction of stature.
+    PelvisLength,
+    /// The pelvis share of the head-neck-trunk mass.
+    TrunkMassSplit,
+    /// One measured link length, by its index in [`LinkLengths::NAMES`].
+    LinkLength(usize),
+    /// One of the six input angles, by its index in [`Posture::NAMES`].
+    PostureAngle(usize),
+    /// A posture outside one joint's (or the trunk's) range of motion.
+    RangeOfMotion {
+        joint: &'static str,
+        definition: &'static str,
+    },
+    /// The hand load, N.
+    Load,
+    /// A given L5/S1 compression limit, N.
+    Limit,
+    /// A motion's duration, s.
+    Duration,
+    /// A motion's mean trunk angular velocity, deg/s.
+    MeanVelocity,
+    /// A number of evaluation instants.
+    Samples,
+    /// A time step between evaluation instants, s.
+    Step,
+    /// A smoothing spline's parameter.
+    Smoothing,
+    /// A motion's sampled postures as a whole.
+    Motion,
+    /// One sampled posture of a motion (numbered from 1) and what in it was refused.
+    MotionSample { number: usize, of: Box<Field> },
+    /// The time of a sampled posture, s.
+    SampleTime,
+    /// A posture of a motion at time `t` (s) and what in it was refused.
+    MotionInstant { t: f64, of: Box<Field> },
+    /// The critical sweep's band of grip height, m.
+    Band,
+    /// The critical grid's increment of one input angle, by its index in [`Posture::NAMES`].
+    Increment(usize),
+    /// A lifting range's name.
+    LiftRange,
+    /// A shard `K/N` of the critical grid.
+    Shard,
+    /// Results of shards to be merged.
+    Parts,
+    /// An input the model does not check itself, named by the program that checked it as its
+    /// user knows it (the CLI's `--out`, `--motion FILE line 3`).
+    Caller(String),
+}
+
+impl fmt::Display for Field {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Field::Stature => f.write_str("stature"),
+            Field::Weight => f.write_str("weight"),
+            Field::Percentile => f.write_str("percentile"),
+            Field::PelvisLength => f.write_str("pelvis_length"),
+            Field::TrunkMassSplit => f.write_str("trunk_mass_split"),
+            Field::LinkLength(i) => write!(f, "lengths.{}", LinkLengths::NAMES[*i]),
+            Field::PostureAngle(i) => write!(f, "posture.{}", Posture::NAMES[*i]),
+            Field::RangeOfMotion { joint, definition } => {
+                write!(f, "posture ({joint} angle {definition})")
+            }
+            Field::Load => f.write_str("load"),
+            Field::Limit => f.write_str("limit"),
+            Field::Duration => f.write_str("duration"),
+            Field::MeanVelocity => f.write_str("mean_velocity"),
+            Field::Samples => f.write_str("samples"),
+            Field::Step => f.write_str("step"),
+            Field::Smoothing => f.write_str("smoothing"),
+            Field::Motion => f.write_str("motion"),
+            Field::MotionSample { number, of } => write!(f, "motion sample {number} {of}"),
+            Field::SampleTime => f.write_str("t"),
+            Field::MotionInstant { t, of } => write!(f, "motion at t = {t} s: {of}"),
+            Field::Band => f.write_str("band"),
+            Field::Increment(i) => write!(f, "step.{}", Posture::NAMES[*i]),
+            Field::LiftRange => f.write_str("range"),
+            Field::Shard => f.write_str("shard"),
+            Field::Parts => f.write_str("parts"),
+            Field::Caller(name) => f.write_str(name),
+        }
+    }
+}
+
+/// A caller's own input, named as its user knows it.
+impl From<&str> for Field {
+    fn from(name: &str) -> Self {
+        Field::Caller(name.to_string())
+    }
+}
+
+impl From<String> for Field {
+    fn from(name: String) -> Self {
+        Field::Caller(name)
+    }
+}
+
+impl From<&String> for Field {
+    fn from(name: &String) -> Self {
+        Field::Caller(name.clone())
+    }
 }
 
 /// An accepted range of a quantity, SI, with its unit symbol.
@@ -27,7 +146,7 @@ pub struct Bounds {
 
 impl ModelError {
     pub fn new(
-        field: impl Into<String>,
+        field: impl Into<Field>,
         value: impl fmt::Display,
         expected: impl Into<String>,
     ) -> Self {
@@ -41,7 +160,7 @@ impl ModelError {
 
     /// An error for a value outside `bounds`, the expectation stated from them.
     pub fn out_of_bounds(
-        field: impl Into<String>,
+        field: impl Into<Field>,
         value: impl fmt::Display,
         what: &str,
         bounds: Bounds,
@@ -61,7 +180,7 @@ impl ModelError {
 }
 
 /// Checks that `value` is a finite number strictly greater than zero.
-pub fn require_positive(field: &str, value: f64) -> Result<f64, ModelError> {
+pub fn require_positive(field: Field, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
@@ -74,7 +193,7 @@ pub fn require_positive(field: &str, value: f64) -> Result<f64, ModelError> {
 }
 
 /// Checks that `value` is a finite number (not NaN, not infinite).
-pub fn require_finite(field: &str, value: f64) -> Result<f64, ModelError> {
+pub fn require_finite(field: Field, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() {
         Ok(value)
     } else {
@@ -84,7 +203,7 @@ pub fn require_finite(field: &str, value: f64) -> Result<f64, ModelError> {
 
 /// Checks that `value` is finite and within `bounds`; `what` names the quantity in the message.
 pub fn require_within(
-    field: &str,
+    field: Field,
     value: f64,
     what: &str,
     bounds: Bounds,

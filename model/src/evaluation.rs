@@ -4,7 +4,7 @@
 
 use crate::body::Body;
 use crate::compression::{l5s1, l5s1_with_fault, CompressionLimit, L5S1};
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::fault::Fault;
 use crate::joint_loads::{joint_loads_into, JointLoads, L5S1Shares};
 use crate::kernels::Kernels;
@@ -177,7 +177,7 @@ pub fn check_load(load: f64) -> Result<f64, ModelError> {
         Ok(load)
     } else {
         Err(ModelError::new(
-            "load",
+            Field::Load,
             load,
             "a finite weight in newtons, 0 or more",
         ))

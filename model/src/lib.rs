@@ -99,7 +99,7 @@ pub mod units;
 pub use anthropometry::{Anthropometry, LinkLengths, Percentile, PresetSet, Sex};
 pub use body::Body;
 pub use compression::{CompressionLimit, L5S1};
-pub use error::ModelError;
+pub use error::{Field, ModelError};
 // The unchecked `evaluation::evaluate` (link states taken as valid) stays in its module.
 pub use evaluation::{evaluate_static, evaluate_static_into, Evaluation, Options};
 #[doc(hidden)]

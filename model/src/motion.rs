@@ -17,7 +17,7 @@ use std::f64::consts::TAU;
 mod shared_clock;
 
 use self::shared_clock::SharedClock;
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::kinematics::LinkMotion;
 use crate::links::LINK_COUNT;
 use crate::posture::{Posture, TrunkSplit};
@@ -193,7 +193,7 @@ pub enum Sampling {
     Step(f64),
 }
 
-fn require_duration(field: &str, duration: f64) -> Result<f64, ModelError> {
+fn require_duration(field: Field, duration: f64) -> Result<f64, ModelError> {
     if duration.is_finite() && duration > 0.0 {
         Ok(duration)
     } else {
@@ -242,7 +242,7 @@ impl Motion {
 
     /// Every angle from `from` to `to` along the Slote–Stone law in `duration` seconds.
     pub fn slote_stone(from: &Posture, to: &Posture, duration: f64) -> Result<Self, ModelError> {
-        let duration = require_duration("duration", duration)?;
+        let duration = require_duration(Field::Duration, duration)?;
         let (a, b) = (
             Posture::from_array(from.to_array())?.to_array(),
             Posture::from_array(to.to_array())?.to_array(),
@@ -267,7 +267,7 @@ impl Motion {
     ) -> Result<Self, ModelError> {
         if !(mean_velocity.is_finite() && mean_velocity > 0.0) {
             return Err(ModelError::new(
-                "mean_velocity",
+                Field::MeanVelocity,
                 mean_velocity,
                 "an angular velocity in deg/s greater than 0",
             ));
@@ -275,7 +275,7 @@ impl Motion {
         let sweep = (to.theta8 - from.theta8).abs();
         if sweep.is_nan() || sweep <= 0.0 {
             return Err(ModelError::new(
-                "mean_velocity",
+                Field::MeanVelocity,
                 mean_velocity,
                 "a motion whose trunk angle θ8 changes (give a duration instead)",
             ));
@@ -290,7 +290,7 @@ impl Motion {
     ) -> Result<(Self, FitResidual), ModelError> {
         if samples.len() < 2 {
             return Err(ModelError::new(
-                "motion",
+                Field::Motion,
                 format!("{} sample(s)", samples.len()),
                 "at least two postures",
             ));
@@ -298,18 +298,27 @@ impl Motion {
         for (i, s) in samples.iter().enumerate() {
             if !s.t.is_finite() {
                 return Err(ModelError::new(
-                    format!("motion sample {} t", i + 1),
+                    Field::MotionSample {
+                        number: i + 1,
+                        of: Box::new(Field::SampleTime),
+                    },
                     s.t,
                     "a finite time",
                 ));
             }
             Posture::from_array(s.posture.to_array()).map_err(|e| ModelError {
-                field: format!("motion sample {} {}", i + 1, e.field),
+                field: Field::MotionSample {
+                    number: i + 1,
+                    of: Box::new(e.field),
+                },
                 ..e
             })?;
             if i > 0 && s.t <= samples[i - 1].t {
                 return Err(ModelError::new(
-                    format!("motion sample {} t", i + 1),
+                    Field::MotionSample {
+                        number: i + 1,
+                        of: Box::new(Field::SampleTime),
+                    },
                     s.t,
                     format!("a time after the previous sample's {}", samples[i - 1].t),
                 ));
@@ -466,18 +475,18 @@ impl Motion {
         match sampling {
             Sampling::Samples(n) => {
                 if n < 2 {
-                    return Err(ModelError::new("samples", n, "at least 2 instants"));
+                    return Err(ModelError::new(Field::Samples, n, "at least 2 instants"));
                 }
                 Ok((0..n)
                     .map(|k| self.start_time + self.duration * k as f64 / (n - 1) as f64)
                     .collect())
             }
             Sampling::Step(dt) => {
-                let dt = require_duration("step", dt)?;
+                let dt = require_duration(Field::Step, dt)?;
                 let count = (self.duration / dt * (1.0 + 1e-12)).floor() as usize;
                 if count > 10_000_000 {
                     return Err(ModelError::new(
-                        "step",
+                        Field::Step,
                         dt,
                         "a step giving at most 10^7 instants",
                     ));
@@ -504,7 +513,7 @@ fn smoothing_spline(
     if let Some(p) = smoothing {
         if !(0.0..=1.0).contains(&p) {
             return Err(ModelError::new(
-                "smoothing",
+                Field::Smoothing,
                 p,
                 "a smoothing parameter from 0 to 1",
             ));
@@ -515,7 +524,7 @@ fn smoothing_spline(
         .make()
         .map_err(|e| {
             ModelError::new(
-                "motion",
+                Field::Motion,
                 "the samples",
                 format!("samples a smoothing spline can fit ({e})"),
             )

@@ -9,7 +9,7 @@
 pub mod continuous;
 
 use crate::body::Body;
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::evaluation::{check_load, evaluate, evaluate_into, Evaluation, Options};
 use crate::kinematics::{LinkMotion, Vec2};
 use crate::motion::Motion;
@@ -114,7 +114,10 @@ pub fn link_motions(
                 let degrees = m.angle.map(f64::to_degrees);
                 check_range_of_motion(&degrees, motion.posture_at(t).theta8).map_err(|e| {
                     ModelError {
-                        field: format!("motion at t = {t} s: {}", e.field),
+                        field: Field::MotionInstant {
+                            t,
+                            of: Box::new(e.field),
+                        },
                         ..e
                     }
                 })?;
@@ -145,7 +148,7 @@ pub fn analyse_states(
     options: &Options,
 ) -> Result<DynamicAnalysis, ModelError> {
     if states.is_empty() {
-        return Err(ModelError::new("samples", 0, "at least one instant"));
+        return Err(ModelError::new(Field::Samples, 0, "at least one instant"));
     }
     let instants: Vec<Instant> = states
         .iter()

@@ -9,7 +9,7 @@
 //! readings docs/model.md allows, the second after Esola et al. (1996). The ranges of motion
 //! ([`RANGES_OF_MOTION`]) are the seven joints' and the trunk angle's, each with its source.
 
-use crate::error::{require_finite, ModelError};
+use crate::error::{require_finite, Field, ModelError};
 use crate::links::LINK_COUNT;
 
 /// The six input angles, degrees from the +x axis, counter-clockwise positive.
@@ -48,7 +48,7 @@ impl Posture {
     pub fn from_array(values: [f64; 6]) -> Result<Self, ModelError> {
         // Checked without formatting on the happy path: this runs once per evaluation.
         if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-            require_finite(&format!("posture.{}", Self::NAMES[i]), values[i])?;
+            require_finite(Field::PostureAngle(i), values[i])?;
         }
         let [theta1, theta2, theta8, theta5, theta6, theta7] = values;
         Ok(Posture {
@@ -442,7 +442,10 @@ pub fn check_range_of_motion(
     match range_of_motion_violation(link_angles, theta8) {
         None => Ok(()),
         Some((r, a)) => Err(ModelError::new(
-            format!("posture ({} angle {})", r.joint, r.definition),
+            Field::RangeOfMotion {
+                joint: r.joint,
+                definition: r.definition,
+            },
             format!("{a:.2}°"),
             format!("{}° to {}° (its range of motion)", r.min, r.max),
         )),

@@ -5,7 +5,7 @@
 //! table (default) or de Leva's.
 
 use crate::anthropometry::{Anthropometry, Sex};
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::links::{Link, LINK_COUNT};
 use crate::units::KG_PER_LB;
 
@@ -149,7 +149,7 @@ pub fn segment_masses(
     let pelvis_share = split.pelvis_fraction();
     if !(pelvis_share > 0.0 && pelvis_share < 1.0) {
         return Err(ModelError::new(
-            "trunk_mass_split",
+            Field::TrunkMassSplit,
             pelvis_share,
             "a pelvis fraction strictly between 0 and 1, or dempster",
         ));
@@ -169,7 +169,7 @@ pub fn segment_masses(
     ];
     if let Some(i) = pounds.iter().position(|&w| w.is_nan() || w <= 0.0) {
         return Err(ModelError::new(
-            "weight",
+            Field::Weight,
             body_mass,
             format!(
                 "a body mass for which Table 1 gives the {} a positive weight",

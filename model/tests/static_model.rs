@@ -14,6 +14,7 @@ use sagittal_model::anthropometry::{Anthropometry, Percentile, PresetSet, Sex};
 use sagittal_model::evaluation::evaluate;
 use sagittal_model::posture::{pelvic_rhythm, range_index, RANGES_OF_MOTION};
 use sagittal_model::units::{GRAVITY, KG_PER_LB};
+use sagittal_model::Field;
 use sagittal_model::{
     evaluate_static, Body, CompressionLimit, Evaluation, Fault, Joint, Link, LinkMotion, MaxLoad,
     Options, Posture, SafeLoadInterval, SegmentChoices, TrunkSplit, Vec2,
@@ -452,7 +453,9 @@ fn flexor_moment_is_flagged_and_leaves_the_muscle_slack() {
 #[test]
 fn bad_model_inputs_are_errors_naming_the_field() {
     let err = Posture::from_array([90.0, f64::NAN, 90.0, -90.0, -90.0, -90.0]).unwrap_err();
-    assert_eq!(err.field, "posture.theta2");
+    assert_eq!(err.field, Field::PostureAngle(1));
+    // A library user reads the model's own name for it.
+    assert_eq!(err.field.to_string(), "posture.theta2");
     let body = male50();
     let err = evaluate_static(
         &body,
@@ -461,16 +464,20 @@ fn bad_model_inputs_are_errors_naming_the_field() {
         &Options::default(),
     )
     .unwrap_err();
-    assert!(err.field.contains("wrist"), "{err}");
+    assert!(
+        matches!(err.field, Field::RangeOfMotion { joint, .. } if joint.contains("wrist")),
+        "{err}"
+    );
     let err = evaluate_static(&body, &Posture::UPRIGHT, -1.0, &Options::default()).unwrap_err();
-    assert_eq!(err.field, "load");
+    assert_eq!(err.field, Field::Load);
     let err = Anthropometry::new(Sex::Male, -70.0, 1.75, 0.05, None).unwrap_err();
-    assert_eq!(err.field, "weight");
+    assert_eq!(err.field, Field::Weight);
     let err = Anthropometry::new(Sex::Male, 70.0, 0.0, 0.05, None).unwrap_err();
-    assert_eq!(err.field, "stature");
+    assert_eq!(err.field, Field::Stature);
     let err =
         sagittal_model::LinkLengths::from_array([0.4, 0.4, 0.05, 0.4, 0.3, -0.2, 0.2]).unwrap_err();
-    assert_eq!(err.field, "lengths.forearm");
+    assert_eq!(err.field, Field::LinkLength(5));
+    assert_eq!(err.field.to_string(), "lengths.forearm");
     let err = Anthropometry::preset(
         Sex::Female,
         Percentile::P95,
@@ -479,5 +486,5 @@ fn bad_model_inputs_are_errors_naming_the_field() {
         None,
     )
     .unwrap_err();
-    assert_eq!(err.field, "percentile");
+    assert_eq!(err.field, Field::Percentile);
 }

@@ -9,7 +9,7 @@ use sagittal_sim::*;
 fn field(e: SimError) -> String {
     match e {
         SimError::Invalid { field, .. } => field,
-        SimError::Model(m) => m.field,
+        SimError::Model(m) => m.field.to_string(),
     }
 }
 

@@ -40,3 +40,25 @@ pub fn rejected(args: &[&str]) -> String {
     );
     stderr
 }
+
+/// The exit code of an I/O or environment failure (a write that failed, a full disk).
+pub const IO_FAILURE: i32 = 3;
+
+/// Runs a command whose output cannot be written and returns its stderr: exit code
+/// [`IO_FAILURE`], one line, no panic.
+pub fn failed_io(args: &[&str]) -> String {
+    let out = sagittal()
+        .args(args)
+        .assert()
+        .code(IO_FAILURE)
+        .get_output()
+        .clone();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(!stderr.contains("panicked"), "panic on {args:?}: {stderr}");
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {stderr}"
+    );
+    stderr
+}

@@ -1,9 +1,13 @@
-//! A run that worked but found something wrong — a probe that diverged, a discrepancy beyond
-//! its tolerance — as opposed to bad input. The binary exits with code 1 for a [`Finding`]
-//! and 2 for every other error, so a script can tell "the numbers disagree" from "the command
-//! line was wrong".
+//! How a command fails, and the exit code that tells a script which: a run that worked but
+//! found something wrong — a probe that diverged, a discrepancy beyond its tolerance — (1), bad
+//! input (2), or an input it could not act on because a write, rename or sync failed, a disk
+//! was full, the environment lacked something (3). Commands return `anyhow` errors; what
+//! [`Failure::of`] finds in one's chain decides its kind: a [`Finding`], a [`ModelError`] (every
+//! refused input, the model's or the CLI's own), or an I/O error.
 
 use std::fmt;
+
+use sagittal_model::ModelError;
 
 /// The error value of a command whose output has been written but reports a failure.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -17,13 +21,60 @@ impl fmt::Display for Finding {
 
 impl std::error::Error for Finding {}
 
-/// The process exit code for the error a command returned: 1 for a finding, 2 otherwise.
-pub fn exit_code(error: &anyhow::Error) -> u8 {
-    if error.downcast_ref::<Finding>().is_some() {
-        1
-    } else {
-        2
+/// The three ways a command fails, each with its exit code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Failure {
+    /// The run worked and found something wrong: exit code 1.
+    Finding,
+    /// Bad input — a usage error, a refused value, a malformed file, a refused path: exit
+    /// code 2.
+    Input,
+    /// An I/O or environment failure — a write, rename or sync that failed, a full disk:
+    /// exit code 3.
+    Io,
+}
+
+impl Failure {
+    pub const fn exit_code(self) -> u8 {
+        match self {
+            Failure::Finding => 1,
+            Failure::Input => 2,
+            Failure::Io => 3,
+        }
     }
+
+    /// The kind of `error`, from the first cause in its chain that says: a finding, a refused
+    /// input, or an I/O error (serde_json's own error holds one without showing it as a
+    /// cause, so it is asked). Anything else is taken as input the program could not use.
+    pub fn of(error: &anyhow::Error) -> Failure {
+        for cause in error.chain() {
+            if cause.is::<Finding>() {
+                return Failure::Finding;
+            }
+            if cause.is::<ModelError>() {
+                return Failure::Input;
+            }
+            if cause.is::<std::io::Error>()
+                || cause
+                    .downcast_ref::<serde_json::Error>()
+                    .is_some_and(|json| json.io_error_kind().is_some())
+            {
+                return Failure::Io;
+            }
+        }
+        Failure::Input
+    }
+}
+
+/// The exit codes, for the binary's `--help` (README's table says the same).
+pub const EXIT_CODES_HELP: &str = "Exit codes: 0 success; 1 a finding (a discrepancy beyond \
+     tolerance, a probe that diverged, a golden channel that moved); 2 bad input (usage, \
+     values, malformed files, refused paths); 3 an I/O or environment failure (a write, \
+     rename or sync that failed, a full disk).";
+
+/// The process exit code for the error a command returned ([`Failure::of`]).
+pub fn exit_code(error: &anyhow::Error) -> u8 {
+    Failure::of(error).exit_code()
 }
 
 /// The longest word a message shows whole; a longer one (a 100,000-character value, 1e308
@@ -64,6 +115,25 @@ pub fn one_line(message: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use anyhow::Context;
+
+    #[test]
+    fn each_kind_of_failure_has_its_code() {
+        let finding = anyhow::Error::new(Finding("over tolerance".into()));
+        assert_eq!(exit_code(&finding), 1);
+        let input = anyhow::Error::new(ModelError::new("--load", -1, "a weight"));
+        assert_eq!(exit_code(&input), 2);
+        let full = std::io::Error::from_raw_os_error(28);
+        let io = Err::<(), _>(full)
+            .context("--figure /dev/full")
+            .unwrap_err();
+        assert_eq!(exit_code(&io), 3);
+        // A refused path stays bad input even when the refusal wraps the I/O error.
+        let refused = Err::<(), _>(ModelError::new("--out", "x", "a directory"))
+            .context("--out x")
+            .unwrap_err();
+        assert_eq!(exit_code(&refused), 2);
+    }
 
     #[test]
     fn a_message_is_one_line_of_bounded_words() {

@@ -5,7 +5,7 @@
 //! that product, and each range-of-motion test is the very expression of
 //! [`crate::posture::joint_angles`], so the grid is the set `evaluate_static` accepts.
 
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::posture::{range_index, JointRange, Posture, RANGES_OF_MOTION};
 
 /// The increment of each input angle, degrees, in input order θ1, θ2, θ8, θ5, θ6, θ7.
@@ -42,7 +42,7 @@ impl Increments {
             let span = r.max - r.min;
             if !(v.is_finite() && v > 0.0 && v <= span) {
                 return Err(ModelError::new(
-                    format!("step.{}", Posture::NAMES[i]),
+                    Field::Increment(i),
                     v,
                     format!(
                         "an increment in degrees above 0 and at most {span} (the span of the {} \
@@ -153,8 +153,9 @@ mod tests {
         // The narrowest span bounding a step is the ankle's, 60°.
         assert!(Increments::uniform(60.0).is_ok());
         let e = Increments::uniform(61.0).unwrap_err();
-        assert_eq!(e.field, "step.theta1");
+        assert_eq!(e.field, Field::Increment(0));
         let e = Increments::new([5.0, 5.0, 5.0, 5.0, 146.0, 5.0]).unwrap_err();
-        assert_eq!(e.field, "step.theta6");
+        assert_eq!(e.field, Field::Increment(4));
+        assert_eq!(e.field.to_string(), "step.theta6");
     }
 }

@@ -4,7 +4,7 @@
 //! floor.
 
 use crate::body::Body;
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::kinematics::{Formulation, Kinematics, LinkMotion, Vec2};
 use crate::links::Joint;
 use crate::posture::{Posture, TrunkSplit};
@@ -58,7 +58,7 @@ impl LiftRange {
             .find(|r| r.name() == name.trim())
             .ok_or_else(|| {
                 ModelError::new(
-                    "--range",
+                    Field::LiftRange,
                     format!("'{name}'"),
                     format!("one of {}", Self::ALL.map(|r| r.name()).join(", ")),
                 )

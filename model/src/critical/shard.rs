@@ -16,7 +16,7 @@ use crate::critical::sweep::{
     theta8_range,
 };
 use crate::critical::sweep::{BandResult, Extreme, SweepResult};
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::evaluation::Options;
 use crate::posture::Posture;
 
@@ -34,14 +34,14 @@ impl Shard {
     pub fn new(index: u32, count: u32) -> Result<Shard, ModelError> {
         if count == 0 {
             return Err(ModelError::new(
-                "--shard",
+                Field::Shard,
                 format!("{index}/{count}"),
                 "K/N with N at least 1",
             ));
         }
         if index >= count {
             return Err(ModelError::new(
-                "--shard",
+                Field::Shard,
                 format!("{index}/{count}"),
                 format!("K/N with K from 0 to N − 1 = {}", count - 1),
             ));
@@ -240,7 +240,7 @@ fn same_run(specs: impl Iterator<Item = crate::critical::SweepSpec>) -> Result<(
     let specs: Vec<_> = specs.collect();
     if specs.windows(2).any(|w| w[0] != w[1]) {
         return Err(ModelError::new(
-            "parts",
+            Field::Parts,
             "sweeps of different ranges, increments, bands, loads or clearances",
             "the shards of one run",
         ));
@@ -251,7 +251,7 @@ fn same_run(specs: impl Iterator<Item = crate::critical::SweepSpec>) -> Result<(
 /// The exhaustive sweep's result over the union of `parts` (the shards of one run).
 pub fn merge_sweeps(parts: &[SweepResult]) -> Result<SweepResult, ModelError> {
     let Some(first) = parts.first() else {
-        return Err(ModelError::new("parts", "none", "at least one part"));
+        return Err(ModelError::new(Field::Parts, "none", "at least one part"));
     };
     same_run(parts.iter().map(|p| p.spec))?;
     let mut out = first.clone();
@@ -283,7 +283,7 @@ pub fn merge_sweeps(parts: &[SweepResult]) -> Result<SweepResult, ModelError> {
 /// The pruned search's result over the union of `parts`.
 pub fn merge_pruned(parts: &[PrunedResult]) -> Result<PrunedResult, ModelError> {
     let Some(first) = parts.first() else {
-        return Err(ModelError::new("parts", "none", "at least one part"));
+        return Err(ModelError::new(Field::Parts, "none", "at least one part"));
     };
     same_run(parts.iter().map(|p| p.spec))?;
     let mut out = first.clone();
@@ -331,7 +331,7 @@ mod tests {
         assert!(Shard::new(0, 1).is_ok());
         assert!(Shard::new(3, 4).is_ok());
         let e = Shard::new(4, 4).unwrap_err();
-        assert_eq!(e.field, "--shard");
+        assert_eq!(e.field, Field::Shard);
         assert!(Shard::new(0, 0).is_err());
     }
 }

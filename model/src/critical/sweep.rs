@@ -34,7 +34,7 @@ use crate::critical::grid::{in_range, index_range, posture_of, range_limits, Gri
 use crate::critical::pruned::{NoPruning, Prune, Trunk};
 use crate::critical::range::{height_above_floor, LiftRange, ReferenceHeights};
 use crate::critical::shard::{work_units, Shard};
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::evaluation::{check_load, Options};
 use crate::kernels::Kernels;
 use crate::kinematics::{direction, Vec2};
@@ -79,7 +79,7 @@ impl SweepSpec {
     ) -> Result<Self, ModelError> {
         if !(band.is_finite() && band > 0.0) {
             return Err(ModelError::new(
-                "band",
+                Field::Band,
                 band,
                 "a band of grip height in metres above 0",
             ));
@@ -362,7 +362,7 @@ pub(super) fn band_count(spec: &SweepSpec, low: f64, high: f64) -> Result<usize,
     let bands_f = ((high - low) / spec.band).ceil().max(1.0);
     if bands_f > MAX_BANDS as f64 {
         return Err(ModelError::new(
-            "band",
+            Field::Band,
             spec.band,
             format!(
                 "a band of at least {:.3e} m (at most {MAX_BANDS} bands over the {:.3} m range)",

@@ -20,7 +20,7 @@
 //! miss would need two extrema within 1/4096 of the duration.
 
 use crate::body::Body;
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::evaluation::{check_load, evaluate_into, Evaluation, Options};
 use crate::kinematics::Vec2;
 use crate::motion::Motion;
@@ -175,7 +175,7 @@ pub fn summarise_continuous(
     let (start, duration) = (motion.start_time(), motion.duration());
     if !(duration.is_finite() && duration > 0.0 && start.is_finite()) {
         return Err(ModelError::new(
-            "duration",
+            Field::Duration,
             duration,
             "a motion lasting a finite time above 0 s (the peak and the safe load are \
              searched over it)",

@@ -6,8 +6,9 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use sagittal_model::critical::sweep::DEFAULT_CRITICAL_CAP;
 use sagittal_model::critical::{ClearancePairs, Increments, Shard};
-use sagittal_model::{ModelError, Posture};
+use sagittal_model::{Field, ModelError, Posture};
 
+use crate::cli::fields;
 use crate::cli::inputs::{self, parse_number};
 use crate::cli::{BodyArgs, ChoiceArgs, OutputArgs};
 use crate::units::Units;
@@ -116,13 +117,14 @@ pub fn increments(text: &str) -> Result<Increments, ModelError> {
     } else {
         [parse_number("--step", text)?; 6]
     };
-    Increments::new(values).map_err(|e| ModelError {
-        field: if text.contains(',') {
-            e.field.replace("step.", "--step ")
-        } else {
-            "--step".into()
+    let uniform = !text.contains(',');
+    Increments::new(values).map_err(|e| match e.field {
+        // One number stands for all six increments: the option is the whole `--step`.
+        Field::Increment(_) if uniform => ModelError {
+            field: "--step".into(),
+            ..e
         },
-        ..e
+        _ => fields::named(e, Units::Si),
     })
 }
 

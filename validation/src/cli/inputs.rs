@@ -3,10 +3,11 @@
 
 use sagittal_model::anthropometry::{Anthropometry, LinkLengths, Percentile, PresetSet, Sex};
 use sagittal_model::{
-    Body, CompressionLimit, Gyration, MassResidual, ModelError, Options, Posture, SegmentChoices,
-    TrunkMassSplit, TrunkSplit,
+    Body, CompressionLimit, Field, Gyration, MassResidual, ModelError, Options, Posture,
+    SegmentChoices, TrunkMassSplit, TrunkSplit,
 };
 
+use crate::cli::fields::named;
 use crate::cli::{
     AnthropometryArg, BodyArgs, ChoiceArgs, FormulationArg, GyrationArg, MassResidualArg, SexArg,
     TrunkSplitArg, UnitsArg,
@@ -171,14 +172,14 @@ pub fn body(args: &BodyArgs, choices: &ChoiceArgs, units: Units) -> Result<Body,
         Some(text) => {
             let values = parse_list("--lengths", text, &LinkLengths::NAMES)?;
             let metres = values.map(|v| units.length().from_user(v));
-            Some(LinkLengths::from_array(metres).map_err(|e| rename(e, units))?)
+            Some(LinkLengths::from_array(metres).map_err(|e| named(e, units))?)
         }
     };
     let anthropometry = match (&args.weight, &args.stature) {
         (Some(w), Some(h)) => {
             let mass = units.mass().from_user(parse_number("--weight", w)?);
             let stature = units.length().from_user(parse_number("--stature", h)?);
-            Anthropometry::new(sex, mass, stature, pelvis, lengths).map_err(|e| rename(e, units))?
+            Anthropometry::new(sex, mass, stature, pelvis, lengths).map_err(|e| named(e, units))?
         }
         // clap enforces that --weight and --stature come together.
         _ => {
@@ -187,48 +188,22 @@ pub fn body(args: &BodyArgs, choices: &ChoiceArgs, units: Units) -> Result<Body,
                 None => Percentile::P50,
             };
             Anthropometry::preset(sex, p, preset_set(args.anthropometry), pelvis, lengths)
-                .map_err(|e| rename(e, units))?
+                .map_err(|e| named(e, units))?
         }
     };
-    Body::new(anthropometry, segment_choices(choices)?).map_err(|e| rename(e, units))
-}
-
-/// Gives a model error the option's name, and its value and range in the user's units.
-fn rename(e: ModelError, units: Units) -> ModelError {
-    let option = match e.field.as_str() {
-        "weight" => "--weight".to_string(),
-        "stature" => "--stature".to_string(),
-        "pelvis_length" => "--pelvis-length".to_string(),
-        "percentile" => "--percentile".to_string(),
-        "trunk_mass_split" => "--trunk-mass-split".to_string(),
-        f if f.starts_with("lengths.") => format!("--lengths {}", &f["lengths.".len()..]),
-        _ => return e,
-    };
-    let quantity = e.bounds.map(|b| match b.unit {
-        "kg" => units.mass(),
-        _ => units.length(),
-    });
-    match (quantity, e.bounds, e.value.parse::<f64>()) {
-        (Some(q), Some(b), Ok(si)) if units == Units::Us => ModelError {
-            field: option,
-            value: format!("{} {}", q.to_user(si), q.symbol),
-            expected: format!(
-                "a value from {:.1} {s} to {:.1} {s}",
-                q.to_user(b.min),
-                q.to_user(b.max),
-                s = q.symbol
-            ),
-            bounds: e.bounds,
-        },
-        _ => ModelError { field: option, ..e },
-    }
+    Body::new(anthropometry, segment_choices(choices)?).map_err(|e| named(e, units))
 }
 
 /// The posture from `--posture`.
 pub fn posture(text: &str) -> Result<Posture, InputError> {
-    let values = parse_list("--posture", text, &Posture::NAMES)?;
+    posture_of("--posture", text)
+}
+
+/// A posture from the six angles `option` gives (`--posture`, `--from`, `--to`).
+pub fn posture_of(option: &str, text: &str) -> Result<Posture, InputError> {
+    let values = parse_list(option, text, &Posture::NAMES)?;
     for (name, &v) in Posture::NAMES.iter().zip(&values) {
-        check_angle(&format!("--posture {name}"), v)?;
+        check_angle(&format!("{option} {name}"), v)?;
     }
     Posture::from_array(values)
 }
@@ -277,9 +252,14 @@ pub fn load(text: Option<&str>, units: Units) -> Result<f64, InputError> {
     Ok(newtons)
 }
 
-/// Adds the way out to a range-of-motion error.
+/// Adds the way out to a range-of-motion error (of a posture, or of a motion's at an instant).
 pub fn with_posture_hint(e: ModelError) -> ModelError {
-    if e.field.contains("posture (") {
+    let outside_range = match &e.field {
+        Field::RangeOfMotion { .. } => true,
+        Field::MotionInstant { of, .. } => matches!(**of, Field::RangeOfMotion { .. }),
+        _ => false,
+    };
+    if outside_range {
         ModelError {
             expected: format!("{}; --allow-any-posture accepts it", e.expected),
             ..e

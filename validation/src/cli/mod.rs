@@ -9,6 +9,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 pub mod critical;
+pub mod fields;
 pub mod inputs;
 pub mod motion;
 pub mod simulate;
@@ -20,7 +21,8 @@ pub mod validate;
     version,
     about = "Khalil & Ramadan (1988) sagittal lifting model: joint loads, L5/S1 compression and \
              the largest safe load",
-    long_about = None
+    long_about = None,
+    after_help = crate::error::EXIT_CODES_HELP
 )]
 pub struct Cli {
     #[command(subcommand)]

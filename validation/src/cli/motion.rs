@@ -6,15 +6,17 @@
 use std::path::Path;
 
 use sagittal_model::motion::{FitResidual, Motion, MotionFit, PostureSample, Sampling};
-use sagittal_model::{ModelError, Posture};
+use sagittal_model::{Field, ModelError, Posture};
 use serde::Deserialize;
 
-use crate::cli::inputs::{check_angle, parse_number, posture, InputError};
+use crate::cli::fields::named;
+use crate::cli::inputs::{check_angle, parse_number, posture_of, InputError};
 use crate::cli::{MotionArgs, MotionFitArg};
 use crate::limits::{
     self, shown, DURATION_RANGE_S, MAX_INSTANTS, MAX_MOTION_BYTES, MAX_MOTION_ROWS,
     MIN_SAMPLE_SPACING_S,
 };
+use crate::units::Units;
 
 /// The column names of a motion file, in order.
 pub const COLUMNS: [&str; 7] = [
@@ -60,28 +62,27 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
     let mut file_times = None;
     let (motion, form, residual) = match (&args.from, &args.to, &args.motion) {
         (Some(from), Some(to), None) => {
-            let from = posture(from).map_err(|e| rename(e, "--posture", "--from"))?;
-            let to = posture(to).map_err(|e| rename(e, "--posture", "--to"))?;
+            let from = posture_of("--from", from)?;
+            let to = posture_of("--to", to)?;
             let motion = match (&args.duration, &args.mean_velocity) {
                 (Some(d), None) => {
                     let duration = parse_number("--duration", d)?;
                     check_duration("--duration", shown(duration), duration)?;
-                    Motion::slote_stone(&from, &to, duration)
-                        .map_err(|e| rename(e, "duration", "--duration"))?
+                    Motion::slote_stone(&from, &to, duration).map_err(|e| named(e, Units::Si))?
                 }
                 (None, Some(v)) => {
                     let velocity = parse_number("--mean-velocity", v)?;
                     let motion = Motion::with_mean_trunk_velocity(&from, &to, velocity).map_err(
-                        |e| match e.field.as_str() {
+                        |e| match e.field {
                             // The time it implies is out of f64's range (a velocity of 5e-324).
-                            "duration" => check_duration(
+                            Field::Duration => check_duration(
                                 "--mean-velocity",
                                 shown(velocity),
                                 e.value.parse().unwrap_or(f64::INFINITY),
                             )
                             .err()
                             .unwrap_or(e),
-                            _ => rename(e, "mean_velocity", "--mean-velocity"),
+                            _ => named(e, Units::Si),
                         },
                     )?;
                     // The time it implies: |Δθ8| / the velocity.
@@ -124,8 +125,7 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
                 format!("samples over {} s", shown(span)),
                 span,
             )?;
-            let (motion, residual) =
-                Motion::fit(&samples, fit).map_err(|e| rename(e, "smoothing", "--smoothing"))?;
+            let (motion, residual) = Motion::fit(&samples, fit).map_err(|e| named(e, Units::Si))?;
             (motion, "samples", Some(residual))
         }
         _ => {
@@ -164,10 +164,7 @@ pub fn motion(args: &MotionArgs) -> Result<MotionInput, InputError> {
         Some(times) if args.samples.is_none() && args.step.is_none() => times,
         _ => motion
             .sample_times(sampling)
-            .map_err(|e| match e.field.as_str() {
-                "samples" => rename(e, "samples", "--samples"),
-                _ => rename(e, "step", "--step"),
-            })?,
+            .map_err(|e| named(e, Units::Si))?,
     };
     Ok(MotionInput {
         motion,
@@ -192,13 +189,6 @@ fn check_duration(
         value,
         format!("a movement time from {low} s to {high:.0} s (this gives {duration:.3e} s)"),
     ))
-}
-
-fn rename(e: ModelError, from: &str, to: &str) -> ModelError {
-    ModelError {
-        field: e.field.replacen(from, to, 1),
-        ..e
-    }
 }
 
 #[derive(Deserialize)]

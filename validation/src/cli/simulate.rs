@@ -7,6 +7,7 @@ use clap::Args;
 use sagittal_model::ModelError;
 use sagittal_sim::{ProbeKind, ProbeSettings, SimError};
 
+use crate::cli::fields;
 use crate::cli::inputs::parse_number;
 use crate::cli::{BodyArgs, ChoiceArgs, DynamicChoiceArgs, MotionArgs, OutputArgs};
 use crate::limits::{self, MAX_ITERATIONS, MAX_PROBE_STEPS};
@@ -72,22 +73,9 @@ pub struct SimulateArgs {
     pub output: OutputArgs,
 }
 
-/// A sim input error as the CLI names it: `--dt`, `--iterations`, `--tolerance`, `--probe`.
+/// A sim input error as the CLI names it (the option table's [`fields::from_sim`]).
 pub fn option_error(e: SimError) -> ModelError {
-    match e {
-        SimError::Invalid {
-            field,
-            value,
-            expected,
-        } => {
-            let field = match field.as_str() {
-                "dt" | "iterations" | "tolerance" | "probe" => format!("--{field}"),
-                _ => field,
-            };
-            ModelError::new(field, value, expected)
-        }
-        SimError::Model(e) => e,
-    }
+    fields::from_sim(e)
 }
 
 /// Refuses a probe run whose steps of `settings.dt` over the instants `times` exceed

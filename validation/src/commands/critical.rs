@@ -17,6 +17,7 @@ use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::{Body, ModelError, Options};
 
 use crate::cli::critical::{band, increments, shard, CriticalArgs};
+use crate::cli::fields;
 use crate::cli::inputs;
 use crate::files::OutputFile;
 use crate::finite::check_output;
@@ -72,7 +73,7 @@ fn inputs(args: &CriticalArgs) -> Result<Inputs> {
         args.clearance.into(),
         args.critical_cap,
     )
-    .map_err(|e| rename_field(e, units))?;
+    .map_err(|e| fields::named(e, units))?;
     Ok(Inputs {
         units,
         body,
@@ -113,7 +114,7 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
     };
     let started = Instant::now();
     let part = shard.unwrap_or(Shard::WHOLE);
-    let named = |e| rename_field(e, inp.units);
+    let named = |e| fields::named(e, inp.units);
     let outcome = if args.exhaustive {
         Outcome::Exhaustive(
             sweep_shard(&inp.body, &inp.options, &inp.spec, part, &progress).map_err(named)?,
@@ -269,24 +270,4 @@ fn check_kind(parts: &[(&Path, Part<CriticalPart>)], matching: usize) -> Result<
         odd.display(),
         "a part whose search (pruned or exhaustive) matches its arguments",
     ))
-}
-
-fn rename_field(e: ModelError, units: Units) -> ModelError {
-    match e.field.as_str() {
-        "band" => ModelError {
-            field: "--band".into(),
-            value: format!(
-                "{} {}",
-                units.length().to_user(e.value.parse().unwrap_or(f64::NAN)),
-                units.length().symbol
-            ),
-            expected: e.expected,
-            bounds: e.bounds,
-        },
-        "load" => ModelError {
-            field: "--load".into(),
-            ..e
-        },
-        _ => e,
-    }
 }

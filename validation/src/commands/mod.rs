@@ -9,8 +9,9 @@ use std::process::ExitCode;
 use clap::error::ErrorKind;
 use clap::Parser;
 
-use crate::cli::Cli;
-use crate::error::one_line;
+use crate::cli::{fields, Cli};
+use crate::error::{one_line, Failure};
+use crate::units::Units;
 
 use anyhow::Result;
 use sagittal_model::ModelError;
@@ -113,7 +114,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
 }
 
 /// The `sagittal` binary: parse, run, and turn every error into one line on stderr with its
-/// exit code (`crate::error::exit_code`). `src/main.rs` calls only this, and so does the
+/// exit code (`crate::error::Failure`). `src/main.rs` calls only this, and so does the
 /// integration tests' copy of the binary, so that the tests run exactly what is installed.
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -137,7 +138,10 @@ pub fn main() -> ExitCode {
             }
         },
     };
-    let mut stdout = std::io::stdout().lock();
+    let mut stdout = Stdout {
+        inner: std::io::stdout().lock(),
+        failed: false,
+    };
     // The last of the output may still sit in the buffer: a closed pipe shows up here too.
     let result = run(cli, &mut stdout).and_then(|()| Ok(stdout.flush()?));
     match result {
@@ -146,14 +150,45 @@ pub fn main() -> ExitCode {
         // ends quietly and successfully, as `cat` and `rg` do. Rust ignores SIGPIPE, so the
         // closed pipe arrives as this error from whichever write came first.
         Err(e) if closed_pipe(&e) => ExitCode::SUCCESS,
-        Err(e) => {
-            // A finding (a probe that failed, a discrepancy over tolerance) exits with 1; bad
-            // input with 2.
-            let code = crate::error::exit_code(&e);
-            let kind = if code == 1 { "finding" } else { "error" };
+        Err(mut e) => {
+            // Whatever the model refused is named by the user's option (the inputs in units
+            // other than SI have been named where the units were known).
+            if let Some(m) = e.downcast_mut::<ModelError>() {
+                *m = fields::named(m.clone(), Units::Si);
+            }
+            if stdout.failed {
+                e = e.context("writing the standard output");
+            }
+            let failure = Failure::of(&e);
+            let kind = if failure == Failure::Finding {
+                "finding"
+            } else {
+                "error"
+            };
             eprintln!("{kind}: {}", one_line(&format!("{e:#}")));
-            ExitCode::from(code)
+            ExitCode::from(failure.exit_code())
         }
+    }
+}
+
+/// The standard output, remembering whether a write to it failed (so that a full disk under
+/// `> file` is reported as the standard output's, not as some unnamed write's).
+struct Stdout<W> {
+    inner: W,
+    failed: bool,
+}
+
+impl<W: Write> Write for Stdout<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let written = self.inner.write(buf);
+        self.failed |= written.is_err();
+        written
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        let flushed = self.inner.flush();
+        self.failed |= flushed.is_err();
+        flushed
     }
 }
 
