@@ -57,15 +57,6 @@ impl L5S1Shares {
         per_newton_force: Vec2::new(0.0, 0.0),
         per_newton_moment: 0.0,
     };
-
-    /// The shares of an evaluation whose loads come from elsewhere (a simulation), which does
-    /// not split them: NaN, so that any use of them shows.
-    pub const NOT_SPLIT: L5S1Shares = L5S1Shares {
-        body_force: Vec2::new(f64::NAN, f64::NAN),
-        body_moment: f64::NAN,
-        per_newton_force: Vec2::new(f64::NAN, f64::NAN),
-        per_newton_moment: f64::NAN,
-    };
 }
 
 /// The moment of force `f` at lever `r`, r × f. At rest (`MOVING = false`) every force of the

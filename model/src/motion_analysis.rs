@@ -42,14 +42,18 @@ impl DynamicAnalysis {
 
 /// The index of the instant of greatest compression (the first of equals; 0 if empty).
 pub fn peak_index(instants: &[Instant]) -> usize {
-    instants
-        .iter()
+    peak_of(instants.iter().map(|i| i.evaluation.l5s1.compression))
+}
+
+/// The index of the largest of `compressions` (N, one per instant; 0 if there are none), by
+/// the rule of [`peak_index`]: on a tie the earlier instant wins. For compressions that are
+/// not the model's (a probe's), so that every report's peak is found one way.
+pub fn peak_of(compressions: impl IntoIterator<Item = f64>) -> usize {
+    compressions
+        .into_iter()
         .enumerate()
         .max_by(|a, b| {
-            a.1.evaluation
-                .l5s1
-                .compression
-                .total_cmp(&b.1.evaluation.l5s1.compression)
+            a.1.total_cmp(&b.1)
                 // On a tie the earlier instant wins.
                 .then(b.0.cmp(&a.0))
         })

@@ -15,6 +15,7 @@ use crate::cli::motion as motion_input;
 use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, MotionArgs, OutputArgs};
 use crate::files::{check_distinct, OutputFile};
 use crate::finite::check_output;
+use crate::report::case::{motion_rows, CaseHeader};
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::figure::write_motion_plot;
 use crate::units::Units;
@@ -84,18 +85,22 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
     } else {
         (None, None, None)
     };
+    let rows = motion_rows(&analysis);
     let case = DynamicCase {
-        command,
-        body: &body,
-        options: &options,
-        pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        header: CaseHeader {
+            command,
+            body: &body,
+            options: &options,
+            pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        },
         form: motion.form,
         fit: motion.motion.fitted_by().map(|f| f.name()),
         residual: motion.residual,
         start_time: motion.motion.start_time(),
         duration: motion.motion.duration(),
         motion: &motion.motion,
-        analysis: &analysis,
+        rows: &rows,
+        printed_peak: analysis.peak,
         search: Some(search),
         safe_load_search,
         max_load,

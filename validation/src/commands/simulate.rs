@@ -21,11 +21,8 @@ use std::io::Write;
 
 use anyhow::Result;
 use sagittal_model::evaluation::resolve_posture;
-use sagittal_model::motion_analysis::{link_motions, DynamicAnalysis, Instant};
-use sagittal_model::{
-    Body, Evaluation, Kinematics, L5S1Shares, LinkMotion, ModelError, Options, SafeLoadInterval,
-    Vec2, L5S1,
-};
+use sagittal_model::motion_analysis::{link_motions, peak_of};
+use sagittal_model::{Body, Kinematics, LinkMotion, ModelError, Options, Vec2, L5S1};
 use sagittal_sim::BodyLoads;
 use serde::Serialize;
 
@@ -35,6 +32,7 @@ use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, Simu
 use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
 use crate::finite::check_output;
+use crate::report::case::{CaseHeader, InstantFigures, MotionRow};
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -96,16 +94,16 @@ pub struct SimulateFailure {
     pub messages: Vec<String>,
 }
 
-/// An instant's evaluation with the probe's loads: the model's geometry of the posture, the
-/// probe's total joint loads, and the probe's L5/S1 stress, checked against the limit.
-fn probe_evaluation(
+/// An instant's figures from the probe: the model's geometry of the posture, the probe's total
+/// joint loads, and the probe's L5/S1 stress, checked against the limit.
+fn probe_figures(
     body: &Body,
     motion: &LinkMotion,
     probe: &BodyLoads,
     load: f64,
     options: &Options,
     moving: bool,
-) -> Evaluation {
+) -> InstantFigures {
     // Positions only are read from these kinematics; with `moving` false the rates are
     // not read at all.
     let kinematics = if moving {
@@ -115,7 +113,7 @@ fn probe_evaluation(
     };
     let limit = options.limit.newtons(body.anthropometry.sex);
     let stress = &probe.l5s1;
-    Evaluation {
+    InstantFigures {
         kinematics,
         load,
         loads: probe.loads,
@@ -128,7 +126,6 @@ fn probe_evaluation(
             within_limit: stress.compression <= limit,
             flexor_moment: stress.moment < 0.0,
         },
-        l5s1_shares: L5S1Shares::NOT_SPLIT,
     }
 }
 
@@ -183,15 +180,16 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         let Some(loads) = &run.loads else {
             return report_failure(&run, args.output.json, out);
         };
-        let evaluation = probe_evaluation(&body, &states[0].1, &loads[0], load, &options, false);
         let case = StaticCase {
-            command: "simulate",
-            body: &body,
-            options: &options,
-            pelvis_fraction,
+            header: CaseHeader {
+                command: "simulate",
+                body: &body,
+                options: &options,
+                pelvis_fraction,
+            },
             posture,
             link_angles,
-            evaluation,
+            figures: probe_figures(&body, &states[0].1, &loads[0], load, &options, false),
             max_load: None,
             min_safe_load: None,
         };
@@ -231,35 +229,32 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let Some(loads) = &run.loads else {
         return report_failure(&run, args.output.json, out);
     };
-    let instants: Vec<Instant> = states
+    let rows: Vec<MotionRow> = states
         .iter()
         .zip(loads)
-        .map(|(&(t, m), l)| Instant {
+        .map(|(&(t, m), l)| MotionRow {
             t,
             motion: m,
-            evaluation: probe_evaluation(&body, &m, l, load, &options, true),
+            figures: probe_figures(&body, &m, l, load, &options, true),
         })
         .collect();
-    let peak = sagittal_model::motion_analysis::peak_index(&instants);
-    let analysis = DynamicAnalysis {
-        instants,
-        peak,
-        // The engine gives no safe-load interval (that is the model's exact solve); the
-        // dynamic report reads it only for max-load, which `simulate` is not.
-        safe_loads: SafeLoadInterval::ALL,
-    };
+    // The engine gives no safe-load interval (that is the model's exact solve), and a report
+    // of its loads needs none: `simulate` is no max-load.
     let case = DynamicCase {
-        command: "simulate",
-        body: &body,
-        options: &options,
-        pelvis_fraction,
+        header: CaseHeader {
+            command: "simulate",
+            body: &body,
+            options: &options,
+            pelvis_fraction,
+        },
         form: motion.form,
         fit: motion.motion.fitted_by().map(|f| f.name()),
         residual: motion.residual,
         start_time: motion.motion.start_time(),
         duration: motion.motion.duration(),
         motion: &motion.motion,
-        analysis: &analysis,
+        rows: &rows,
+        printed_peak: peak_of(rows.iter().map(|r| r.figures.l5s1.compression)),
         // The probe's peak is that of its instants: the model's search would not be the probe's.
         search: None,
         safe_load_search: None,

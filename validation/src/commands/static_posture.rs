@@ -12,6 +12,7 @@ use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, OutputArgs};
 use crate::files::OutputFile;
 use crate::finite::check_output;
+use crate::report::case::{CaseHeader, InstantFigures};
 use crate::report::figure::write_stick_figure;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -62,13 +63,15 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
     };
 
     let case = StaticCase {
-        command,
-        body: &body,
-        options: &options,
-        pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        header: CaseHeader {
+            command,
+            body: &body,
+            options: &options,
+            pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        },
         posture,
         link_angles,
-        evaluation,
+        figures: InstantFigures::from(&evaluation),
         max_load,
         min_safe_load,
     };
@@ -76,7 +79,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
     let document = case.to_json();
     check_output(&document)?;
     if let Some(figure) = figure {
-        let l = &case.evaluation.l5s1;
+        let l = &case.figures.l5s1;
         let caption = format!(
             "L5/S1 compression {:.0} N, limit {:.0} N ({})",
             l.compression,
@@ -84,12 +87,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
             if l.within_limit { "within" } else { "over" }
         );
         figure.write_with(|temp| {
-            write_stick_figure(
-                temp,
-                &case.evaluation.kinematics,
-                case.evaluation.load,
-                &caption,
-            )
+            write_stick_figure(temp, &case.figures.kinematics, case.figures.load, &caption)
         })?;
     }
 

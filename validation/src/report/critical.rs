@@ -15,7 +15,7 @@ use sagittal_model::critical::{
     ReferenceHeights, SweepResult, SweepSpec,
 };
 use sagittal_model::posture::range_of_motion_violation;
-use sagittal_model::{evaluate_static, Body, Evaluation, Kinematics, Link, Options, Posture};
+use sagittal_model::{evaluate_static, Body, Kinematics, Link, Options, Posture};
 use serde::{Deserialize, Serialize};
 
 use crate::report::part::extended;
@@ -168,17 +168,17 @@ impl From<PostureChecks> for PostureChecksJson {
 /// one instant of a motion, taken as a posture), under the default clearance pairs.
 pub fn static_checks(
     body: &Body,
-    evaluation: &Evaluation,
+    k: &Kinematics,
+    load: f64,
     link_angles: &[f64; 8],
     theta8: f64,
 ) -> (f64, PostureChecks) {
-    let k = &evaluation.kinematics;
     let c = posture_checks(
         body,
         k,
         link_angles,
         theta8,
-        evaluation.load,
+        load,
         ClearancePairs::default(),
     );
     (

@@ -8,13 +8,13 @@ use std::fmt::Write as _;
 use sagittal_model::critical::range::height_above_floor;
 use sagittal_model::motion::FitResidual;
 use sagittal_model::motion_analysis::continuous::{ContinuousSummary, Extremum, SearchMethod};
-use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
-use sagittal_model::{Body, Joint, Link, MaxLoad, Motion, Options, Posture};
+use sagittal_model::{Joint, Link, MaxLoad, Motion, Posture};
 use serde::Serialize;
 
+use crate::report::case::{BodyJson, CaseHeader, ChoicesJson, MotionRow};
 use crate::report::number::{csv_number, kind_scales};
 use crate::report::static_case::{
-    BodyJson, ChoicesJson, JointJson, L5S1Json, LinkJson, LoadJson, MaxLoadJson,
+    joints_json, links_json, load_json, JointJson, L5S1Json, LinkJson, LoadJson, MaxLoadJson,
 };
 use crate::units::Units;
 
@@ -48,18 +48,17 @@ pub const SCHEMA: &str = "sagittal/dynamic/2";
 
 /// Everything a dynamic run produced.
 pub struct DynamicCase<'a> {
-    pub command: &'static str,
-    pub body: &'a Body,
-    pub options: &'a Options,
-    pub pelvis_fraction: f64,
+    pub header: CaseHeader<'a>,
     pub form: &'static str,
     pub fit: Option<&'static str>,
     pub residual: Option<FitResidual>,
     pub start_time: f64,
     pub duration: f64,
     pub motion: &'a Motion,
-    /// The printed instants.
-    pub analysis: &'a DynamicAnalysis,
+    /// The printed instants: the model's, or a probe's loads at them.
+    pub rows: &'a [MotionRow],
+    /// The row of the largest compression among them.
+    pub printed_peak: usize,
     /// The peak over the whole motion, at the load shown; `None` where the loads are a
     /// probe's (`simulate`), whose peak is that of the printed instants.
     pub search: Option<ContinuousSummary>,
@@ -179,8 +178,8 @@ impl From<&SearchMethod> for SearchJson {
 }
 
 impl DynamicCase<'_> {
-    fn instants(&self) -> &[Instant] {
-        &self.analysis.instants
+    fn instants(&self) -> &[MotionRow] {
+        self.rows
     }
 
     /// The peak: over the whole motion where it was searched, else of the printed instants.
@@ -188,10 +187,10 @@ impl DynamicCase<'_> {
         match &self.search {
             Some(search) => search.peak,
             None => {
-                let i = self.analysis.peak_instant();
+                let i = &self.rows[self.printed_peak];
                 Extremum {
                     t: i.t,
-                    value: i.evaluation.l5s1.compression,
+                    value: i.figures.l5s1.compression,
                 }
             }
         }
@@ -206,33 +205,16 @@ impl DynamicCase<'_> {
         }
     }
 
-    /// The first instant as a static case: the body, choices and segment table the dynamic
-    /// report shares with the static one (its posture field is not read).
-    fn first_instant(&self) -> crate::report::static_case::StaticCase<'_> {
-        let first = &self.instants()[0];
-        crate::report::static_case::StaticCase {
-            command: self.command,
-            body: self.body,
-            options: self.options,
-            pelvis_fraction: self.pelvis_fraction,
-            posture: Posture::UPRIGHT,
-            link_angles: first.motion.angle.map(f64::to_degrees),
-            evaluation: first.evaluation,
-            max_load: None,
-            min_safe_load: None,
-        }
-    }
-
     pub fn messages(&self, units: Units) -> Vec<String> {
         let f = units.force();
         let mut out = Vec::new();
-        let over: Vec<&Instant> = self
+        let over: Vec<&MotionRow> = self
             .instants()
             .iter()
-            .filter(|i| !i.evaluation.l5s1.within_limit)
+            .filter(|i| !i.figures.l5s1.within_limit)
             .collect();
         let peak = self.peak();
-        let limit = self.instants()[0].evaluation.l5s1.limit;
+        let limit = self.instants()[0].figures.l5s1.limit;
         if peak.value > limit {
             let printed = match (over.first(), over.last()) {
                 (Some(first), Some(last)) => format!(
@@ -261,7 +243,7 @@ impl DynamicCase<'_> {
         let flexor = self
             .instants()
             .iter()
-            .filter(|i| i.evaluation.l5s1.flexor_moment)
+            .filter(|i| i.figures.l5s1.flexor_moment)
             .count();
         if flexor > 0 {
             out.push(format!(
@@ -294,8 +276,13 @@ impl DynamicCase<'_> {
         for i in self.instants() {
             let angles = i.motion.angle.map(f64::to_degrees);
             let theta8 = self.motion.posture_at(i.t).theta8;
-            let (_, checks) =
-                crate::report::critical::static_checks(self.body, &i.evaluation, &angles, theta8);
+            let (_, checks) = crate::report::critical::static_checks(
+                self.header.body,
+                &i.figures.kinematics,
+                i.figures.load,
+                &angles,
+                theta8,
+            );
             for failure in crate::report::critical::check_failures(&checks, &angles, theta8) {
                 // A range of motion names its joint and angle; group by the check alone.
                 let key = failure.split(':').next().unwrap_or_default().to_string();
@@ -329,14 +316,14 @@ impl DynamicCase<'_> {
     }
 
     pub fn to_json(&self) -> DynamicReport {
-        let static_like = self.first_instant().to_json();
+        let first = &self.instants()[0];
         let peak = self.peak();
-        let limit = self.instants()[0].evaluation.l5s1.limit;
+        let limit = self.instants()[0].figures.l5s1.limit;
         DynamicReport {
             schema: SCHEMA,
-            command: self.command,
-            body: static_like.body,
-            choices: static_like.choices,
+            command: self.header.command,
+            body: self.header.body_json(),
+            choices: self.header.choices_json(),
             motion: MotionJson {
                 form: self.form,
                 fit: self.fit,
@@ -354,8 +341,12 @@ impl DynamicCase<'_> {
                         .collect()
                 }),
             },
-            links: static_like.links,
-            load: static_like.load,
+            links: links_json(
+                self.header.body,
+                &first.motion.angle.map(f64::to_degrees),
+                &first.figures.kinematics,
+            ),
+            load: load_json(&first.figures),
             samples: self
                 .instants()
                 .iter()
@@ -373,8 +364,8 @@ impl DynamicCase<'_> {
                             }
                         })
                         .collect(),
-                    joints: crate::report::static_case::joints_json(&i.evaluation),
-                    l5s1: L5S1Json::from(&i.evaluation.l5s1),
+                    joints: joints_json(&i.figures),
+                    l5s1: L5S1Json::from(&i.figures.l5s1),
                 })
                 .collect(),
             peak: PeakJson {
@@ -398,14 +389,13 @@ impl DynamicCase<'_> {
     pub fn to_text(&self, units: Units) -> String {
         let (len, force, moment) = (units.length(), units.force(), units.moment());
         let mut s = String::new();
-        let title = match self.command {
+        let title = match self.header.command {
             "max-load" => "largest safe load for a motion (menu option 2)",
             _ => "stress on L5/S1 during a motion (menu option 1)",
         };
         let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
         let first = &self.instants()[0];
-        let head = self.first_instant();
-        s.push_str(&head.header_lines(units));
+        s.push_str(&self.header.lines(units, first.figures.l5s1.limit));
         let _ = writeln!(
             s,
             "Motion: {} over {:.3} s from t = {:.3} s{}; {} instants",
@@ -428,18 +418,18 @@ impl DynamicCase<'_> {
         let _ = writeln!(
             s,
             "Load: {:.1} {} (its mass moves with the grip)",
-            force.to_user(first.evaluation.load),
+            force.to_user(first.figures.load),
             force.symbol
         );
         for i in self.instants() {
-            let e = &i.evaluation;
+            let e = &i.figures;
             let _ = writeln!(
                 s,
                 "\nt = {:.4} s, grip {:.3} {} above the floor",
                 i.t,
                 len.to_user(height_above_floor(
                     e.kinematics.grip.y,
-                    self.body.anthropometry.ankle_height
+                    self.header.body.anthropometry.ankle_height
                 )),
                 len.symbol
             );
@@ -508,7 +498,7 @@ impl DynamicCase<'_> {
             force.symbol,
             peak.t,
             self.peak_scope(),
-            force.to_user(first.evaluation.l5s1.limit),
+            force.to_user(first.figures.l5s1.limit),
             force.symbol
         );
         if let Some(m) = self.max_load {
@@ -576,7 +566,7 @@ impl DynamicCase<'_> {
             .instants()
             .iter()
             .map(|i| {
-                let e = &i.evaluation;
+                let e = &i.figures;
                 let mut row = vec![i.t];
                 for k in 0..8 {
                     row.push(i.motion.angle[k].to_degrees());

@@ -5,11 +5,11 @@
 
 use std::fmt::Write as _;
 
-use sagittal_model::anthropometry::Source;
 use sagittal_model::critical::range::height_above_floor;
-use sagittal_model::{Body, Evaluation, Joint, Link, MaxLoad, Options, Posture, Vec2, L5S1};
+use sagittal_model::{Body, Joint, Kinematics, Link, MaxLoad, Posture, Vec2, L5S1};
 use serde::Serialize;
 
+use crate::report::case::{BodyJson, CaseHeader, ChoicesJson, InstantFigures};
 use crate::units::Units;
 
 /// The JSON schema identifier; bumped when a field changes meaning.
@@ -17,14 +17,12 @@ pub const SCHEMA: &str = "sagittal/static/1";
 
 /// Everything one static run produced, ready to be printed either way.
 pub struct StaticCase<'a> {
-    pub command: &'static str,
-    pub body: &'a Body,
-    pub options: &'a Options,
-    pub pelvis_fraction: f64,
+    pub header: CaseHeader<'a>,
     pub posture: Posture,
     /// Link angles, degrees, chain order.
     pub link_angles: [f64; 8],
-    pub evaluation: Evaluation,
+    /// The model's evaluation of the posture, or a probe's loads in it.
+    pub figures: InstantFigures,
     /// Present for `max-load`.
     pub max_load: Option<MaxLoad>,
     pub min_safe_load: Option<f64>,
@@ -48,38 +46,6 @@ pub struct StaticReport {
     #[serde(flatten)]
     pub max_load: Option<MaxLoadJson>,
     pub messages: Vec<String>,
-}
-
-#[derive(Debug, Serialize)]
-pub struct BodyJson {
-    pub sex: &'static str,
-    /// kg
-    pub mass: f64,
-    /// m
-    pub stature: f64,
-    /// `preset` or `weight-and-stature`.
-    pub source: &'static str,
-    pub percentile: Option<u8>,
-    pub lengths_measured: bool,
-    /// m
-    pub foot_length: f64,
-    /// m
-    pub ankle_height: f64,
-    /// kg: the eight links together.
-    pub segment_mass: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct ChoicesJson {
-    pub anthropometry: &'static str,
-    pub trunk_split: &'static str,
-    pub mass_residual: &'static str,
-    pub trunk_mass_split: String,
-    pub gyration: &'static str,
-    /// Fraction of stature, hip to L5/S1 (used where lengths come from stature).
-    pub pelvis_length: f64,
-    pub formulation: &'static str,
-    pub limit: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -161,8 +127,8 @@ pub fn xy(v: Vec2) -> [f64; 2] {
     [v.x, v.y]
 }
 
-/// The seven joints' positions and loads of an evaluation.
-pub fn joints_json(e: &Evaluation) -> Vec<JointJson> {
+/// The seven joints' positions and loads of an instant.
+pub fn joints_json(e: &InstantFigures) -> Vec<JointJson> {
     Joint::ALL
         .iter()
         .map(|&joint| {
@@ -176,6 +142,35 @@ pub fn joints_json(e: &Evaluation) -> Vec<JointJson> {
             }
         })
         .collect()
+}
+
+/// The eight links: their angles (degrees, chain order), segment parameters and geometry.
+pub fn links_json(body: &Body, link_angles: &[f64; 8], k: &Kinematics) -> Vec<LinkJson> {
+    Link::ALL
+        .iter()
+        .map(|&link| {
+            let i = link.index();
+            let s = &body.segments[i];
+            LinkJson {
+                name: link.name(),
+                angle: link_angles[i],
+                length: s.length,
+                mass: s.mass,
+                inertia: s.inertia,
+                proximal: xy(k.proximal[i]),
+                distal: xy(k.distal()[i]),
+                com: xy(k.com[i]),
+            }
+        })
+        .collect()
+}
+
+/// The load held and its grip point.
+pub fn load_json(e: &InstantFigures) -> LoadJson {
+    LoadJson {
+        force: e.load,
+        point: xy(e.kinematics.grip),
+    }
 }
 
 impl From<&L5S1> for L5S1Json {
@@ -212,7 +207,7 @@ impl MaxLoadJson {
 impl StaticCase<'_> {
     /// The special messages of §2.3.
     pub fn messages(&self, units: Units) -> Vec<String> {
-        let l = &self.evaluation.l5s1;
+        let l = &self.figures.l5s1;
         let f = units.force();
         let m = units.moment();
         let mut out = Vec::new();
@@ -250,8 +245,9 @@ impl StaticCase<'_> {
             ));
         }
         let (_, checks) = crate::report::critical::static_checks(
-            self.body,
-            &self.evaluation,
+            self.header.body,
+            &self.figures.kinematics,
+            self.figures.load,
             &self.link_angles,
             self.posture.theta8,
         );
@@ -264,41 +260,21 @@ impl StaticCase<'_> {
     }
 
     pub fn to_json(&self) -> StaticReport {
-        let body = self.body;
-        let a = &body.anthropometry;
-        let e = &self.evaluation;
-        let k = &e.kinematics;
-        let (source, percentile, set) = match a.source {
-            Source::Preset { percentile, set } => ("preset", Some(percentile.value()), set),
-            Source::WeightAndStature => ("weight-and-stature", None, Default::default()),
-        };
-        let (grip_height, posture_checks) =
-            crate::report::critical::static_checks(body, e, &self.link_angles, self.posture.theta8);
+        let body = self.header.body;
+        let e = &self.figures;
+        let (grip_height, posture_checks) = crate::report::critical::static_checks(
+            body,
+            &e.kinematics,
+            e.load,
+            &self.link_angles,
+            self.posture.theta8,
+        );
         let posture_checks = posture_checks.into();
         StaticReport {
             schema: SCHEMA,
-            command: self.command,
-            body: BodyJson {
-                sex: a.sex.name(),
-                mass: a.mass,
-                stature: a.stature,
-                source,
-                percentile,
-                lengths_measured: a.measured_lengths,
-                foot_length: a.foot_length,
-                ankle_height: a.ankle_height,
-                segment_mass: body.segment_mass(),
-            },
-            choices: ChoicesJson {
-                anthropometry: set.name(),
-                trunk_split: self.options.trunk_split.name(),
-                mass_residual: body.choices.mass_residual.name(),
-                trunk_mass_split: body.choices.trunk_mass_split.name(),
-                gyration: body.choices.gyration.name(),
-                pelvis_length: self.pelvis_fraction,
-                formulation: self.options.formulation.name(),
-                limit: self.options.limit.name(),
-            },
+            command: self.header.command,
+            body: self.header.body_json(),
+            choices: self.header.choices_json(),
             posture: PostureJson {
                 theta1: self.posture.theta1,
                 theta2: self.posture.theta2,
@@ -309,28 +285,9 @@ impl StaticCase<'_> {
                 theta3: self.link_angles[Link::Pelvis.index()],
                 theta4: self.link_angles[Link::Torso.index()],
             },
-            links: Link::ALL
-                .iter()
-                .map(|&link| {
-                    let i = link.index();
-                    let s = &body.segments[i];
-                    LinkJson {
-                        name: link.name(),
-                        angle: self.link_angles[i],
-                        length: s.length,
-                        mass: s.mass,
-                        inertia: s.inertia,
-                        proximal: xy(k.proximal[i]),
-                        distal: xy(k.distal()[i]),
-                        com: xy(k.com[i]),
-                    }
-                })
-                .collect(),
+            links: links_json(body, &self.link_angles, &e.kinematics),
             joints: joints_json(e),
-            load: LoadJson {
-                force: e.load,
-                point: xy(k.grip),
-            },
+            load: load_json(e),
             l5s1: L5S1Json::from(&e.l5s1),
             grip_height,
             posture_checks,
@@ -341,54 +298,10 @@ impl StaticCase<'_> {
         }
     }
 
-    /// The body and choices lines shared by every printout.
-    pub fn header_lines(&self, units: Units) -> String {
-        let body = self.body;
-        let a = &body.anthropometry;
-        let e = &self.evaluation;
-        let (len, mass, force) = (units.length(), units.mass(), units.force());
-        let mut s = String::new();
-        let source = match a.source {
-            Source::Preset { percentile, set } => {
-                format!("{} {}th-percentile preset", set.name(), percentile.value())
-            }
-            Source::WeightAndStature => "given weight and stature".into(),
-        };
-        let _ = writeln!(
-            s,
-            "Body: {}, {:.1} {}, stature {:.3} {} ({source}); lengths {}",
-            a.sex.name(),
-            mass.to_user(a.mass),
-            mass.symbol,
-            len.to_user(a.stature),
-            len.symbol,
-            if a.measured_lengths {
-                "as given"
-            } else {
-                "from stature (Drillis & Contini)"
-            }
-        );
-        let _ = writeln!(
-            s,
-            "Choices: trunk split {}, mass residual {}, trunk mass split {}, gyration {}, \
-             pelvis length {} H, formulation {}, limit {} ({:.0} {})",
-            self.options.trunk_split.name(),
-            body.choices.mass_residual.name(),
-            body.choices.trunk_mass_split.name(),
-            body.choices.gyration.name(),
-            self.pelvis_fraction,
-            self.options.formulation.name(),
-            self.options.limit.name(),
-            force.to_user(e.l5s1.limit),
-            force.symbol
-        );
-        s
-    }
-
     /// The human printout, in `units`.
     pub fn to_text(&self, units: Units) -> String {
-        let body = self.body;
-        let e = &self.evaluation;
+        let body = self.header.body;
+        let e = &self.figures;
         let k = &e.kinematics;
         let (len, mass, force, moment, inertia) = (
             units.length(),
@@ -398,12 +311,12 @@ impl StaticCase<'_> {
             units.inertia(),
         );
         let mut s = String::new();
-        let title = match self.command {
+        let title = match self.header.command {
             "max-load" => "largest safe load for a static posture (menu option 4)",
             _ => "stress on L5/S1 in a static posture (menu option 3)",
         };
         let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
-        s.push_str(&self.header_lines(units));
+        s.push_str(&self.header.lines(units, e.l5s1.limit));
         let p = &self.posture;
         let _ = writeln!(
             s,

@@ -1,0 +1,185 @@
+//! The view types the case reports (`static_case`, `dynamic_case`) render from, built from
+//! either the model's results or a probe's: the header every report opens with (the command,
+//! the body and the choices), and one instant's figures (the posture's geometry, the joint
+//! loads and the L5/S1 stress). A probe has no split of the L5/S1 load by source and no
+//! safe-load interval — it need not pretend to: these types hold only what a report shows.
+
+use std::fmt::Write as _;
+
+use sagittal_model::anthropometry::Source;
+use sagittal_model::motion_analysis::DynamicAnalysis;
+use sagittal_model::{Body, Evaluation, JointLoads, Kinematics, LinkMotion, Options, L5S1};
+use serde::Serialize;
+
+use crate::units::Units;
+
+/// The command, the body and the choices: the opening of every case report.
+#[derive(Debug, Clone, Copy)]
+pub struct CaseHeader<'a> {
+    pub command: &'static str,
+    pub body: &'a Body,
+    pub options: &'a Options,
+    /// The pelvis length, a fraction of stature.
+    pub pelvis_fraction: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct BodyJson {
+    pub sex: &'static str,
+    /// kg
+    pub mass: f64,
+    /// m
+    pub stature: f64,
+    /// `preset` or `weight-and-stature`.
+    pub source: &'static str,
+    pub percentile: Option<u8>,
+    pub lengths_measured: bool,
+    /// m
+    pub foot_length: f64,
+    /// m
+    pub ankle_height: f64,
+    /// kg: the eight links together.
+    pub segment_mass: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ChoicesJson {
+    pub anthropometry: &'static str,
+    pub trunk_split: &'static str,
+    pub mass_residual: &'static str,
+    pub trunk_mass_split: String,
+    pub gyration: &'static str,
+    /// Fraction of stature, hip to L5/S1 (used where lengths come from stature).
+    pub pelvis_length: f64,
+    pub formulation: &'static str,
+    pub limit: String,
+}
+
+impl CaseHeader<'_> {
+    pub fn body_json(&self) -> BodyJson {
+        let body = self.body;
+        let a = &body.anthropometry;
+        let (source, percentile) = match a.source {
+            Source::Preset { percentile, .. } => ("preset", Some(percentile.value())),
+            Source::WeightAndStature => ("weight-and-stature", None),
+        };
+        BodyJson {
+            sex: a.sex.name(),
+            mass: a.mass,
+            stature: a.stature,
+            source,
+            percentile,
+            lengths_measured: a.measured_lengths,
+            foot_length: a.foot_length,
+            ankle_height: a.ankle_height,
+            segment_mass: body.segment_mass(),
+        }
+    }
+
+    pub fn choices_json(&self) -> ChoicesJson {
+        let body = self.body;
+        let set = match body.anthropometry.source {
+            Source::Preset { set, .. } => set,
+            Source::WeightAndStature => Default::default(),
+        };
+        ChoicesJson {
+            anthropometry: set.name(),
+            trunk_split: self.options.trunk_split.name(),
+            mass_residual: body.choices.mass_residual.name(),
+            trunk_mass_split: body.choices.trunk_mass_split.name(),
+            gyration: body.choices.gyration.name(),
+            pelvis_length: self.pelvis_fraction,
+            formulation: self.options.formulation.name(),
+            limit: self.options.limit.name(),
+        }
+    }
+
+    /// The body and choices lines shared by every printout; `limit` is the compression limit
+    /// in force (N).
+    pub fn lines(&self, units: Units, limit: f64) -> String {
+        let body = self.body;
+        let a = &body.anthropometry;
+        let (len, mass, force) = (units.length(), units.mass(), units.force());
+        let mut s = String::new();
+        let source = match a.source {
+            Source::Preset { percentile, set } => {
+                format!("{} {}th-percentile preset", set.name(), percentile.value())
+            }
+            Source::WeightAndStature => "given weight and stature".into(),
+        };
+        let _ = writeln!(
+            s,
+            "Body: {}, {:.1} {}, stature {:.3} {} ({source}); lengths {}",
+            a.sex.name(),
+            mass.to_user(a.mass),
+            mass.symbol,
+            len.to_user(a.stature),
+            len.symbol,
+            if a.measured_lengths {
+                "as given"
+            } else {
+                "from stature (Drillis & Contini)"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "Choices: trunk split {}, mass residual {}, trunk mass split {}, gyration {}, \
+             pelvis length {} H, formulation {}, limit {} ({:.0} {})",
+            self.options.trunk_split.name(),
+            body.choices.mass_residual.name(),
+            body.choices.trunk_mass_split.name(),
+            body.choices.gyration.name(),
+            self.pelvis_fraction,
+            self.options.formulation.name(),
+            self.options.limit.name(),
+            force.to_user(limit),
+            force.symbol
+        );
+        s
+    }
+}
+
+/// One instant as a report shows it: the model's geometry of the posture, the load in the
+/// hands, the joint loads and the L5/S1 figures — all the model's, or (in `simulate`) the
+/// loads and L5/S1 figures a probe measured.
+#[derive(Debug, Clone, Copy)]
+pub struct InstantFigures {
+    pub kinematics: Kinematics,
+    /// The load in the hands, N.
+    pub load: f64,
+    pub loads: JointLoads,
+    pub l5s1: L5S1,
+}
+
+impl From<&Evaluation> for InstantFigures {
+    fn from(e: &Evaluation) -> Self {
+        InstantFigures {
+            kinematics: e.kinematics,
+            load: e.load,
+            loads: e.loads,
+            l5s1: e.l5s1,
+        }
+    }
+}
+
+/// One printed instant of a motion: its time, the link states, and its figures.
+#[derive(Debug, Clone, Copy)]
+pub struct MotionRow {
+    /// s
+    pub t: f64,
+    pub motion: LinkMotion,
+    pub figures: InstantFigures,
+}
+
+/// The rows of the model's analysis of a motion, one per printed instant.
+pub fn motion_rows(analysis: &DynamicAnalysis) -> Vec<MotionRow> {
+    analysis
+        .instants
+        .iter()
+        .map(|i| MotionRow {
+            t: i.t,
+            motion: i.motion,
+            figures: InstantFigures::from(&i.evaluation),
+        })
+        .collect()
+}
