@@ -10,24 +10,23 @@ use sagittal_model::{Field, ModelError, Posture};
 
 use crate::cli::fields;
 use crate::cli::inputs::{self, parse_number};
-use crate::cli::{BodyArgs, ChoiceArgs, OutputArgs};
+use crate::cli::CaseArgs;
 use crate::units::Units;
 
 /// Options of `critical`.
 #[derive(Debug, Args)]
+#[command(mut_arg("load", |a| a.help(
+    "Weight held at the grip, N (lbf with --units us). Without it the body is swept alone \
+     and the safe loads are the result"
+)))]
 pub struct CriticalArgs {
     #[command(flatten)]
-    pub body: BodyArgs,
+    pub case: CaseArgs,
 
     /// The lifting range: floor-knuckle, floor-shoulder, floor-reach, knuckle-shoulder,
     /// knuckle-reach or shoulder-reach.
     #[arg(long, value_name = "RANGE")]
     pub range: String,
-
-    /// Weight held at the grip, N (lbf with --units us). Without it the body is swept alone
-    /// and the safe loads are the result.
-    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
-    pub load: Option<String>,
 
     /// Angle increment, degrees: one for all six input angles, or six comma-separated
     /// (θ1,θ2,θ8,θ5,θ6,θ7).
@@ -55,12 +54,6 @@ pub struct CriticalArgs {
     /// How many critical postures to list (all are counted).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_CRITICAL_CAP)]
     pub critical_cap: usize,
-
-    #[command(flatten)]
-    pub choices: ChoiceArgs,
-
-    #[command(flatten)]
-    pub output: OutputArgs,
 
     /// Write an SVG of the compression envelope against grip height, the worst posture drawn.
     #[arg(long, value_name = "FILE")]

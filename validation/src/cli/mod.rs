@@ -74,9 +74,12 @@ pub struct MergeArgs {
 
 /// Options of `static` and `max-load`.
 #[derive(Debug, Args)]
+#[command(mut_arg("load", |a| a.help(
+    "Weight held at the grip, N (lbf with --units us). Not with max-load, which solves it"
+)))]
 pub struct StaticArgs {
     #[command(flatten)]
-    pub body: BodyArgs,
+    pub case: CaseArgs,
 
     /// The six input angles θ1,θ2,θ8,θ5,θ6,θ7 in degrees from the forward horizontal,
     /// counter-clockwise: lower leg, upper leg, trunk (hip→shoulder), upper arm, forearm,
@@ -88,16 +91,6 @@ pub struct StaticArgs {
     #[arg(long)]
     pub allow_any_posture: bool,
 
-    /// Weight held at the grip, N (lbf with --units us). Not with max-load, which solves it.
-    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
-    pub load: Option<String>,
-
-    #[command(flatten)]
-    pub choices: ChoiceArgs,
-
-    #[command(flatten)]
-    pub output: OutputArgs,
-
     /// Write an SVG stick figure of the posture with the load (the paper's Fig. 4B).
     #[arg(long, value_name = "FILE")]
     pub figure: Option<PathBuf>,
@@ -105,9 +98,10 @@ pub struct StaticArgs {
 
 /// Options of `max-load`.
 #[derive(Debug, Args)]
+#[command(mut_arg("load", |a| a.help("Rejected: max-load solves for the load").hide(true)))]
 pub struct MaxLoadArgs {
     #[command(flatten)]
-    pub body: BodyArgs,
+    pub case: CaseArgs,
 
     /// The static posture θ1,θ2,θ8,θ5,θ6,θ7 (degrees); not with --dynamic.
     #[arg(
@@ -132,18 +126,8 @@ pub struct MaxLoadArgs {
     #[arg(long)]
     pub allow_any_posture: bool,
 
-    /// Rejected: max-load solves for the load.
-    #[arg(long, value_name = "FORCE", allow_hyphen_values = true, hide = true)]
-    pub load: Option<String>,
-
-    #[command(flatten)]
-    pub choices: ChoiceArgs,
-
     #[command(flatten)]
     pub dynamics: DynamicChoiceArgs,
-
-    #[command(flatten)]
-    pub output: OutputArgs,
 
     /// Write an SVG stick figure of the posture with the load (static), or of the motion
     /// with its compression over time (--dynamic).
@@ -153,9 +137,12 @@ pub struct MaxLoadArgs {
 
 /// Options of `dynamic`.
 #[derive(Debug, Args)]
+#[command(mut_arg("load", |a| a.help(
+    "Weight held at the grip, N (lbf with --units us); its mass moves with the grip"
+)))]
 pub struct DynamicArgs {
     #[command(flatten)]
-    pub body: BodyArgs,
+    pub case: CaseArgs,
 
     #[command(flatten)]
     pub motion: MotionArgs,
@@ -164,18 +151,8 @@ pub struct DynamicArgs {
     #[arg(long)]
     pub allow_any_posture: bool,
 
-    /// Weight held at the grip, N (lbf with --units us); its mass moves with the grip.
-    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
-    pub load: Option<String>,
-
-    #[command(flatten)]
-    pub choices: ChoiceArgs,
-
     #[command(flatten)]
     pub dynamics: DynamicChoiceArgs,
-
-    #[command(flatten)]
-    pub output: OutputArgs,
 
     /// Write every instant as a CSV row (SI, degrees, deg/s, deg/s²).
     #[arg(long, value_name = "FILE")]
@@ -262,6 +239,25 @@ pub struct DynamicChoiceArgs {
     /// its own proximal joint, as the paper's equations read).
     #[arg(long, value_enum, default_value_t = FormulationArg::NewtonEuler)]
     pub formulation: FormulationArg,
+}
+
+/// The options every command of a case shares (`static`, `max-load`, `dynamic`, `critical`,
+/// `simulate`): who lifts, what is held, the model's choices and how results are printed.
+/// Each command says what the load means for it (`mut_arg` on its own struct).
+#[derive(Debug, Args, Clone)]
+pub struct CaseArgs {
+    #[command(flatten)]
+    pub body: BodyArgs,
+
+    /// Weight held at the grip, N (lbf with --units us).
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
+    pub load: Option<String>,
+
+    #[command(flatten)]
+    pub choices: ChoiceArgs,
+
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Who is lifting.

@@ -9,11 +9,14 @@ use sagittal_sim::{ProbeKind, ProbeSettings, SimError};
 
 use crate::cli::fields;
 use crate::cli::inputs::parse_number;
-use crate::cli::{BodyArgs, ChoiceArgs, DynamicChoiceArgs, MotionArgs, OutputArgs};
+use crate::cli::{CaseArgs, DynamicChoiceArgs, MotionArgs};
 use crate::limits::{self, MAX_ITERATIONS, MAX_PROBE_STEPS};
 
 /// Options of `simulate`: those of `static` and `dynamic`, and the probe's.
 #[derive(Debug, Args)]
+#[command(mut_arg("load", |a| a.help(
+    "Weight held at the grip, N (lbf with --units us); its mass moves with the grip"
+)))]
 pub struct SimulateArgs {
     /// inverse (reduced coordinates, Q = M·(q̈ − a)), replay (forward dynamics driven by the
     /// inverse probe's torques) or constraint (impulse joints with position motors).
@@ -38,7 +41,7 @@ pub struct SimulateArgs {
     pub tolerance: Option<String>,
 
     #[command(flatten)]
-    pub body: BodyArgs,
+    pub case: CaseArgs,
 
     /// A static posture θ1,θ2,θ8,θ5,θ6,θ7 (degrees): one instant at rest. Without it, a
     /// motion (--from/--to or --motion).
@@ -57,20 +60,10 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub allow_any_posture: bool,
 
-    /// Weight held at the grip, N (lbf with --units us); its mass moves with the grip.
-    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
-    pub load: Option<String>,
-
-    #[command(flatten)]
-    pub choices: ChoiceArgs,
-
     /// Accepted so that a `dynamic` command line runs unchanged; the engine has no
     /// formulation, and it is only echoed in the choices.
     #[command(flatten)]
     pub dynamics: DynamicChoiceArgs,
-
-    #[command(flatten)]
-    pub output: OutputArgs,
 }
 
 /// A sim input error as the CLI names it (the option table's [`fields::from_sim`]).

@@ -38,7 +38,7 @@ struct Inputs {
 }
 
 fn inputs(args: &CriticalArgs) -> Result<Inputs> {
-    let units: Units = args.output.units.into();
+    let units: Units = args.case.output.units.into();
     let range = LiftRange::from_name(&args.range)?;
     let increments = increments(&args.step)?;
     // The exhaustive sweep's time grows with the grid; the pruned search's far more slowly
@@ -59,12 +59,12 @@ fn inputs(args: &CriticalArgs) -> Result<Inputs> {
         limit,
     )?;
     let band = band(&args.band, units)?;
-    let load = match &args.load {
+    let load = match &args.case.load {
         Some(text) => Some(inputs::load(Some(text), units)?),
         None => None,
     };
-    let body = inputs::body(&args.body, &args.choices, units)?;
-    let options = inputs::options(&args.choices, units, false)?;
+    let body = inputs::body(&args.case.body, &args.case.choices, units)?;
+    let options = inputs::options(&args.case.choices, units, false)?;
     let spec = SweepSpec::new(
         range,
         increments,
@@ -163,7 +163,7 @@ fn render(
         plot.write_with(|temp| write_plot(temp, &inp.body, &inp.options, outcome))?;
     }
     let mut bytes = Vec::new();
-    if args.output.json {
+    if args.case.output.json {
         serde_json::to_writer_pretty(&mut bytes, &document)?;
         writeln!(bytes)?;
     } else {

@@ -12,7 +12,7 @@ use sagittal_model::MaxLoad;
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
-use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, MotionArgs, OutputArgs};
+use crate::cli::{CaseArgs, FormulationArg, MotionArgs};
 use crate::files::{check_distinct, OutputFile};
 use crate::finite::check_output;
 use crate::report::case::{motion_rows, CaseHeader};
@@ -22,19 +22,17 @@ use crate::units::Units;
 
 /// What the dynamic commands read.
 pub(crate) struct DynamicInputs<'a> {
-    pub body: &'a BodyArgs,
-    pub choices: &'a ChoiceArgs,
+    /// The body, load, choices and output (`max-load` has refused a load before).
+    pub case: &'a CaseArgs,
     pub formulation: FormulationArg,
-    pub output: &'a OutputArgs,
     pub motion: &'a MotionArgs,
     pub allow_any_posture: bool,
-    pub load: Option<&'a str>,
     pub csv: Option<&'a Path>,
     pub plot: Option<&'a Path>,
 }
 
 pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
+    let units: Units = args.case.output.units.into();
     // max-load --dynamic calls its plot --figure.
     let plot_option = if command == "max-load" {
         "--figure"
@@ -61,10 +59,10 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         .plot
         .map(|path| OutputFile::create(plot_option, path))
         .transpose()?;
-    let body = inputs::body(args.body, args.choices, units)?;
-    let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
+    let body = inputs::body(&args.case.body, &args.case.choices, units)?;
+    let mut options = inputs::options(&args.case.choices, units, args.allow_any_posture)?;
     options.formulation = inputs::formulation(args.formulation);
-    let given_load = inputs::load(args.load, units)?;
+    let given_load = inputs::load(args.case.load.as_deref(), units)?;
     let motion = motion_input::motion(args.motion)?;
     let mut analysis = analyse(&body, &motion.motion, &motion.times, given_load, &options)
         .map_err(with_posture_hint)?;
@@ -91,7 +89,7 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
             command,
             body: &body,
             options: &options,
-            pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+            pelvis_fraction: inputs::pelvis_fraction(&args.case.choices)?,
         },
         form: motion.form,
         fit: motion.motion.fitted_by().map(|f| f.name()),
@@ -114,7 +112,7 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
     if let Some(plot) = plot {
         plot.write_with(|temp| write_motion_plot(temp, &analysis))?;
     }
-    if args.output.json {
+    if args.case.output.json {
         serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {

@@ -33,20 +33,17 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
     match cli.command {
         Command::Static(args) => static_posture::run(
             &static_posture::StaticInputs {
-                body: &args.body,
-                choices: &args.choices,
+                case: &args.case,
                 formulation: None,
-                output: &args.output,
                 posture: &args.posture,
                 allow_any_posture: args.allow_any_posture,
-                load: args.load.as_deref(),
                 figure: args.figure.as_deref(),
             },
             "static",
             out,
         ),
         Command::MaxLoad(args) => {
-            if let Some(load) = &args.load {
+            if let Some(load) = &args.case.load {
                 return Err(ModelError::new(
                     "--load",
                     load,
@@ -57,13 +54,10 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
             if args.dynamic {
                 dynamic::run(
                     &dynamic::DynamicInputs {
-                        body: &args.body,
-                        choices: &args.choices,
+                        case: &args.case,
                         formulation: args.dynamics.formulation,
-                        output: &args.output,
                         motion: &args.motion,
                         allow_any_posture: args.allow_any_posture,
-                        load: None,
                         csv: None,
                         plot: args.figure.as_deref(),
                     },
@@ -74,13 +68,10 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
                 let posture = args.posture.as_deref().unwrap_or_default();
                 static_posture::run(
                     &static_posture::StaticInputs {
-                        body: &args.body,
-                        choices: &args.choices,
+                        case: &args.case,
                         formulation: Some(args.dynamics.formulation),
-                        output: &args.output,
                         posture,
                         allow_any_posture: args.allow_any_posture,
-                        load: None,
                         figure: args.figure.as_deref(),
                     },
                     "max-load",
@@ -90,13 +81,10 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
         }
         Command::Dynamic(args) => dynamic::run(
             &dynamic::DynamicInputs {
-                body: &args.body,
-                choices: &args.choices,
+                case: &args.case,
                 formulation: args.dynamics.formulation,
-                output: &args.output,
                 motion: &args.motion,
                 allow_any_posture: args.allow_any_posture,
-                load: args.load.as_deref(),
                 csv: args.csv.as_deref(),
                 plot: args.plot.as_deref(),
             },

@@ -158,18 +158,18 @@ fn report_failure(run: &ProbeRun, json: bool, out: &mut dyn Write) -> Result<()>
 
 /// `sagittal simulate`.
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
+    let units: Units = args.case.output.units.into();
     let (kind, settings) = probe_settings(
         &args.probe,
         args.dt.as_deref(),
         args.iterations.as_deref(),
         args.tolerance.as_deref(),
     )?;
-    let body = inputs::body(&args.body, &args.choices, units)?;
-    let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
+    let body = inputs::body(&args.case.body, &args.case.choices, units)?;
+    let mut options = inputs::options(&args.case.choices, units, args.allow_any_posture)?;
     options.formulation = inputs::formulation(args.dynamics.formulation);
-    let load = inputs::load(args.load.as_deref(), units)?;
-    let pelvis_fraction = inputs::pelvis_fraction(&args.choices)?;
+    let load = inputs::load(args.case.load.as_deref(), units)?;
+    let pelvis_fraction = inputs::pelvis_fraction(&args.case.choices)?;
 
     if let Some(text) = &args.posture {
         let posture = inputs::posture(text)?;
@@ -178,7 +178,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         // A posture is one instant: nothing between samples.
         let run = run_probe(kind, &body, load, &states, None, &settings).map_err(option_error)?;
         let Some(loads) = &run.loads else {
-            return report_failure(&run, args.output.json, out);
+            return report_failure(&run, args.case.output.json, out);
         };
         let case = StaticCase {
             header: CaseHeader {
@@ -195,7 +195,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         };
         return write_simulated(
             out,
-            args.output.json,
+            args.case.output.json,
             "a static posture",
             || case.to_json(),
             || case.to_text(units),
@@ -227,7 +227,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let run = run_probe(kind, &body, load, &states, Some(&trajectory), &settings)
         .map_err(option_error)?;
     let Some(loads) = &run.loads else {
-        return report_failure(&run, args.output.json, out);
+        return report_failure(&run, args.case.output.json, out);
     };
     let rows: Vec<MotionRow> = states
         .iter()
@@ -263,7 +263,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     };
     write_simulated(
         out,
-        args.output.json,
+        args.case.output.json,
         "a motion",
         || case.to_json(),
         || case.to_text(units),

@@ -9,7 +9,7 @@ use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::{evaluate_static, MaxLoad};
 
 use crate::cli::inputs::{self, with_posture_hint};
-use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, OutputArgs};
+use crate::cli::{CaseArgs, FormulationArg};
 use crate::files::OutputFile;
 use crate::finite::check_output;
 use crate::report::case::{CaseHeader, InstantFigures};
@@ -19,30 +19,28 @@ use crate::units::Units;
 
 /// What the static commands read, from whichever subcommand's arguments.
 pub(crate) struct StaticInputs<'a> {
-    pub body: &'a BodyArgs,
-    pub choices: &'a ChoiceArgs,
+    /// The body, load, choices and output (`max-load` has refused a load before).
+    pub case: &'a CaseArgs,
     pub formulation: Option<FormulationArg>,
-    pub output: &'a OutputArgs,
     pub posture: &'a str,
     pub allow_any_posture: bool,
-    pub load: Option<&'a str>,
     pub figure: Option<&'a Path>,
 }
 
 pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
+    let units: Units = args.case.output.units.into();
     let figure = args
         .figure
         .map(|path| OutputFile::create("--figure", path))
         .transpose()?;
-    let body = inputs::body(args.body, args.choices, units)?;
-    let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
+    let body = inputs::body(&args.case.body, &args.case.choices, units)?;
+    let mut options = inputs::options(&args.case.choices, units, args.allow_any_posture)?;
     if let Some(f) = args.formulation {
         options.formulation = inputs::formulation(f);
     }
     let posture = inputs::posture(args.posture)?;
     let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
-    let given_load = inputs::load(args.load, units)?;
+    let given_load = inputs::load(args.case.load.as_deref(), units)?;
 
     // max-load reports the joint loads with the largest safe load in the hands.
     let unloaded = evaluate_static(&body, &posture, given_load, &options)?;
@@ -67,7 +65,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
             command,
             body: &body,
             options: &options,
-            pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+            pelvis_fraction: inputs::pelvis_fraction(&args.case.choices)?,
         },
         posture,
         link_angles,
@@ -91,7 +89,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
         })?;
     }
 
-    if args.output.json {
+    if args.case.output.json {
         serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {
