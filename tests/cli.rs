@@ -481,3 +481,38 @@ fn our_own_errors_are_exactly_one_line() {
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     }
 }
+
+#[test]
+fn the_exit_codes_are_stated_in_help_and_readme_alike() {
+    let out = sagittal()
+        .arg("--help")
+        .assert()
+        .success()
+        .get_output()
+        .clone();
+    let help = String::from_utf8(out.stdout).unwrap();
+    let line = help
+        .lines()
+        .find(|l| l.starts_with("Exit codes:"))
+        .unwrap_or_else(|| panic!("no exit codes in --help:\n{help}"));
+    let readme = include_str!("../README.md");
+    let table = &readme[readme
+        .find("### Exit codes")
+        .expect("README's exit-code table")..];
+    // Each code as --help states it, and the word README's row for it holds.
+    for (code, in_help, in_readme) in [
+        (0, "0 success", "| 0 | success"),
+        (1, "1 a finding", "| 1 | a finding"),
+        (2, "2 bad input", "| 2 | bad input"),
+        (
+            3,
+            "3 an I/O or environment failure",
+            "| 3 | an I/O or environment failure",
+        ),
+    ] {
+        assert!(line.contains(in_help), "--help: code {code}: {line}");
+        assert!(table.contains(in_readme), "README: no row '{in_readme}'");
+    }
+    // The code the tests expect of an I/O failure is the documented one.
+    assert_eq!(support::IO_FAILURE, 3);
+}
