@@ -1,7 +1,7 @@
 //! The one table from what the model refuses ([`Field`]) to what the user typed: the option
 //! (and the part of it) a message names, and the user's units for a quantity whose value or
-//! range the message restates. Every command's model errors go through it — the binary maps
-//! whatever reaches it ([`crate::commands::main`]), and the inputs that carry units map theirs
+//! range the message restates. Every command's model errors go through it — the binary's
+//! entry point maps whatever error reaches it, and the inputs that carry units map theirs
 //! where the units are known — so that no message names an internal quantity.
 
 use sagittal_model::anthropometry::LinkLengths;
