@@ -9,7 +9,7 @@
 pub mod continuous;
 
 use crate::body::Body;
-use crate::error::ModelError;
+use crate::error::{Field, ModelError};
 use crate::evaluation::{check_load, evaluate, evaluate_into, Evaluation, Options};
 use crate::kinematics::{LinkMotion, Vec2};
 use crate::motion::Motion;
@@ -42,14 +42,18 @@ impl DynamicAnalysis {
 
 /// The index of the instant of greatest compression (the first of equals; 0 if empty).
 pub fn peak_index(instants: &[Instant]) -> usize {
-    instants
-        .iter()
+    peak_of(instants.iter().map(|i| i.evaluation.l5s1.compression))
+}
+
+/// The index of the largest of `compressions` (N, one per instant; 0 if there are none), by
+/// the rule of [`peak_index`]: on a tie the earlier instant wins. For compressions that are
+/// not the model's (a probe's), so that every report's peak is found one way.
+pub fn peak_of(compressions: impl IntoIterator<Item = f64>) -> usize {
+    compressions
+        .into_iter()
         .enumerate()
         .max_by(|a, b| {
-            a.1.evaluation
-                .l5s1
-                .compression
-                .total_cmp(&b.1.evaluation.l5s1.compression)
+            a.1.total_cmp(&b.1)
                 // On a tie the earlier instant wins.
                 .then(b.0.cmp(&a.0))
         })
@@ -114,7 +118,10 @@ pub fn link_motions(
                 let degrees = m.angle.map(f64::to_degrees);
                 check_range_of_motion(&degrees, motion.posture_at(t).theta8).map_err(|e| {
                     ModelError {
-                        field: format!("motion at t = {t} s: {}", e.field),
+                        field: Field::MotionInstant {
+                            t,
+                            of: Box::new(e.field),
+                        },
                         ..e
                     }
                 })?;
@@ -145,7 +152,7 @@ pub fn analyse_states(
     options: &Options,
 ) -> Result<DynamicAnalysis, ModelError> {
     if states.is_empty() {
-        return Err(ModelError::new("samples", 0, "at least one instant"));
+        return Err(ModelError::new(Field::Samples, 0, "at least one instant"));
     }
     let instants: Vec<Instant> = states
         .iter()

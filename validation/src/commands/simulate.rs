@@ -21,11 +21,8 @@ use std::io::Write;
 
 use anyhow::Result;
 use sagittal_model::evaluation::resolve_posture;
-use sagittal_model::motion_analysis::{link_motions, DynamicAnalysis, Instant};
-use sagittal_model::{
-    Body, Evaluation, Kinematics, L5S1Shares, LinkMotion, ModelError, Options, SafeLoadInterval,
-    Vec2, L5S1,
-};
+use sagittal_model::motion_analysis::{link_motions, peak_of};
+use sagittal_model::{Body, Kinematics, LinkMotion, ModelError, Options, Vec2, L5S1};
 use sagittal_sim::BodyLoads;
 use serde::Serialize;
 
@@ -35,6 +32,7 @@ use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, Simu
 use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
 use crate::finite::check_output;
+use crate::report::case::{CaseHeader, InstantFigures, MotionRow};
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -96,16 +94,16 @@ pub struct SimulateFailure {
     pub messages: Vec<String>,
 }
 
-/// An instant's evaluation with the probe's loads: the model's geometry of the posture, the
-/// probe's total joint loads, and the probe's L5/S1 stress, checked against the limit.
-fn probe_evaluation(
+/// An instant's figures from the probe: the model's geometry of the posture, the probe's total
+/// joint loads, and the probe's L5/S1 stress, checked against the limit.
+fn probe_figures(
     body: &Body,
     motion: &LinkMotion,
     probe: &BodyLoads,
     load: f64,
     options: &Options,
     moving: bool,
-) -> Evaluation {
+) -> InstantFigures {
     // Positions only are read from these kinematics; with `moving` false the rates are
     // not read at all.
     let kinematics = if moving {
@@ -115,7 +113,7 @@ fn probe_evaluation(
     };
     let limit = options.limit.newtons(body.anthropometry.sex);
     let stress = &probe.l5s1;
-    Evaluation {
+    InstantFigures {
         kinematics,
         load,
         loads: probe.loads,
@@ -128,7 +126,6 @@ fn probe_evaluation(
             within_limit: stress.compression <= limit,
             flexor_moment: stress.moment < 0.0,
         },
-        l5s1_shares: L5S1Shares::NOT_SPLIT,
     }
 }
 
@@ -161,18 +158,18 @@ fn report_failure(run: &ProbeRun, json: bool, out: &mut dyn Write) -> Result<()>
 
 /// `sagittal simulate`.
 pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
+    let units: Units = args.case.output.units.into();
     let (kind, settings) = probe_settings(
         &args.probe,
         args.dt.as_deref(),
         args.iterations.as_deref(),
         args.tolerance.as_deref(),
     )?;
-    let body = inputs::body(&args.body, &args.choices, units)?;
-    let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
+    let body = inputs::body(&args.case.body, &args.case.choices, units)?;
+    let mut options = inputs::options(&args.case.choices, units, args.allow_any_posture)?;
     options.formulation = inputs::formulation(args.dynamics.formulation);
-    let load = inputs::load(args.load.as_deref(), units)?;
-    let pelvis_fraction = inputs::pelvis_fraction(&args.choices)?;
+    let load = inputs::load(args.case.load.as_deref(), units)?;
+    let pelvis_fraction = inputs::pelvis_fraction(&args.case.choices)?;
 
     if let Some(text) = &args.posture {
         let posture = inputs::posture(text)?;
@@ -181,23 +178,24 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         // A posture is one instant: nothing between samples.
         let run = run_probe(kind, &body, load, &states, None, &settings).map_err(option_error)?;
         let Some(loads) = &run.loads else {
-            return report_failure(&run, args.output.json, out);
+            return report_failure(&run, args.case.output.json, out);
         };
-        let evaluation = probe_evaluation(&body, &states[0].1, &loads[0], load, &options, false);
         let case = StaticCase {
-            command: "simulate",
-            body: &body,
-            options: &options,
-            pelvis_fraction,
+            header: CaseHeader {
+                command: "simulate",
+                body: &body,
+                options: &options,
+                pelvis_fraction,
+            },
             posture,
             link_angles,
-            evaluation,
+            figures: probe_figures(&body, &states[0].1, &loads[0], load, &options, false),
             max_load: None,
             min_safe_load: None,
         };
         return write_simulated(
             out,
-            args.output.json,
+            args.case.output.json,
             "a static posture",
             || case.to_json(),
             || case.to_text(units),
@@ -229,37 +227,34 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let run = run_probe(kind, &body, load, &states, Some(&trajectory), &settings)
         .map_err(option_error)?;
     let Some(loads) = &run.loads else {
-        return report_failure(&run, args.output.json, out);
+        return report_failure(&run, args.case.output.json, out);
     };
-    let instants: Vec<Instant> = states
+    let rows: Vec<MotionRow> = states
         .iter()
         .zip(loads)
-        .map(|(&(t, m), l)| Instant {
+        .map(|(&(t, m), l)| MotionRow {
             t,
             motion: m,
-            evaluation: probe_evaluation(&body, &m, l, load, &options, true),
+            figures: probe_figures(&body, &m, l, load, &options, true),
         })
         .collect();
-    let peak = sagittal_model::motion_analysis::peak_index(&instants);
-    let analysis = DynamicAnalysis {
-        instants,
-        peak,
-        // The engine gives no safe-load interval (that is the model's exact solve); the
-        // dynamic report reads it only for max-load, which `simulate` is not.
-        safe_loads: SafeLoadInterval::ALL,
-    };
+    // The engine gives no safe-load interval (that is the model's exact solve), and a report
+    // of its loads needs none: `simulate` is no max-load.
     let case = DynamicCase {
-        command: "simulate",
-        body: &body,
-        options: &options,
-        pelvis_fraction,
+        header: CaseHeader {
+            command: "simulate",
+            body: &body,
+            options: &options,
+            pelvis_fraction,
+        },
         form: motion.form,
         fit: motion.motion.fitted_by().map(|f| f.name()),
         residual: motion.residual,
         start_time: motion.motion.start_time(),
         duration: motion.motion.duration(),
         motion: &motion.motion,
-        analysis: &analysis,
+        rows: &rows,
+        printed_peak: peak_of(rows.iter().map(|r| r.figures.l5s1.compression)),
         // The probe's peak is that of its instants: the model's search would not be the probe's.
         search: None,
         safe_load_search: None,
@@ -268,7 +263,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     };
     write_simulated(
         out,
-        args.output.json,
+        args.case.output.json,
         "a motion",
         || case.to_json(),
         || case.to_text(units),

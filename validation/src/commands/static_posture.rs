@@ -9,39 +9,38 @@ use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::{evaluate_static, MaxLoad};
 
 use crate::cli::inputs::{self, with_posture_hint};
-use crate::cli::{BodyArgs, ChoiceArgs, FormulationArg, OutputArgs};
+use crate::cli::{CaseArgs, FormulationArg};
 use crate::files::OutputFile;
 use crate::finite::check_output;
+use crate::report::case::{CaseHeader, InstantFigures};
 use crate::report::figure::write_stick_figure;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
 
 /// What the static commands read, from whichever subcommand's arguments.
 pub(crate) struct StaticInputs<'a> {
-    pub body: &'a BodyArgs,
-    pub choices: &'a ChoiceArgs,
+    /// The body, load, choices and output (`max-load` has refused a load before).
+    pub case: &'a CaseArgs,
     pub formulation: Option<FormulationArg>,
-    pub output: &'a OutputArgs,
     pub posture: &'a str,
     pub allow_any_posture: bool,
-    pub load: Option<&'a str>,
     pub figure: Option<&'a Path>,
 }
 
 pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
-    let units: Units = args.output.units.into();
+    let units: Units = args.case.output.units.into();
     let figure = args
         .figure
         .map(|path| OutputFile::create("--figure", path))
         .transpose()?;
-    let body = inputs::body(args.body, args.choices, units)?;
-    let mut options = inputs::options(args.choices, units, args.allow_any_posture)?;
+    let body = inputs::body(&args.case.body, &args.case.choices, units)?;
+    let mut options = inputs::options(&args.case.choices, units, args.allow_any_posture)?;
     if let Some(f) = args.formulation {
         options.formulation = inputs::formulation(f);
     }
     let posture = inputs::posture(args.posture)?;
     let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
-    let given_load = inputs::load(args.load, units)?;
+    let given_load = inputs::load(args.case.load.as_deref(), units)?;
 
     // max-load reports the joint loads with the largest safe load in the hands.
     let unloaded = evaluate_static(&body, &posture, given_load, &options)?;
@@ -62,13 +61,15 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
     };
 
     let case = StaticCase {
-        command,
-        body: &body,
-        options: &options,
-        pelvis_fraction: inputs::pelvis_fraction(args.choices)?,
+        header: CaseHeader {
+            command,
+            body: &body,
+            options: &options,
+            pelvis_fraction: inputs::pelvis_fraction(&args.case.choices)?,
+        },
         posture,
         link_angles,
-        evaluation,
+        figures: InstantFigures::from(&evaluation),
         max_load,
         min_safe_load,
     };
@@ -76,7 +77,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
     let document = case.to_json();
     check_output(&document)?;
     if let Some(figure) = figure {
-        let l = &case.evaluation.l5s1;
+        let l = &case.figures.l5s1;
         let caption = format!(
             "L5/S1 compression {:.0} N, limit {:.0} N ({})",
             l.compression,
@@ -84,16 +85,11 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
             if l.within_limit { "within" } else { "over" }
         );
         figure.write_with(|temp| {
-            write_stick_figure(
-                temp,
-                &case.evaluation.kinematics,
-                case.evaluation.load,
-                &caption,
-            )
+            write_stick_figure(temp, &case.figures.kinematics, case.figures.load, &caption)
         })?;
     }
 
-    if args.output.json {
+    if args.case.output.json {
         serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {
