@@ -1,6 +1,7 @@
 //! The figures README.md quotes from a run, checked against what the current tree prints:
 //! Table 3's summary, Fig. 5's table and peaks, and the model-against-engine table with the
-//! seeded faults' range. A change to the model that moves one fails here until README is
+//! seeded faults' range, and the constraint probe's convergence in dt (observed orders and
+//! Richardson extrapolations). A change to the model that moves one fails here until README is
 //! updated with the command's new output (the speed table is the machine's, not the tree's,
 //! and lives in BENCHMARKS.md).
 
@@ -143,4 +144,50 @@ fn readme_validation_table_and_fault_range_are_what_validate_prints() {
         readme.replace('\n', " ").contains(&quoted),
         "README's fault range: expected {quoted:?}"
     );
+    assert_eq!(
+        readme_convergence(&readme),
+        convergence_sentence(&report),
+        "README's convergence of the constraint probe: run `validate --faults`"
+    );
+}
+
+/// README's sentence on the constraint probe's convergence in dt, as one line.
+fn readme_convergence(readme: &str) -> String {
+    let flat = readme.replace('\n', " ");
+    let start = flat
+        .find("The constraint probe's observed order on")
+        .expect("README quotes the constraint probe's observed order");
+    let end = start + flat[start..].find(" relative.").expect("sentence ends") + " relative.".len();
+    flat[start..end].to_string()
+}
+
+/// The same sentence made from the run's convergence records, in README's rounding: the
+/// observed order of the worst relative error to two decimals, its Richardson extrapolation to
+/// dt → 0 to two significant digits, one figure per convergence case in the report's order.
+fn convergence_sentence(report: &Value) -> String {
+    let cases = report["convergence"].as_array().unwrap();
+    let figures = |key: &str, f: &dyn Fn(f64) -> String| {
+        let each: Vec<String> = cases
+            .iter()
+            .map(|c| f(c["relative_error"][key].as_f64().expect(key)))
+            .collect();
+        let (last, rest) = each.split_last().expect("at least one convergence case");
+        if rest.is_empty() {
+            last.clone()
+        } else {
+            format!("{} and {last}", rest.join(", "))
+        }
+    };
+    format!(
+        "The constraint probe's observed order on the {} motions is {}, the discrepancy \
+         extrapolated to dt → 0 at {} relative.",
+        match cases.len() {
+            1 => "one".to_string(),
+            2 => "two".to_string(),
+            3 => "three".to_string(),
+            n => n.to_string(),
+        },
+        figures("observed_order", &|v| format!("{v:.2}")),
+        figures("extrapolated", &|v| format!("{v:.1e}")),
+    )
 }

@@ -15,10 +15,11 @@ use sagittal_model::critical::{
     ReferenceHeights, SweepResult, SweepSpec,
 };
 use sagittal_model::posture::range_of_motion_violation;
-use sagittal_model::{evaluate_static, Body, Evaluation, Kinematics, Link, Options, Posture};
+use sagittal_model::{evaluate_static, Body, Evaluation, Options, Posture};
 use serde::{Deserialize, Serialize};
 
 use crate::report::part::extended;
+use crate::report::{chart, stick};
 use crate::units::Units;
 
 /// The JSON schema identifier of `critical --json`.
@@ -593,26 +594,20 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &Outcome) -> R
     let y_max = points.iter().map(|p| p.1).fold(limit, f64::max).max(1.0) * 1.1;
     let y_min = points.iter().map(|p| p.1).fold(0.0, f64::min);
 
-    let root = SVGBackend::new(path, (1000, 560)).into_drawing_area();
+    let root = SVGBackend::new(path, (1120, 560)).into_drawing_area();
     root.fill(&WHITE)?;
     let (left, right) = root.split_horizontally(640);
-    let mut chart = ChartBuilder::on(&left)
-        .caption(
-            format!(
-                "{}: worst L5/S1 compression per {:.0} cm band",
-                spec.range.name(),
-                spec.band * 100.0
-            ),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
+    let title = format!(
+        "{}: worst L5/S1 compression per {:.0} cm band",
+        spec.range.name(),
+        spec.band * 100.0
+    );
+    let mut chart = chart::builder(&left, Some(&title), chart::Y_LABEL_AREA)
         .build_cartesian_2d(grip_low..grip_high.max(grip_low + 1e-3), y_min..y_max)?;
-    chart
-        .configure_mesh()
+    chart::axes(&mut chart.configure_mesh())
         .x_desc("grip height above the floor (m)")
         .y_desc("compression (N)")
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()?;
     chart
         .draw_series(LineSeries::new(
@@ -631,70 +626,39 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &Outcome) -> R
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
     chart
         .configure_series_labels()
+        .label_font(("sans-serif", chart::TEXT_FONT))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()?;
 
     if let Some(w) = worst {
         let e = evaluate_static(body, &w.posture, load, options)?;
-        draw_stick(
-            &right,
-            &e.kinematics,
-            &format!(
-                "worst: {:.0} N at grip {:.2} m; posture {}",
-                w.compression,
-                w.grip_height,
-                angles(&w.posture)
+        let font = ("sans-serif", chart::TEXT_FONT).into_font();
+        right.draw(&Text::new(
+            format!(
+                "worst: {:.0} N at grip {:.2} m",
+                w.compression, w.grip_height
             ),
+            (8, 8),
+            font.clone(),
+        ))?;
+        right.draw(&Text::new(
+            format!("posture {}", angles(&w.posture)),
+            (8, 28),
+            font,
+        ))?;
+        let (_, figure) = right.split_vertically(50);
+        stick::draw_in(
+            &figure,
+            &[stick::Pose {
+                kinematics: &e.kinematics,
+                load,
+                time: None,
+            }],
+            true,
         )?;
     }
     root.present()?;
-    Ok(())
-}
-
-fn draw_stick<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
-    k: &Kinematics,
-    caption: &str,
-) -> Result<()>
-where
-    DB::ErrorType: 'static,
-{
-    let (w, h) = area.dim_in_pixel();
-    let distal = k.distal();
-    let pts: Vec<_> = k.proximal.iter().chain(distal.iter()).collect();
-    let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
-    for p in &pts {
-        lo = (lo.0.min(p.x), lo.1.min(p.y));
-        hi = (hi.0.max(p.x), hi.1.max(p.y));
-    }
-    let scale = ((w as f64 - 40.0) / (hi.0 - lo.0).max(0.1))
-        .min((h as f64 - 80.0) / (hi.1 - lo.1).max(0.1));
-    let px = |x: f64, y: f64| {
-        (
-            (20.0 + (x - lo.0) * scale) as i32,
-            (60.0 + (hi.1 - y) * scale) as i32,
-        )
-    };
-    area.draw(&Text::new(
-        caption.to_string(),
-        (8, 12),
-        ("sans-serif", 12).into_font(),
-    ))
-    .map_err(|e| anyhow::anyhow!("{e}"))?;
-    for link in Link::ALL {
-        let i = link.index();
-        area.draw(&PathElement::new(
-            vec![
-                px(k.proximal[i].x, k.proximal[i].y),
-                px(k.distal()[i].x, k.distal()[i].y),
-            ],
-            BLACK.stroke_width(4),
-        ))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    }
-    area.draw(&Circle::new(px(k.grip.x, k.grip.y), 5, RED.filled()))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
     Ok(())
 }
 

@@ -1,52 +1,27 @@
 //! The configuration pictures, drawn with plotters' SVG backend: the stick figure of a posture
-//! with the load at the grip (the paper's Fig. 4B), and for a motion the L5/S1 compression over
-//! time beside a strobe of the figure (Fig. 4A).
+//! with the load at the grip (the paper's Fig. 4B), for a motion the L5/S1 compression over
+//! time above a strobe of the figure (Fig. 4A), and case study 1's compression against trunk
+//! angle (Fig. 5). The bodies are drawn by `stick`, the charts set up by `chart`.
 
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use plotters::prelude::*;
-use sagittal_model::motion_analysis::{DynamicAnalysis, Instant};
-use sagittal_model::{Joint, Kinematics, Link, Vec2};
+use sagittal_model::motion_analysis::DynamicAnalysis;
+use sagittal_model::Kinematics;
 
-const WIDTH: u32 = 640;
-const HEIGHT: u32 = 720;
-const MARGIN: f64 = 40.0;
+use super::chart::{self, TEXT_FONT, TITLE_FONT, Y_LABEL_AREA};
+use super::stick::{self, Pose};
 
-/// Maps world metres to SVG pixels with one scale on both axes (no distortion).
-struct Frame {
-    min: Vec2,
-    scale: f64,
-}
-
-impl Frame {
-    fn around(points: &[Vec2]) -> Frame {
-        Self::around_in(points, WIDTH as f64, HEIGHT as f64)
-    }
-
-    /// The frame fitting `points` into a `width` × `height` pixel area.
-    fn around_in(points: &[Vec2], width: f64, height: f64) -> Frame {
-        let mut min = Vec2::new(f64::INFINITY, f64::INFINITY);
-        let mut max = Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
-        for p in points {
-            min = min.inf(p);
-            max = max.sup(p);
-        }
-        let span = (max - min).map(|v| v.max(0.1));
-        let scale = ((width - 2.0 * MARGIN) / span.x).min((height - 3.0 * MARGIN) / span.y);
-        Frame {
-            min: Vec2::new(min.x, max.y),
-            scale,
-        }
-    }
-
-    fn px(&self, p: Vec2) -> (i32, i32) {
-        (
-            (MARGIN + (p.x - self.min.x) * self.scale).round() as i32,
-            (2.0 * MARGIN + (self.min.y - p.y) * self.scale).round() as i32,
-        )
-    }
-}
+/// The stick figure's height (px); its width follows the body (cropped to it).
+const FIGURE_HEIGHT: u32 = 720;
+/// Room for the title and the caption over the figure (px).
+const FIGURE_HEADER: u32 = 56;
+/// At least as wide as the title.
+const FIGURE_MIN_WIDTH: u32 = 500;
+/// The most frames a strobe shows: enough to read the motion, few enough that each frame
+/// stays large.
+const STROBE_FRAMES: usize = 8;
 
 /// Writes the stick figure of `kinematics` with `load` newtons at the grip to `path`.
 /// `caption` goes under the title (compression and limit, say).
@@ -56,90 +31,52 @@ pub fn write_stick_figure(
     load: f64,
     caption: &str,
 ) -> Result<()> {
-    let k = kinematics;
-    let mut points: Vec<Vec2> = k
-        .proximal
-        .iter()
-        .chain(k.distal().iter())
-        .copied()
-        .collect();
-    points.push(k.grip + Vec2::new(0.0, -0.12));
-    let frame = Frame::around(&points);
-
-    let root = SVGBackend::new(path, (WIDTH, HEIGHT)).into_drawing_area();
+    let pose = Pose {
+        kinematics,
+        load,
+        time: None,
+    };
+    let (width, height) =
+        stick::single_size(&pose, FIGURE_HEIGHT - FIGURE_HEADER, FIGURE_MIN_WIDTH);
+    let root = SVGBackend::new(path, (width, height + FIGURE_HEADER)).into_drawing_area();
     root.fill(&WHITE).context("drawing the figure")?;
     root.draw(&Text::new(
         "sagittal: configuration (Khalil & Ramadan 1988, Fig. 4B)",
-        (10, 10),
-        ("sans-serif", 16).into_font(),
+        (10, 8),
+        ("sans-serif", TITLE_FONT).into_font(),
     ))?;
     root.draw(&Text::new(
         caption.to_string(),
         (10, 32),
-        ("sans-serif", 13).into_font(),
+        ("sans-serif", TEXT_FONT).into_font(),
     ))?;
-
-    // The floor, under the foot, wider than the figure.
-    let foot = Link::Foot.index();
-    let floor_y = k.proximal[foot].y;
-    let floor = [
-        frame.px(Vec2::new(frame.min.x - 1.0, floor_y)),
-        frame.px(Vec2::new(frame.min.x + 10.0, floor_y)),
-    ];
-    root.draw(&PathElement::new(floor.to_vec(), BLACK.stroke_width(1)))?;
-
-    for link in Link::ALL {
-        let i = link.index();
-        let colour = match link {
-            Link::Pelvis | Link::Torso => RGBColor(180, 40, 40),
-            Link::UpperArm | Link::Forearm | Link::Hand => RGBColor(40, 90, 180),
-            _ => RGBColor(60, 60, 60),
-        };
-        root.draw(&PathElement::new(
-            vec![frame.px(k.proximal[i]), frame.px(k.distal()[i])],
-            colour.stroke_width(5),
-        ))?;
-        root.draw(&Circle::new(frame.px(k.com[i]), 3, BLACK.filled()))?;
-    }
-    for joint in Joint::ALL {
-        let p = frame.px(k.joint(joint.index()));
-        root.draw(&Circle::new(p, 5, WHITE.filled()))?;
-        root.draw(&Circle::new(p, 5, BLACK.stroke_width(2)))?;
-        root.draw(&Text::new(
-            joint.label(),
-            (p.0 + 8, p.1 - 4),
-            ("sans-serif", 12).into_font(),
-        ))?;
-    }
-    if load > 0.0 {
-        let g = frame.px(k.grip);
-        let tip = frame.px(k.grip + Vec2::new(0.0, -0.10));
-        root.draw(&PathElement::new(
-            vec![g, tip],
-            RGBColor(200, 120, 0).stroke_width(3),
-        ))?;
-        root.draw(&Rectangle::new(
-            [(tip.0 - 12, tip.1), (tip.0 + 12, tip.1 + 18)],
-            RGBColor(200, 120, 0).filled(),
-        ))?;
-        root.draw(&Text::new(
-            format!("{load:.0} N"),
-            (tip.0 + 16, tip.1 + 2),
-            ("sans-serif", 12).into_font(),
-        ))?;
-    }
+    let (_, body) = root.split_vertically(FIGURE_HEADER);
+    stick::draw_in(&body, &[pose], true)?;
     root.present()
         .with_context(|| format!("writing the figure to {}", path.display()))?;
     Ok(())
 }
 
-/// Writes the dynamic mode's picture: the L5/S1 compression over time with the limit (left)
-/// and a strobe of stick figures at the sampled instants (right; the paper's Fig. 4A).
+/// The instants a strobe draws: at most [`STROBE_FRAMES`], evenly spread, the first and the
+/// last included.
+pub fn strobe_instants(count: usize) -> Vec<usize> {
+    match count {
+        0 => Vec::new(),
+        n if n <= STROBE_FRAMES => (0..n).collect(),
+        n => (0..STROBE_FRAMES)
+            .map(|k| (k * (n - 1) + (STROBE_FRAMES - 1) / 2) / (STROBE_FRAMES - 1))
+            .collect(),
+    }
+}
+
+/// Writes the dynamic mode's picture: the L5/S1 compression over time with the limit (top)
+/// and under it a strobe of stick figures at the sampled instants, each under its time (the
+/// paper's Fig. 4A).
 pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> {
     let instants = &analysis.instants;
-    let root = SVGBackend::new(path, (1100, 560)).into_drawing_area();
+    let root = SVGBackend::new(path, (1100, 800)).into_drawing_area();
     root.fill(&WHITE).context("drawing the plot")?;
-    let (left, right) = root.split_horizontally(620);
+    let (top, bottom) = root.split_vertically(400);
 
     let t0 = instants.first().map(|i| i.t).unwrap_or(0.0);
     let t1 = instants.last().map(|i| i.t).unwrap_or(1.0).max(t0 + 1e-9);
@@ -153,16 +90,16 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
         .iter()
         .map(|i| i.evaluation.l5s1.compression)
         .fold(0.0, f64::min);
-    let mut chart = ChartBuilder::on(&left)
-        .caption("L5/S1 compression over the motion", ("sans-serif", 16))
-        .margin(12)
-        .x_label_area_size(36)
-        .y_label_area_size(56)
-        .build_cartesian_2d(t0..t1, c_min..c_max)?;
-    chart
-        .configure_mesh()
+    let mut chart = chart::builder(
+        &top,
+        Some("L5/S1 compression over the motion"),
+        Y_LABEL_AREA,
+    )
+    .build_cartesian_2d(t0..t1, c_min..c_max)?;
+    chart::axes(&mut chart.configure_mesh())
         .x_desc("t (s)")
         .y_desc("compression (N)")
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()?;
     chart
         .draw_series(LineSeries::new(
@@ -188,37 +125,26 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
     )))?;
     chart
         .configure_series_labels()
+        .label_font(("sans-serif", TEXT_FONT))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()?;
 
-    // Strobe: at most a dozen instants, evenly chosen, drawn light to dark.
-    let every = instants.len().div_ceil(12).max(1);
-    let chosen: Vec<&Instant> = instants.iter().step_by(every).collect();
-    let mut points: Vec<Vec2> = Vec::new();
-    for i in &chosen {
-        let k = &i.evaluation.kinematics;
-        points.extend(k.proximal.iter().chain(k.distal().iter()).copied());
-    }
-    let frame = Frame::around_in(&points, 480.0, 560.0);
-    right.draw(&Text::new(
-        "stick figure at the sampled instants (Fig. 4A)",
-        (10, 10),
-        ("sans-serif", 14).into_font(),
+    bottom.draw(&Text::new(
+        "stick figure at the sampled instants, light to dark (Fig. 4A)",
+        (14, 4),
+        ("sans-serif", TEXT_FONT).into_font(),
     ))?;
-    for (n, i) in chosen.iter().enumerate() {
-        let shade = (200.0 * (1.0 - (n as f64 + 1.0) / chosen.len() as f64)) as u8;
-        let colour = RGBColor(shade, shade, shade);
-        let k = &i.evaluation.kinematics;
-        for link in Link::ALL {
-            let l = link.index();
-            right.draw(&PathElement::new(
-                vec![frame.px(k.proximal[l]), frame.px(k.distal()[l])],
-                colour.stroke_width(2),
-            ))?;
-        }
-        right.draw(&Circle::new(frame.px(k.grip), 3, colour.filled()))?;
-    }
+    let (_, strobe) = bottom.split_vertically(24);
+    let poses: Vec<Pose> = strobe_instants(instants.len())
+        .into_iter()
+        .map(|n| Pose {
+            kinematics: &instants[n].evaluation.kinematics,
+            load: instants[n].evaluation.load,
+            time: Some(instants[n].t),
+        })
+        .collect();
+    stick::draw_in(&strobe, &poses, false)?;
     root.present()
         .with_context(|| format!("writing the plot to {}", path.display()))?;
     Ok(())
@@ -260,22 +186,16 @@ fn draw_fig5(
         })
         .fold(report.limit, f64::max)
         * 1.05;
-    let mut chart = ChartBuilder::on(root)
-        .caption(
-            format!(
-                "Case study 1: stoop lift, {} N (Khalil & Ramadan 1988, Fig. 5)",
-                report.load
-            ),
-            ("sans-serif", 16),
-        )
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..80.0, 0.0..top)?;
-    chart
-        .configure_mesh()
+    let title = format!(
+        "Case study 1: stoop lift, {} N (Khalil & Ramadan 1988, Fig. 5)",
+        report.load
+    );
+    let mut chart =
+        chart::builder(root, Some(&title), Y_LABEL_AREA).build_cartesian_2d(0.0..80.0, 0.0..top)?;
+    chart::axes(&mut chart.configure_mesh())
         .x_desc("trunk angle θ8 from the horizontal (deg)")
         .y_desc("L5/S1 compression (N)")
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()?;
     let colours = [RGBColor(40, 90, 180), RGBColor(200, 120, 0)];
     chart
@@ -323,6 +243,7 @@ fn draw_fig5(
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(200, 40, 40)));
     chart
         .configure_series_labels()
+        .label_font(("sans-serif", TEXT_FONT))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         // Lower left: under the curves, which start above 4000 N and fall to the right, so
