@@ -10,6 +10,7 @@ use plotters::prelude::*;
 
 use crate::crosscheck::metrics::{CaseSeries, Channel, Class};
 use crate::crosscheck::suite::{PlotData, ValidationReport};
+use crate::report::chart;
 use crate::report::number::without_negative_zeros;
 
 fn verdict(pass: bool) -> &'static str {
@@ -357,20 +358,13 @@ fn channel_plot(r: &ValidationReport) -> Result<String> {
             let colour = COLOURS[k % COLOURS.len()];
             let count = sec.channels.len();
             let names: Vec<String> = sec.channels.iter().map(|c| c.channel.clone()).collect();
-            let mut chart = ChartBuilder::on(area)
-                .caption(
-                    format!("{} ({} probe)", sec.name, sec.probe),
-                    ("sans-serif", 15),
-                )
-                .margin(8)
+            let title = format!("{} ({} probe)", sec.name, sec.probe);
+            let mut chart = chart::builder(area, Some(&title), chart::Y_LABEL_AREA)
                 .margin_right(30)
-                .x_label_area_size(40)
-                .y_label_area_size(64)
                 .build_cartesian_2d(-0.5..(count as f64 - 0.5), floor..0.0)
                 .map_err(err)?;
             // One label per joint under its first channel, joints told apart by the markers.
-            chart
-                .configure_mesh()
+            chart::axes(&mut chart.configure_mesh())
                 .disable_x_mesh()
                 .x_labels(count)
                 .x_label_formatter(&|x| {
@@ -484,14 +478,10 @@ fn series_plot(s: &CaseSeries) -> Result<String> {
     let (dlo, dhi) = range_of(diff.iter().map(|p| p.1));
     svg((960, 520), |root| {
         let (top, bottom) = root.split_vertically(300);
-        let mut chart = ChartBuilder::on(&top)
-            .margin(10)
-            .x_label_area_size(30)
-            .y_label_area_size(90)
+        let mut chart = chart::builder(&top, None, 90)
             .build_cartesian_2d(t0..t1, lo..hi)
             .map_err(err)?;
-        chart
-            .configure_mesh()
+        chart::axes(&mut chart.configure_mesh())
             .x_desc("t (s)")
             .y_desc(format!("{name} ({unit})"))
             .draw()
@@ -508,14 +498,10 @@ fn series_plot(s: &CaseSeries) -> Result<String> {
                 COLOURS[1].stroke_width(1),
             ))
             .map_err(err)?;
-        let mut chart = ChartBuilder::on(&bottom)
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(90)
+        let mut chart = chart::builder(&bottom, None, 90)
             .build_cartesian_2d(t0..t1, dlo..dhi)
             .map_err(err)?;
-        chart
-            .configure_mesh()
+        chart::axes(&mut chart.configure_mesh())
             .x_desc("t (s)")
             .y_desc(format!("engine − model ({unit})"))
             .y_label_formatter(&|v| tick(*v, dhi - dlo))
@@ -556,14 +542,10 @@ fn posture_plot(s: &CaseSeries) -> Result<String> {
     };
     svg((960, 520), |root| {
         let (top, bottom) = root.split_vertically(280);
-        let mut chart = ChartBuilder::on(&top)
-            .margin(10)
-            .x_label_area_size(30)
-            .y_label_area_size(90)
+        let mut chart = chart::builder(&top, None, 90)
             .build_cartesian_2d(-0.5..(count as f64 - 0.5), lo..hi)
             .map_err(err)?;
-        chart
-            .configure_mesh()
+        chart::axes(&mut chart.configure_mesh())
             .disable_x_mesh()
             .x_labels(count)
             .x_label_formatter(&label)
@@ -580,14 +562,10 @@ fn posture_plot(s: &CaseSeries) -> Result<String> {
                 )))
                 .map_err(err)?;
         }
-        let mut chart = ChartBuilder::on(&bottom)
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(90)
+        let mut chart = chart::builder(&bottom, None, 90)
             .build_cartesian_2d(-0.5..(count as f64 - 0.5), dlo..dhi)
             .map_err(err)?;
-        chart
-            .configure_mesh()
+        chart::axes(&mut chart.configure_mesh())
             .disable_x_mesh()
             .x_labels(count)
             .x_label_formatter(&label)
@@ -623,14 +601,10 @@ fn convergence_plot(r: &ValidationReport) -> Result<String> {
     // Half a decade more below, for the slope-1 reference under the data.
     let (ylo, yhi) = (ylo.min(yhi - 1.0) - 0.5, yhi);
     svg((760, 420), |root| {
-        let mut chart = ChartBuilder::on(root)
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
+        let mut chart = chart::builder(root, None, 70)
             .build_cartesian_2d(xlo..xhi, ylo..yhi)
             .map_err(err)?;
-        chart
-            .configure_mesh()
+        chart::axes(&mut chart.configure_mesh())
             .x_desc("dt")
             .y_desc("relative error")
             .x_label_formatter(&|x| format!("{:.2} ms", 1e3 * 10f64.powf(*x)))

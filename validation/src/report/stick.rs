@@ -297,7 +297,7 @@ pub fn layout(poses: &[Pose], area: Box2, labelled: bool) -> Layout {
         scale_label,
     };
     if labelled {
-        place_joint_labels(&mut layout);
+        place_labels(&mut layout);
     }
     layout
 }
@@ -329,15 +329,10 @@ fn frame_layout(
             },
         )
     });
-    let load_label = load.filter(|_| labelled).map(|(_, b)| {
-        let text = format!("{:.0} N", pose.load);
-        Label {
-            at: label_box(
-                &text,
-                (b.right + 6.0, 0.5 * (b.top + b.bottom) - 0.5 * TEXT_PX),
-            ),
-            text,
-        }
+    // Placed with the joints' labels, off the links (`place_labels`).
+    let load_label = load.filter(|_| labelled).map(|(_, b)| Label {
+        text: format!("{:.0} N", pose.load),
+        at: b,
     });
     let time_label = pose.time.map(|t| {
         let text = format!("{t:.2} s");
@@ -358,15 +353,29 @@ fn frame_layout(
     }
 }
 
-/// Places each joint's name beside it, off the links: first tried on the perpendicular to the
-/// joint's two links on the side away from the body's centre, then turned step by step
-/// round the joint and moved out until the box crosses no line, no joint and no other label.
-fn place_joint_labels(layout: &mut Layout) {
+/// Places the load's text beside its box, and each joint's name beside the joint, off the
+/// links: first tried on the perpendicular to the joint's two links on the side away from the
+/// body's centre, then turned step by step round the joint and moved out until the box
+/// crosses no line, no joint, the load and no other label.
+fn place_labels(layout: &mut Layout) {
     let lines = layout.lines();
     let area = layout.area;
-    let mut taken: Vec<Box2> = layout.labels().iter().map(|l| l.at).collect();
+    // The times and the scale's text are fixed; the others are placed here.
+    let mut taken: Vec<Box2> = layout
+        .frames
+        .iter()
+        .filter_map(|f| f.time_label.as_ref().map(|l| l.at))
+        .chain(std::iter::once(layout.scale_label.at))
+        .collect();
+    let free = |b: &Box2, blocked: &[Box2], taken: &[Box2]| {
+        let padded = b.grown(LABEL_PAD);
+        padded.inside(&area)
+            && !lines.iter().any(|&(s, e)| padded.crossed_by(s, e))
+            && !blocked.iter().any(|o| o.overlaps(&padded))
+            && !taken.iter().any(|o| o.overlaps(&padded))
+    };
     for f in 0..layout.frames.len() {
-        let frame = &layout.frames[f];
+        let frame = layout.frames[f].clone();
         let joints = frame.joints.clone();
         let mut blocked: Vec<Box2> = joints
             .iter()
@@ -380,6 +389,28 @@ fn place_joint_labels(layout: &mut Layout) {
             centre.0 / joints.len() as f64,
             centre.1 / joints.len() as f64,
         );
+        // The load's text: right of its box, left, under or over it, the first free.
+        if let (Some(label), Some((_, b))) = (&frame.load_label, frame.load) {
+            let (w, h) = (text_width(&label.text), TEXT_PX);
+            let mid = 0.5 * (b.top + b.bottom) - 0.5 * h;
+            let middle = 0.5 * (b.left + b.right) - 0.5 * w;
+            let candidates = [
+                (b.right + 6.0, mid),
+                (b.left - 6.0 - w, mid),
+                (middle, b.bottom + 4.0),
+                (middle, b.top - 4.0 - h),
+            ]
+            .map(|at| label_box(&label.text, at));
+            let at = candidates
+                .iter()
+                .copied()
+                .find(|c| free(c, &blocked, &taken))
+                .unwrap_or(candidates[0]);
+            taken.push(at);
+            if let Some(l) = layout.frames[f].load_label.as_mut() {
+                l.at = at;
+            }
+        }
         let mut labels = Vec::with_capacity(joints.len());
         for (j, joint) in Joint::ALL.iter().enumerate() {
             let p = joints[j];
@@ -411,13 +442,6 @@ fn place_joint_labels(layout: &mut Layout) {
                 let c = (p.0 + dir.0 * reach, p.1 + dir.1 * reach);
                 label_box(text, (c.0 - 0.5 * w, c.1 - 0.5 * h))
             };
-            let free = |b: &Box2| {
-                let padded = b.grown(LABEL_PAD);
-                padded.inside(&area)
-                    && !lines.iter().any(|&(s, e)| padded.crossed_by(s, e))
-                    && !blocked.iter().any(|o| o.overlaps(&padded))
-                    && !taken.iter().any(|o| o.overlaps(&padded))
-            };
             let mut chosen = None;
             'search: for gap in [3.0, 8.0, 16.0, 28.0] {
                 for step in 0..12 {
@@ -429,7 +453,7 @@ fn place_joint_labels(layout: &mut Layout) {
                     let (s, c) = turn.sin_cos();
                     let dir = (normal.0 * c - normal.1 * s, normal.0 * s + normal.1 * c);
                     let b = place(dir, gap);
-                    if free(&b) {
+                    if free(&b, &blocked, &taken) {
                         chosen = Some(b);
                         break 'search;
                     }
