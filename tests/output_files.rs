@@ -11,7 +11,7 @@ use std::path::Path;
 use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-use support::{rejected, sagittal};
+use support::{io_failure, rejected, sagittal, IO_FAILURE};
 
 /// The file names in `dir`, sorted.
 fn names(dir: &Path) -> Vec<String> {
@@ -216,31 +216,179 @@ fn outputs_are_replaced_whole_through_links_and_leave_no_temporary() {
     assert_eq!(names(root.path()), ["link.csv", "real.csv"]);
 }
 
+/// The commands that write a picture, each with the option naming it: `static` and
+/// `max-load` (`--figure`), `dynamic` and `critical` (`--plot`).
+fn picture_commands(path: &str) -> Vec<(Vec<&str>, &'static str)> {
+    let posture = ["--posture", "90,90,90,-90,-90,-90"];
+    let lift = [
+        "--from",
+        "60,120,20,-90,-80,-80",
+        "--to",
+        "90,90,90,-90,-90,-90",
+        "--mean-velocity",
+        "25",
+    ];
+    vec![
+        (
+            [&["static"], &posture[..], &["--figure", path]].concat(),
+            "--figure",
+        ),
+        (
+            [&["max-load"], &posture[..], &["--figure", path]].concat(),
+            "--figure",
+        ),
+        (
+            [&["dynamic"], &lift[..], &["--plot", path]].concat(),
+            "--plot",
+        ),
+        (
+            vec!["critical", "--range", "floor-knuckle", "--plot", path],
+            "--plot",
+        ),
+    ]
+}
+
 #[test]
-fn a_failed_figure_write_is_an_error() {
+fn an_unwritable_or_non_directory_picture_or_report_path_is_one_line_naming_it() {
+    let root = tempfile::tempdir().unwrap();
+    let file = root.path().join("file.txt");
+    std::fs::write(&file, "the user's").unwrap();
+    let under_file = file.join("x.svg");
+    let under_file = under_file.to_str().unwrap();
+    // Unwritable: nothing can be created in /proc, whoever runs the test (root included).
+    for (path, cause) in [
+        ("/proc/sagittal-figure.svg", "writable directory"),
+        (under_file, "existing directory"),
+    ] {
+        for (args, option) in picture_commands(path) {
+            let stderr = rejected(&args);
+            assert!(
+                stderr.contains(option) && stderr.contains(path) && stderr.contains(cause),
+                "{args:?}: {stderr}"
+            );
+        }
+    }
+    // --out: a file, a path under a file, and a device are not directories; /proc's is
+    // unwritable (validate_refuses_an_unwritable_out_before_the_run).
+    let file_path = file.to_str().unwrap();
+    for (out, cause) in [
+        (file_path, "expected a directory"),
+        (under_file, "parent directory exists"),
+        ("/dev/full", "expected a directory"),
+    ] {
+        let stderr = rejected(&["validate", "--cases", "2", "--out", out]);
+        assert!(
+            stderr.contains("--out") && stderr.contains(out) && stderr.contains(cause),
+            "--out {out}: {stderr}"
+        );
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "the user's");
+    assert_eq!(names(root.path()), ["file.txt"]);
+}
+
+#[test]
+fn a_full_device_is_one_line_naming_the_output_and_its_cause() {
     // /dev/full takes no bytes: every write to it fails with "no space left on device".
     if !Path::new("/dev/full").exists() {
         return;
     }
-    for args in [
-        vec![
-            "static",
-            "--posture",
-            "90,90,90,-90,-90,-90",
-            "--figure",
-            "/dev/full",
-        ],
-        vec![
-            "max-load",
-            "--posture",
-            "90,90,90,-90,-90,-90",
-            "--figure",
-            "/dev/full",
-        ],
-    ] {
-        let stderr = rejected(&args);
-        assert!(stderr.contains("--figure"), "{args:?}: {stderr}");
+    for (args, option) in picture_commands("/dev/full") {
+        let stderr = io_failure(sagittal().args(&args));
+        assert!(
+            stderr.contains(option)
+                && stderr.contains("/dev/full")
+                && stderr.contains("No space left on device"),
+            "{args:?}: {stderr}"
+        );
     }
+    // The standard output on a full disk (`> file`): named as such.
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    // (std's `output` keeps a standard output set explicitly; assert_cmd's would pipe it.)
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
+        .args(["static", "--posture", "90,90,90,-90,-90,-90"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(IO_FAILURE), "{stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("standard output") && stderr.contains("No space left on device"),
+        "{stderr}"
+    );
+}
+
+/// The binary on `args` with files limited to `bytes` (RLIMIT_FSIZE) and SIGXFSZ ignored,
+/// so that a write past the limit fails with "File too large" as one on a full disk fails: a
+/// full disk for any path, the earlier file at it included, without a disk to fill.
+fn on_a_nearly_full_disk<S: AsRef<std::ffi::OsStr>>(args: &[S], bytes: u64) -> assert_cmd::Command {
+    use std::os::unix::process::CommandExt as _;
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"));
+    cmd.args(args);
+    // SAFETY: between fork and exec only async-signal-safe calls (setrlimit, signal).
+    unsafe {
+        cmd.pre_exec(move || {
+            let limit = libc::rlimit {
+                rlim_cur: bytes,
+                rlim_max: bytes,
+            };
+            if libc::setrlimit(libc::RLIMIT_FSIZE, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+            Ok(())
+        });
+    }
+    assert_cmd::Command::from_std(cmd)
+}
+
+#[test]
+fn a_write_that_fails_midway_leaves_the_earlier_file_or_report_as_it_was() {
+    let root = tempfile::tempdir().unwrap();
+    let earlier = root.path().join("earlier.svg");
+    let path = earlier.to_str().unwrap();
+    // 2 kB: less than any picture (the smallest, static's, is over 6 kB), more than the
+    // earlier file.
+    for (args, option) in picture_commands(path) {
+        std::fs::write(&earlier, "the earlier picture").unwrap();
+        let stderr = io_failure(&mut on_a_nearly_full_disk(&args, 2048));
+        assert!(
+            stderr.contains(option) && stderr.contains(path) && stderr.contains("File too large"),
+            "{args:?}: {stderr}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(&earlier).unwrap(),
+            "the earlier picture",
+            "{args:?}"
+        );
+        assert_eq!(
+            names(root.path()),
+            ["earlier.svg"],
+            "{args:?}: a temporary left"
+        );
+    }
+    // An earlier report: index.html alone is larger than the limit.
+    let report = root.path().join("report");
+    earlier_report(&report);
+    let report_path = report.to_str().unwrap();
+    let stderr = io_failure(&mut on_a_nearly_full_disk(
+        &["validate", "--cases", "2", "--out", report_path],
+        4096,
+    ));
+    assert!(stderr.contains("File too large"), "{stderr}");
+    assert_eq!(names(&report), [".sagittal-report", "report.json"]);
+    assert_eq!(
+        std::fs::read_to_string(report.join("report.json")).unwrap(),
+        "earlier"
+    );
+    assert_eq!(
+        names(root.path()),
+        ["earlier.svg", "report"],
+        "a temporary left"
+    );
 }
 
 #[test]

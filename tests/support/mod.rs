@@ -40,3 +40,21 @@ pub fn rejected(args: &[&str]) -> String {
     );
     stderr
 }
+
+/// The exit code of an I/O or environment failure (a write that fails, a full disk). Bad
+/// input's code until I/O failures get their own; one constant so that the change is one line.
+pub const IO_FAILURE: i32 = 2;
+
+/// Runs `cmd`, which must fail on I/O: exit code [`IO_FAILURE`], one line on stderr, no panic.
+/// Returns that line.
+pub fn io_failure(cmd: &mut Command) -> String {
+    let out = cmd.assert().code(IO_FAILURE).get_output().clone();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(!stderr.contains("panicked"), "panic: {stderr}");
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "not one line: {stderr}"
+    );
+    stderr
+}

@@ -137,7 +137,7 @@ pub fn main() -> ExitCode {
             }
         },
     };
-    let mut stdout = std::io::stdout().lock();
+    let mut stdout = crate::files::NamedOutput(std::io::stdout().lock());
     // The last of the output may still sit in the buffer: a closed pipe shows up here too.
     let result = run(cli, &mut stdout).and_then(|()| Ok(stdout.flush()?));
     match result {

@@ -5,7 +5,9 @@
 use plotters::chart::{ChartBuilder, MeshStyle};
 use plotters::coord::ranged1d::Ranged;
 use plotters::coord::Shift;
-use plotters::prelude::{DrawingArea, DrawingBackend};
+use std::path::Path;
+
+use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
 
 /// Font sizes as plotters takes them; its SVG backend writes `font-size` = size / 1.24.
 pub const TITLE_FONT: u32 = 19;
@@ -50,4 +52,23 @@ pub fn axes<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
 /// A plotters error as this crate's error.
 pub fn drawing(e: impl std::fmt::Display) -> anyhow::Error {
     anyhow::anyhow!("drawing: {e}")
+}
+
+/// Draws an SVG of `size` px with `draw` and writes it to `path`. The picture is made in
+/// memory and written in one checked call: plotters' own file target writes through a
+/// buffer whose last flush, on drop, loses its error, which left a truncated picture on a
+/// full disk with success reported.
+pub fn write_svg(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(drawing)?;
+    }
+    // The caller names the option and its path.
+    Ok(std::fs::write(path, svg)?)
 }

@@ -594,72 +594,72 @@ pub fn write_plot(path: &Path, body: &Body, options: &Options, r: &Outcome) -> R
     let y_max = points.iter().map(|p| p.1).fold(limit, f64::max).max(1.0) * 1.1;
     let y_min = points.iter().map(|p| p.1).fold(0.0, f64::min);
 
-    let root = SVGBackend::new(path, (1120, 560)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (left, right) = root.split_horizontally(640);
-    let title = format!(
-        "{}: worst L5/S1 compression per {:.0} cm band",
-        spec.range.name(),
-        spec.band * 100.0
-    );
-    let mut chart = chart::builder(&left, Some(&title), chart::Y_LABEL_AREA)
-        .build_cartesian_2d(grip_low..grip_high.max(grip_low + 1e-3), y_min..y_max)?;
-    chart::axes(&mut chart.configure_mesh())
-        .x_desc("grip height above the floor (m)")
-        .y_desc("compression (N)")
-        .y_label_formatter(&|v| format!("{v:.0}"))
-        .draw()?;
-    chart
-        .draw_series(LineSeries::new(
-            points.iter().copied(),
-            BLUE.stroke_width(2),
-        ))?
-        .label("worst posture in the band")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
-    chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))?;
-    chart
-        .draw_series(LineSeries::new(
-            [(grip_low, limit), (grip_high, limit)],
-            RED.stroke_width(2),
-        ))?
-        .label(format!("limit {:.0} N", limit))
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", chart::TEXT_FONT))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()?;
+    chart::write_svg(path, (1120, 560), |root| {
+        root.fill(&WHITE)?;
+        let (left, right) = root.split_horizontally(640);
+        let title = format!(
+            "{}: worst L5/S1 compression per {:.0} cm band",
+            spec.range.name(),
+            spec.band * 100.0
+        );
+        let mut chart = chart::builder(&left, Some(&title), chart::Y_LABEL_AREA)
+            .build_cartesian_2d(grip_low..grip_high.max(grip_low + 1e-3), y_min..y_max)?;
+        chart::axes(&mut chart.configure_mesh())
+            .x_desc("grip height above the floor (m)")
+            .y_desc("compression (N)")
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .draw()?;
+        chart
+            .draw_series(LineSeries::new(
+                points.iter().copied(),
+                BLUE.stroke_width(2),
+            ))?
+            .label("worst posture in the band")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+        chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))?;
+        chart
+            .draw_series(LineSeries::new(
+                [(grip_low, limit), (grip_high, limit)],
+                RED.stroke_width(2),
+            ))?
+            .label(format!("limit {:.0} N", limit))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", chart::TEXT_FONT))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
 
-    if let Some(w) = worst {
-        let e = evaluate_static(body, &w.posture, load, options)?;
-        let font = ("sans-serif", chart::TEXT_FONT).into_font();
-        right.draw(&Text::new(
-            format!(
-                "worst: {:.0} N at grip {:.2} m",
-                w.compression, w.grip_height
-            ),
-            (8, 8),
-            font.clone(),
-        ))?;
-        right.draw(&Text::new(
-            format!("posture {}", angles(&w.posture)),
-            (8, 28),
-            font,
-        ))?;
-        let (_, figure) = right.split_vertically(50);
-        stick::draw_in(
-            &figure,
-            &[stick::Pose {
-                kinematics: &e.kinematics,
-                load,
-                time: None,
-            }],
-            true,
-        )?;
-    }
-    root.present()?;
-    Ok(())
+        if let Some(w) = worst {
+            let e = evaluate_static(body, &w.posture, load, options)?;
+            let font = ("sans-serif", chart::TEXT_FONT).into_font();
+            right.draw(&Text::new(
+                format!(
+                    "worst: {:.0} N at grip {:.2} m",
+                    w.compression, w.grip_height
+                ),
+                (8, 8),
+                font.clone(),
+            ))?;
+            right.draw(&Text::new(
+                format!("posture {}", angles(&w.posture)),
+                (8, 28),
+                font,
+            ))?;
+            let (_, figure) = right.split_vertically(50);
+            stick::draw_in(
+                &figure,
+                &[stick::Pose {
+                    kinematics: &e.kinematics,
+                    load,
+                    time: None,
+                }],
+                true,
+            )?;
+        }
+        Ok(())
+    })
 }
 
 /// What one shard of `critical` found, as its part carries it: grid keys and the figures bit

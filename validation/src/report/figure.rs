@@ -38,23 +38,22 @@ pub fn write_stick_figure(
     };
     let (width, height) =
         stick::single_size(&pose, FIGURE_HEIGHT - FIGURE_HEADER, FIGURE_MIN_WIDTH);
-    let root = SVGBackend::new(path, (width, height + FIGURE_HEADER)).into_drawing_area();
-    root.fill(&WHITE).context("drawing the figure")?;
-    root.draw(&Text::new(
-        "sagittal: configuration (Khalil & Ramadan 1988, Fig. 4B)",
-        (10, 8),
-        ("sans-serif", TITLE_FONT).into_font(),
-    ))?;
-    root.draw(&Text::new(
-        caption.to_string(),
-        (10, 32),
-        ("sans-serif", TEXT_FONT).into_font(),
-    ))?;
-    let (_, body) = root.split_vertically(FIGURE_HEADER);
-    stick::draw_in(&body, &[pose], true)?;
-    root.present()
-        .with_context(|| format!("writing the figure to {}", path.display()))?;
-    Ok(())
+    chart::write_svg(path, (width, height + FIGURE_HEADER), |root| {
+        root.fill(&WHITE).context("drawing the figure")?;
+        root.draw(&Text::new(
+            "sagittal: configuration (Khalil & Ramadan 1988, Fig. 4B)",
+            (10, 8),
+            ("sans-serif", TITLE_FONT).into_font(),
+        ))?;
+        root.draw(&Text::new(
+            caption.to_string(),
+            (10, 32),
+            ("sans-serif", TEXT_FONT).into_font(),
+        ))?;
+        let (_, body) = root.split_vertically(FIGURE_HEADER);
+        stick::draw_in(&body, &[pose], true)?;
+        Ok(())
+    })
 }
 
 /// The instants a strobe draws: at most [`STROBE_FRAMES`], evenly spread, the first and the
@@ -74,90 +73,88 @@ pub fn strobe_instants(count: usize) -> Vec<usize> {
 /// paper's Fig. 4A).
 pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> {
     let instants = &analysis.instants;
-    let root = SVGBackend::new(path, (1100, 800)).into_drawing_area();
-    root.fill(&WHITE).context("drawing the plot")?;
-    let (top, bottom) = root.split_vertically(400);
+    chart::write_svg(path, (1100, 800), |root| {
+        root.fill(&WHITE).context("drawing the plot")?;
+        let (top, bottom) = root.split_vertically(400);
 
-    let t0 = instants.first().map(|i| i.t).unwrap_or(0.0);
-    let t1 = instants.last().map(|i| i.t).unwrap_or(1.0).max(t0 + 1e-9);
-    let limit = instants[0].evaluation.l5s1.limit;
-    let c_max = instants
-        .iter()
-        .map(|i| i.evaluation.l5s1.compression)
-        .fold(limit, f64::max)
-        * 1.1;
-    let c_min = instants
-        .iter()
-        .map(|i| i.evaluation.l5s1.compression)
-        .fold(0.0, f64::min);
-    let mut chart = chart::builder(
-        &top,
-        Some("L5/S1 compression over the motion"),
-        Y_LABEL_AREA,
-    )
-    .build_cartesian_2d(t0..t1, c_min..c_max)?;
-    chart::axes(&mut chart.configure_mesh())
-        .x_desc("t (s)")
-        .y_desc("compression (N)")
-        .y_label_formatter(&|v| format!("{v:.0}"))
-        .draw()?;
-    chart
-        .draw_series(LineSeries::new(
-            instants
-                .iter()
-                .map(|i| (i.t, i.evaluation.l5s1.compression)),
-            RGBColor(40, 90, 180).stroke_width(2),
-        ))?
-        .label("compression")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(40, 90, 180)));
-    chart
-        .draw_series(LineSeries::new(
-            [(t0, limit), (t1, limit)],
-            RGBColor(200, 40, 40).stroke_width(2),
-        ))?
-        .label(format!("limit {limit:.0} N"))
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(200, 40, 40)));
-    let peak = analysis.peak_instant();
-    chart.draw_series(std::iter::once(Circle::new(
-        (peak.t, peak.evaluation.l5s1.compression),
-        4,
-        BLACK.filled(),
-    )))?;
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", TEXT_FONT))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()?;
+        let t0 = instants.first().map(|i| i.t).unwrap_or(0.0);
+        let t1 = instants.last().map(|i| i.t).unwrap_or(1.0).max(t0 + 1e-9);
+        let limit = instants[0].evaluation.l5s1.limit;
+        let c_max = instants
+            .iter()
+            .map(|i| i.evaluation.l5s1.compression)
+            .fold(limit, f64::max)
+            * 1.1;
+        let c_min = instants
+            .iter()
+            .map(|i| i.evaluation.l5s1.compression)
+            .fold(0.0, f64::min);
+        let mut chart = chart::builder(
+            &top,
+            Some("L5/S1 compression over the motion"),
+            Y_LABEL_AREA,
+        )
+        .build_cartesian_2d(t0..t1, c_min..c_max)?;
+        chart::axes(&mut chart.configure_mesh())
+            .x_desc("t (s)")
+            .y_desc("compression (N)")
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .draw()?;
+        chart
+            .draw_series(LineSeries::new(
+                instants
+                    .iter()
+                    .map(|i| (i.t, i.evaluation.l5s1.compression)),
+                RGBColor(40, 90, 180).stroke_width(2),
+            ))?
+            .label("compression")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(40, 90, 180)));
+        chart
+            .draw_series(LineSeries::new(
+                [(t0, limit), (t1, limit)],
+                RGBColor(200, 40, 40).stroke_width(2),
+            ))?
+            .label(format!("limit {limit:.0} N"))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RGBColor(200, 40, 40)));
+        let peak = analysis.peak_instant();
+        chart.draw_series(std::iter::once(Circle::new(
+            (peak.t, peak.evaluation.l5s1.compression),
+            4,
+            BLACK.filled(),
+        )))?;
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", TEXT_FONT))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
 
-    bottom.draw(&Text::new(
-        "stick figure at the sampled instants, light to dark (Fig. 4A)",
-        (14, 4),
-        ("sans-serif", TEXT_FONT).into_font(),
-    ))?;
-    let (_, strobe) = bottom.split_vertically(24);
-    let poses: Vec<Pose> = strobe_instants(instants.len())
-        .into_iter()
-        .map(|n| Pose {
-            kinematics: &instants[n].evaluation.kinematics,
-            load: instants[n].evaluation.load,
-            time: Some(instants[n].t),
-        })
-        .collect();
-    stick::draw_in(&strobe, &poses, false)?;
-    root.present()
-        .with_context(|| format!("writing the plot to {}", path.display()))?;
-    Ok(())
+        bottom.draw(&Text::new(
+            "stick figure at the sampled instants, light to dark (Fig. 4A)",
+            (14, 4),
+            ("sans-serif", TEXT_FONT).into_font(),
+        ))?;
+        let (_, strobe) = bottom.split_vertically(24);
+        let poses: Vec<Pose> = strobe_instants(instants.len())
+            .into_iter()
+            .map(|n| Pose {
+                kinematics: &instants[n].evaluation.kinematics,
+                load: instants[n].evaluation.load,
+                time: Some(instants[n].t),
+            })
+            .collect();
+        stick::draw_in(&strobe, &poses, false)?;
+        Ok(())
+    })
 }
 
 /// Writes the case-study-1 plot (the paper's Fig. 5): L5/S1 compression against trunk angle,
 /// static and dynamic at each speed, with the limit and the paper's five angles marked.
 pub fn write_fig5_plot(path: &Path, report: &crate::paper::fig5::Fig5Report) -> Result<()> {
-    let root = SVGBackend::new(path, FIG5_SIZE).into_drawing_area();
-    draw_fig5(&root, report)?;
-    root.present()
-        .with_context(|| format!("writing the plot to {}", path.display()))?;
-    Ok(())
+    chart::write_svg(path, FIG5_SIZE, |root| {
+        draw_fig5(&root, report)?;
+        Ok(())
+    })
 }
 
 /// The Fig. 5 plot as an SVG string, for pages that inline it.
