@@ -144,7 +144,12 @@ const WIDTH: u32 = 1024;
 /// Runs headless Chromium on `url` with `extra` (`--dump-dom`, `--screenshot=…`), returning
 /// its standard output. Its own profile directory each time, nothing fetched from the network.
 fn browse(browser: &Path, url: &str, height: u32, extra: &[String]) -> String {
-    let profile = tempfile::tempdir().unwrap();
+    try_browse(browser, url, height, extra).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`browse`], its failure as a message.
+fn try_browse(browser: &Path, url: &str, height: u32, extra: &[String]) -> Result<String, String> {
+    let profile = tempfile::tempdir().map_err(|e| e.to_string())?;
     let out = std::process::Command::new(browser)
         .args([
             "--headless",
@@ -162,14 +167,46 @@ fn browse(browser: &Path, url: &str, height: u32, extra: &[String]) -> String {
         .args(extra)
         .arg(url)
         .output()
-        .unwrap_or_else(|e| panic!("{}: {e}", browser.display()));
-    assert!(
-        out.status.success(),
-        "{} failed: {}",
-        browser.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
+        .map_err(|e| format!("{}: {e}", browser.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} failed: {}",
+            browser.display(),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// A screenshot of `url` put at `dest` whole or not at all: the browser writes a temporary
+/// beside `dest`, which is renamed over it only once it is a PNG of the viewport's width; on
+/// any failure the earlier screen stays as it was and the temporary is removed. Returns the
+/// picture's size.
+fn screenshot(browser: &Path, url: &str, height: u32, dest: &Path) -> Result<(u32, u32), String> {
+    let dir = dest.parent().expect("a screen's directory");
+    let temp = tempfile::Builder::new()
+        .prefix(".screen-")
+        // Chromium picks the format by the extension.
+        .suffix(".png")
+        .tempfile_in(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
+    try_browse(
+        browser,
+        url,
+        height,
+        &[format!("--screenshot={}", temp.path().display())],
+    )?;
+    let bytes = std::fs::read(temp.path()).map_err(|e| e.to_string())?;
+    let size = png_size(&bytes).ok_or_else(|| format!("{}: not a PNG", dest.display()))?;
+    if size.0 != WIDTH {
+        return Err(format!(
+            "{}: {} px wide, not {WIDTH}",
+            dest.display(),
+            size.0
+        ));
+    }
+    temp.persist(dest).map_err(|e| e.to_string())?;
+    Ok(size)
 }
 
 /// Measures the page from inside after it loads: the document's width, every element's right
@@ -221,11 +258,13 @@ fn plot_figures(html: &str) -> Vec<&str> {
     out
 }
 
-/// A PNG's width and height, from its IHDR chunk.
-fn png_size(bytes: &[u8]) -> (u32, u32) {
-    assert!(bytes.len() > 24 && &bytes[1..4] == b"PNG", "not a PNG");
+/// A PNG's width and height, from its IHDR chunk; `None` for anything else.
+fn png_size(bytes: &[u8]) -> Option<(u32, u32)> {
+    if bytes.len() <= 24 || &bytes[1..4] != b"PNG" {
+        return None;
+    }
     let be = |b: &[u8]| u32::from_be_bytes([b[0], b[1], b[2], b[3]]);
-    (be(&bytes[16..20]), be(&bytes[20..24]))
+    Some((be(&bytes[16..20]), be(&bytes[20..24])))
 }
 
 #[test]
@@ -304,13 +343,13 @@ fn index_html_reads_in_a_real_browser_at_1024_px() {
     std::fs::create_dir_all(&screens).unwrap();
     let height = page["height"].as_u64().unwrap().min(30_000) as u32;
     let shot = screens.join("page.png");
-    browse(
+    screenshot(
         &browser,
         &format!("file://{}", dir.join("index.html").display()),
         height,
-        &[format!("--screenshot={}", shot.display())],
-    );
-    assert_eq!(png_size(&std::fs::read(&shot).unwrap()).0, WIDTH);
+        &shot,
+    )
+    .unwrap();
     for (i, (figure, b)) in figures.iter().zip(boxes).enumerate() {
         let page = screens.join(format!("plot-{}.html", i + 1));
         let style = html
@@ -324,15 +363,44 @@ fn index_html_reads_in_a_real_browser_at_1024_px() {
         .unwrap();
         let shot = screens.join(format!("plot-{}.png", i + 1));
         let h = b["height"].as_f64().unwrap() as u32 + 160;
-        browse(
-            &browser,
-            &format!("file://{}", page.display()),
-            h,
-            &[format!("--screenshot={}", shot.display())],
-        );
+        let size = screenshot(&browser, &format!("file://{}", page.display()), h, &shot);
         std::fs::remove_file(&page).unwrap();
-        let size = png_size(&std::fs::read(&shot).unwrap());
-        assert_eq!(size, (WIDTH, h), "{}", shot.display());
+        assert_eq!(size, Ok((WIDTH, h)), "{}", shot.display());
     }
     eprintln!("screenshots in {}", screens.display());
+}
+
+#[test]
+fn a_failed_screenshot_leaves_the_earlier_screen_as_it_was() {
+    // Stand-in browsers that fail as a real one can: half a picture and a failure, and a
+    // "success" that wrote something other than a PNG.
+    let dir = tempfile::tempdir().unwrap();
+    let screens = dir.path().join("screens");
+    std::fs::create_dir(&screens).unwrap();
+    let dest = screens.join("plot-1.png");
+    std::fs::write(&dest, "the earlier screen").unwrap();
+    for (name, script) in [
+        ("crashes", "printf '\\211PNG half' > \"$shot\"; exit 1"),
+        ("writes-text", "echo 'not a picture' > \"$shot\""),
+    ] {
+        let browser = dir.path().join(name);
+        std::fs::write(
+            &browser,
+            format!(
+                "#!/bin/sh\nfor a; do case $a in --screenshot=*) shot=${{a#--screenshot=}};; esac; done\n{script}\n"
+            ),
+        )
+        .unwrap();
+        use std::os::unix::fs::PermissionsExt as _;
+        std::fs::set_permissions(&browser, std::fs::Permissions::from_mode(0o755)).unwrap();
+        let result = screenshot(&browser, "file:///nothing", 100, &dest);
+        assert!(result.is_err(), "{name}: {result:?}");
+        assert_eq!(
+            std::fs::read(&dest).unwrap(),
+            b"the earlier screen",
+            "{name}"
+        );
+        let left: Vec<_> = std::fs::read_dir(&screens).unwrap().collect();
+        assert_eq!(left.len(), 1, "{name}: a temporary left");
+    }
 }
