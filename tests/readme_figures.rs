@@ -1,5 +1,5 @@
 //! The figures README.md quotes from a run, checked against what the current tree prints:
-//! Table 3's summary, Fig. 5's table and peaks, and the model-against-engine table with the
+//! Table 3's summary and the ranges its findings quote, Fig. 5's table and peaks, and the model-against-engine table with the
 //! seeded faults' range, and the constraint probe's convergence in dt (observed orders and
 //! Richardson extrapolations). A change to the model that moves one fails here until README is
 //! updated with the command's new output (the speed table is the machine's, not the tree's,
@@ -53,6 +53,62 @@ fn readme_table3_summary_is_what_reproduce_table3_prints() {
         assert_eq!(
             row, &expected,
             "README's Table 3 summary: run `reproduce table3`"
+        );
+    }
+}
+
+/// The smallest and largest `key` over the readings of the Table 3 `rows` (of `sex`, or both).
+fn table3_range(report: &Value, rows: &[u64], sex: Option<&str>, key: &str) -> (f64, f64) {
+    report["entries"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|e| rows.contains(&e["row"].as_u64().unwrap()))
+        .filter(|e| sex.is_none_or(|s| e["sex"] == s))
+        .flat_map(|e| e["readings"].as_array().unwrap())
+        .map(|r| r[key].as_f64().unwrap())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| {
+            (a.0.min(v), a.1.max(v))
+        })
+}
+
+#[test]
+fn readme_table3_ranges_are_what_reproduce_table3_prints() {
+    let report = json(&["reproduce", "table3", "--json"]);
+    // The findings are a bulleted list: its lines joined as a renderer joins them.
+    let readme = readme().split_whitespace().collect::<Vec<_>>().join(" ");
+    let ratios = |rows: &[u64]| {
+        let (lo, hi) = table3_range(&report, rows, None, "ratio");
+        format!("{lo:.2}–{hi:.2}")
+    };
+    let paper = |sex: &str| {
+        report["entries"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["row"] == 5 && e["sex"] == sex)
+            .map(|e| e["paper"].as_f64().unwrap())
+            .unwrap()
+    };
+    let loads = |sex: &str| {
+        let (lo, hi) = table3_range(&report, &[5], Some(sex), "max_load");
+        format!("{sex} {lo:.0}–{hi:.0} N against {:.1} N", paper(sex))
+    };
+    for quoted in [
+        format!(
+            "Rows 1 to 4 come within {} of the paper under every reading",
+            ratios(&[1, 2, 3, 4])
+        ),
+        format!(
+            "(row 2, the least certain of docs/model.md's reading, within {}; row 4 within {})",
+            ratios(&[2]),
+            ratios(&[4])
+        ),
+        format!("({}; {})", loads("male"), loads("female")),
+    ] {
+        assert!(
+            readme.contains(&quoted),
+            "README's Table 3 findings: expected {quoted:?} (run `reproduce table3`)"
         );
     }
 }
