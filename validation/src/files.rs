@@ -496,6 +496,28 @@ fn exchange(new: &Path, target: &Path) -> io::Result<()> {
     fs::rename(&aside, new)
 }
 
+/// The standard output (or any writer standing for it) whose write errors say where they
+/// happened — "writing the standard output: No space left on device" — so that a full disk
+/// under `> file` gets a line naming what failed. The error's kind is kept: a closed pipe is
+/// still recognised as one.
+pub struct NamedOutput<W: Write>(pub W);
+
+impl<W: Write> NamedOutput<W> {
+    fn named(e: io::Error) -> io::Error {
+        io::Error::new(e.kind(), format!("writing the standard output: {e}"))
+    }
+}
+
+impl<W: Write> Write for NamedOutput<W> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.0.write(buf).map_err(Self::named)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        self.0.flush().map_err(Self::named)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -604,27 +626,5 @@ mod tests {
         let x = root.path().join("x");
         assert!(check_distinct(&[], &[("--csv", &x), ("--plot", &x)]).is_err());
         assert!(check_distinct(&[("--motion", &m)], &[("--csv", &x)]).is_ok());
-    }
-}
-
-/// The standard output (or any writer standing for it) whose write errors say where they
-/// happened — "writing the standard output: No space left on device" — so that a full disk
-/// under `> file` gets a line naming what failed. The error's kind is kept: a closed pipe is
-/// still recognised as one.
-pub struct NamedOutput<W: Write>(pub W);
-
-impl<W: Write> NamedOutput<W> {
-    fn named(e: io::Error) -> io::Error {
-        io::Error::new(e.kind(), format!("writing the standard output: {e}"))
-    }
-}
-
-impl<W: Write> Write for NamedOutput<W> {
-    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        self.0.write(buf).map_err(Self::named)
-    }
-
-    fn flush(&mut self) -> io::Result<()> {
-        self.0.flush().map_err(Self::named)
     }
 }

@@ -152,7 +152,7 @@ pub fn write_motion_plot(path: &Path, analysis: &DynamicAnalysis) -> Result<()> 
 /// static and dynamic at each speed, with the limit and the paper's five angles marked.
 pub fn write_fig5_plot(path: &Path, report: &crate::paper::fig5::Fig5Report) -> Result<()> {
     chart::write_svg(path, FIG5_SIZE, |root| {
-        draw_fig5(&root, report)?;
+        draw_fig5(root, report)?;
         Ok(())
     })
 }
