@@ -17,8 +17,8 @@ pub const TEXT_FONT: u32 = 15;
 pub const TICK_FONT: u32 = 14;
 /// [`TEXT_FONT`] as the SVG's pixels (the em box a line of text takes).
 pub const TEXT_PX: f64 = TEXT_FONT as f64 / 1.24;
-/// The margin round every chart (px).
-pub const MARGIN: u32 = 12;
+/// The margin round every chart (px): room for half of the last x tick label.
+pub const MARGIN: u32 = 16;
 /// The x axis's label area: ticks and the axis description (px).
 pub const X_LABEL_AREA: u32 = 44;
 /// The y axis's label area for ticks up to seven characters (px).

@@ -354,9 +354,10 @@ fn frame_layout(
 }
 
 /// Places the load's text beside its box, and each joint's name beside the joint, off the
-/// links: first tried on the perpendicular to the joint's two links on the side away from the
-/// body's centre, then turned step by step round the joint and moved out until the box
-/// crosses no line, no joint, the load and no other label.
+/// links: first tried outside the angle the joint's two links make (for a straight joint, on
+/// the perpendicular on the side away from the body's centre), then turned step by step
+/// round the joint and moved out until the box crosses no line, no joint, the load and no
+/// other label.
 fn place_labels(layout: &mut Layout) {
     let lines = layout.lines();
     let area = layout.area;
@@ -430,10 +431,20 @@ fn place_labels(layout: &mut Layout) {
             } else {
                 unit(sum)
             };
-            let mut normal = (-along.1, along.0);
-            if normal.0 * (p.0 - centre.0) + normal.1 * (p.1 - centre.1) < 0.0 {
-                normal = (-normal.0, -normal.1);
-            }
+            // Outside the angle the two links make (a knee's label in front of a bent knee):
+            // d_in − d_out points away from both neighbours. A joint nearly straight has no
+            // outside; there the perpendicular on the side away from the joints' centre.
+            let outside = (d_in.0 - d_out.0, d_in.1 - d_out.1);
+            let normal = if outside.0.hypot(outside.1) > 0.3 {
+                unit(outside)
+            } else {
+                let n = (-along.1, along.0);
+                if n.0 * (p.0 - centre.0) + n.1 * (p.1 - centre.1) < 0.0 {
+                    (-n.0, -n.1)
+                } else {
+                    n
+                }
+            };
             let text = joint.label();
             let (w, h) = (text_width(text), TEXT_PX);
             let place = |dir: Px, gap: f64| {
