@@ -1,6 +1,7 @@
 //! The figures README.md quotes from a run, checked against what the current tree prints:
-//! Table 3's summary, Fig. 5's table and peaks, and the model-against-engine table with the
-//! seeded faults' range. A change to the model that moves one fails here until README is
+//! Table 3's summary and the ranges its findings quote, Fig. 5's table and peaks, and the model-against-engine table with the
+//! seeded faults' range, and the constraint probe's convergence in dt (observed orders and
+//! Richardson extrapolations). A change to the model that moves one fails here until README is
 //! updated with the command's new output (the speed table is the machine's, not the tree's,
 //! and lives in BENCHMARKS.md).
 
@@ -52,6 +53,62 @@ fn readme_table3_summary_is_what_reproduce_table3_prints() {
         assert_eq!(
             row, &expected,
             "README's Table 3 summary: run `reproduce table3`"
+        );
+    }
+}
+
+/// The smallest and largest `key` over the readings of the Table 3 `rows` (of `sex`, or both).
+fn table3_range(report: &Value, rows: &[u64], sex: Option<&str>, key: &str) -> (f64, f64) {
+    report["entries"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|e| rows.contains(&e["row"].as_u64().unwrap()))
+        .filter(|e| sex.is_none_or(|s| e["sex"] == s))
+        .flat_map(|e| e["readings"].as_array().unwrap())
+        .map(|r| r[key].as_f64().unwrap())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| {
+            (a.0.min(v), a.1.max(v))
+        })
+}
+
+#[test]
+fn readme_table3_ranges_are_what_reproduce_table3_prints() {
+    let report = json(&["reproduce", "table3", "--json"]);
+    // The findings are a bulleted list: its lines joined as a renderer joins them.
+    let readme = readme().split_whitespace().collect::<Vec<_>>().join(" ");
+    let ratios = |rows: &[u64]| {
+        let (lo, hi) = table3_range(&report, rows, None, "ratio");
+        format!("{lo:.2}–{hi:.2}")
+    };
+    let paper = |sex: &str| {
+        report["entries"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["row"] == 5 && e["sex"] == sex)
+            .map(|e| e["paper"].as_f64().unwrap())
+            .unwrap()
+    };
+    let loads = |sex: &str| {
+        let (lo, hi) = table3_range(&report, &[5], Some(sex), "max_load");
+        format!("{sex} {lo:.0}–{hi:.0} N against {:.1} N", paper(sex))
+    };
+    for quoted in [
+        format!(
+            "Rows 1 to 4 come within {} of the paper under every reading",
+            ratios(&[1, 2, 3, 4])
+        ),
+        format!(
+            "(row 2, the least certain of docs/model.md's reading, within {}; row 4 within {})",
+            ratios(&[2]),
+            ratios(&[4])
+        ),
+        format!("({}; {})", loads("male"), loads("female")),
+    ] {
+        assert!(
+            readme.contains(&quoted),
+            "README's Table 3 findings: expected {quoted:?} (run `reproduce table3`)"
         );
     }
 }
@@ -143,4 +200,50 @@ fn readme_validation_table_and_fault_range_are_what_validate_prints() {
         readme.replace('\n', " ").contains(&quoted),
         "README's fault range: expected {quoted:?}"
     );
+    assert_eq!(
+        readme_convergence(&readme),
+        convergence_sentence(&report),
+        "README's convergence of the constraint probe: run `validate --faults`"
+    );
+}
+
+/// README's sentence on the constraint probe's convergence in dt, as one line.
+fn readme_convergence(readme: &str) -> String {
+    let flat = readme.replace('\n', " ");
+    let start = flat
+        .find("The constraint probe's observed order on")
+        .expect("README quotes the constraint probe's observed order");
+    let end = start + flat[start..].find(" relative.").expect("sentence ends") + " relative.".len();
+    flat[start..end].to_string()
+}
+
+/// The same sentence made from the run's convergence records, in README's rounding: the
+/// observed order of the worst relative error to two decimals, its Richardson extrapolation to
+/// dt → 0 to two significant digits, one figure per convergence case in the report's order.
+fn convergence_sentence(report: &Value) -> String {
+    let cases = report["convergence"].as_array().unwrap();
+    let figures = |key: &str, f: &dyn Fn(f64) -> String| {
+        let each: Vec<String> = cases
+            .iter()
+            .map(|c| f(c["relative_error"][key].as_f64().expect(key)))
+            .collect();
+        let (last, rest) = each.split_last().expect("at least one convergence case");
+        if rest.is_empty() {
+            last.clone()
+        } else {
+            format!("{} and {last}", rest.join(", "))
+        }
+    };
+    format!(
+        "The constraint probe's observed order on the {} motions is {}, the discrepancy \
+         extrapolated to dt → 0 at {} relative.",
+        match cases.len() {
+            1 => "one".to_string(),
+            2 => "two".to_string(),
+            3 => "three".to_string(),
+            n => n.to_string(),
+        },
+        figures("observed_order", &|v| format!("{v:.2}")),
+        figures("extrapolated", &|v| format!("{v:.1e}")),
+    )
 }

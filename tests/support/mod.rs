@@ -44,21 +44,21 @@ pub fn rejected(args: &[&str]) -> String {
 /// The exit code of an I/O or environment failure (a write that failed, a full disk).
 pub const IO_FAILURE: i32 = 3;
 
-/// Runs a command whose output cannot be written and returns its stderr: exit code
-/// [`IO_FAILURE`], one line, no panic.
+/// Runs `sagittal ARGS`, whose output cannot be written: see [`io_failure`].
 pub fn failed_io(args: &[&str]) -> String {
-    let out = sagittal()
-        .args(args)
-        .assert()
-        .code(IO_FAILURE)
-        .get_output()
-        .clone();
+    io_failure(sagittal().args(args))
+}
+
+/// Runs `cmd`, which must fail on I/O: exit code [`IO_FAILURE`], one line on stderr, no panic.
+/// Returns that line.
+pub fn io_failure(cmd: &mut Command) -> String {
+    let out = cmd.assert().code(IO_FAILURE).get_output().clone();
     let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(!stderr.contains("panicked"), "panic on {args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "panic: {stderr}");
     assert_eq!(
         stderr.trim_end().lines().count(),
         1,
-        "{args:?}: not one line: {stderr}"
+        "not one line: {stderr}"
     );
     stderr
 }

@@ -385,13 +385,11 @@ impl ReportDir {
     /// Writes `files` (name, contents) and the marker into the temporary directory, syncs
     /// them, and swaps the directory in for `--out`.
     pub fn commit(self, files: &[(&str, Vec<u8>)]) -> Result<()> {
-        let unwritable = |e: io::Error| {
-            ModelError::new(
-                "--out",
-                self.shown.display(),
-                format!("a writable directory ({e})"),
-            )
-        };
+        // The path was checked before the run: a write, sync or rename that fails now is an
+        // I/O failure (a full disk, a vanished directory), not bad input — the io::Error stays
+        // in the chain, which is what gives it its exit code.
+        let unwritable =
+            |e: io::Error| anyhow::Error::new(e).context(format!("--out {}", self.shown.display()));
         let mut marker = format!("{MARKER_HEADER}\n");
         for (name, bytes) in files {
             write_synced(&self.temp.0.join(name), bytes).map_err(unwritable)?;

@@ -2,9 +2,11 @@
 //! SVG pictures. No parsing and no mechanics: every number comes from `sagittal_model`.
 
 pub mod case;
+pub mod chart;
 pub mod critical;
 pub mod dynamic_case;
 pub mod figure;
 pub mod number;
 pub mod part;
 pub mod static_case;
+pub mod stick;
