@@ -265,16 +265,9 @@ fn a_failed_write_is_an_io_failure_naming_the_path() {
         "--duration",
         "1",
     ];
-    for (args, option) in [(
-        [&["dynamic"][..], &lift, &["--csv", "/dev/full"]].concat(),
-        "--csv",
-    )] {
-        let stderr = failed_io(&args);
-        assert!(
-            stderr.contains(&format!("{option} /dev/full")),
-            "{args:?}: {stderr}"
-        );
-    }
+    let args = [&["dynamic"][..], &lift, &["--csv", "/dev/full"]].concat();
+    let stderr = failed_io(&args);
+    assert!(stderr.contains("--csv /dev/full"), "{args:?}: {stderr}");
     // The same refusal of a value is still bad input.
     rejected(&[
         "static",
