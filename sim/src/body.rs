@@ -6,7 +6,7 @@ use crate::chain::Chain;
 use crate::error::SimError;
 use crate::l5s1::L5S1Stress;
 use crate::motion::{Between, ChainSample};
-use crate::replay::{Followed, Torques};
+use crate::replay::{Feedback, Followed, Torques};
 use crate::report::ProbeReport;
 use crate::settings::{ProbeKind, ProbeSettings};
 use crate::{constraint, inverse, replay, InstantLoads};
@@ -135,6 +135,33 @@ pub fn replay_body_along(
         &chain,
         &chain_motion(motion),
         Torques::Exact(&row),
+        settings,
+    )
+}
+
+/// The stabilised replay ([`replay::probe_tracking`]) of `motion` on `body` with `load`
+/// newtons in the hands: driven by the joint moments `torques` at every step (N·m, ankle to
+/// wrist) plus `feedback` on the prescribed state from `trajectory`; it reports at the
+/// instants of `motion`, with the feedback torque each instant's state calls for.
+pub fn track_body_along(
+    body: &Body,
+    load: f64,
+    motion: &[(f64, LinkMotion)],
+    torques: &dyn Fn(f64) -> [f64; JOINT_COUNT],
+    trajectory: &dyn Fn(f64) -> LinkMotion,
+    feedback: Feedback,
+    settings: &ProbeSettings,
+) -> Result<ProbeReport<BodyReplay>, SimError> {
+    settings.validate()?;
+    let chain = Chain::from_body(body, load)?;
+    let row = |t: f64| torques(t).to_vec();
+    let reference = |t: f64| ChainSample::from_link_motion(t, &trajectory(t));
+    replay::probe_tracking(
+        &chain,
+        &chain_motion(motion),
+        Torques::Exact(&row),
+        &reference,
+        feedback,
         settings,
     )
 }

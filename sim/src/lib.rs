@@ -29,12 +29,14 @@ pub mod settings;
 mod world;
 
 pub use body::{
-    probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay,
+    probe_body, probe_body_along, replay_body, replay_body_along, track_body_along, BodyLoads,
+    BodyReplay,
 };
 pub use chain::{BaseShape, Chain, LinkSpec};
 pub use error::SimError;
 pub use l5s1::L5S1Stress;
 pub use motion::{Between, ChainSample};
+pub use replay::Feedback;
 pub use report::{Health, ProbeMetadata, ProbeReport};
 pub use settings::{ProbeKind, ProbeSettings, MAX_ITERATIONS};
 

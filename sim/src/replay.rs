@@ -47,13 +47,15 @@ pub struct Feedback {
 }
 
 impl Feedback {
-    /// ωn = 20 rad/s, ζ = 1. How they were chosen: ωn well above the lift's own frequencies
-    /// (a 1 s Slote–Stone lift has its content below 2π rad/s) so the feedback corrects the
-    /// drift within ~0.2 s, and far below the integrator's limit (semi-implicit Euler on
-    /// a PD loop needs 2ζ·ωn·dt < 2 and ωn·dt < 2: 0.04 and 0.02 at dt = 1 ms); critical
-    /// damping so the correction does not overshoot.
+    /// ωn = 60 rad/s, ζ = 1. How they were chosen: ωn well above the lift's own frequencies
+    /// and above the chain's fastest open-loop drift — measured on case study 1 (300 N in the
+    /// hands, trunk to 80°): with ωn = 20 a mode still grew at about 13 /s near the end of the
+    /// lift (1.25° off at t = 1 s), with 60 the whole lift stays within 0.03° at dt = 1 ms —
+    /// and far below the integrator's limit (semi-implicit Euler on a PD loop needs
+    /// 2ζ·ωn·dt < 2 and ωn·dt < 2: 0.48 and 0.24 at dt = 4 ms, the coarsest step `validate`
+    /// runs); critical damping so the correction does not overshoot.
     pub const DEFAULT: Feedback = Feedback {
-        natural_frequency: 20.0,
+        natural_frequency: 60.0,
         damping_ratio: 1.0,
     };
 
@@ -95,6 +97,11 @@ pub struct Followed {
     /// the step that starts at each instant (zero at the first, where the state is exact);
     /// empty without feedback.
     pub feedback_share: Vec<f64>,
+    /// With feedback: per instant, the feedback torque of each joint (N·m, ankle to wrist)
+    /// that the state reached there calls for — the torque the engine needed beyond the
+    /// feed-forward to follow the prescribed motion; zeros at the first instant, where the
+    /// state is the prescribed one. Empty without feedback.
+    pub feedback_torque: Vec<Vec<f64>>,
 }
 
 impl Followed {
@@ -236,6 +243,7 @@ fn replay(
     let mut angle_deviation = Vec::with_capacity(motion.len());
     let mut omega_deviation = Vec::with_capacity(motion.len());
     let mut feedback_share = Vec::new();
+    let mut feedback_torque: Vec<Vec<f64>> = Vec::new();
     let gains: Option<(f64, f64)> = tracking.map(|(_, f)| {
         let w = f.natural_frequency;
         (w * w, 2.0 * f.damping_ratio * w)
@@ -285,6 +293,15 @@ fn replay(
             };
             break 'run;
         }
+        // The feedback torque the state reached here calls for (zero at the start, where the
+        // state is the prescribed one): the torque the engine needed beyond the feed-forward.
+        if let (Some((reference, _)), Some(g)) = (tracking, gains) {
+            feedback_torque.push(if steps > 0 {
+                feedback_torques(&mb, &reference(s.t), g)
+            } else {
+                vec![0.0; n]
+            });
+        }
         samples.push(ChainSample {
             t: s.t,
             angle,
@@ -330,34 +347,12 @@ fn replay(
             let mut largest_fb: f64 = 0.0;
             // The feedback needs M, which rapier factors during a step: none before the first,
             // where the state is the prescribed one and the error zero anyway.
-            if let (Some((reference, _)), Some((kp, kd)), true) = (tracking, gains, steps > 0) {
+            if let (Some((reference, _)), Some(gains), true) = (tracking, gains, steps > 0) {
                 let t = s.t + step as f64 * dt;
-                let r = reference(t);
-                let rel_ref = ChainSample::relative(&r.angle);
-                let rel_ref_w = ChainSample::relative(&r.omega);
-                let angle: Vec<f64> = (0..n)
-                    .map(|i| mb.cw.world.bodies[mb.cw.links[i]].rotation().angle())
-                    .collect();
-                let omega: Vec<f64> = (0..n)
-                    .map(|i| mb.cw.world.bodies[mb.cw.links[i]].angvel())
-                    .collect();
-                let rel = ChainSample::relative(&angle);
-                let rel_w = ChainSample::relative(&omega);
-                let mut wanted = nalgebra::DVector::<f64>::zeros(mb.ndofs);
+                let fb = feedback_torques(&mb, &reference(t), gains);
                 for j in 0..n {
-                    let turn = std::f64::consts::TAU;
-                    // The angle error wrapped to (−π, π]: rapier's rotations are wrapped.
-                    let e = (rel_ref[j] - rel[j] + turn / 2.0).rem_euclid(turn) - turn / 2.0;
-                    wanted[mb.dofs[j].0] = kp * e + kd * (rel_ref_w[j] - rel_w[j]);
-                }
-                // M·x = P⁻¹·L·(U·x) from rapier's factorisation P·M = L·U.
-                let lu = mb.multibody().inv_augmented_mass();
-                let mut fb = lu.l() * (lu.u() * wanted);
-                lu.p().inv_permute_rows(&mut fb);
-                for j in 0..n {
-                    let f = fb[mb.dofs[j].0];
-                    largest_fb = largest_fb.max(f.abs());
-                    row[j] += f;
+                    largest_fb = largest_fb.max(fb[j].abs());
+                    row[j] += fb[j];
                 }
             }
             if tracking.is_some() {
@@ -425,6 +420,39 @@ fn replay(
             angle_deviation,
             omega_deviation,
             feedback_share,
+            feedback_torque,
         }),
     })
+}
+
+/// The feedback joint torques, N·m per joint, that the multibody's present state calls for
+/// against the prescribed state `reference`: M·(kp·e + kd·ė) in the joints' relative angles,
+/// M from rapier's factorisation of its last step (P·M = L·U, so M·x = P⁻¹·L·(U·x)).
+fn feedback_torques(
+    mb: &MultibodyChain,
+    reference: &ChainSample,
+    (kp, kd): (f64, f64),
+) -> Vec<f64> {
+    let n = mb.cw.links.len();
+    let rel_ref = ChainSample::relative(&reference.angle);
+    let rel_ref_w = ChainSample::relative(&reference.omega);
+    let angle: Vec<f64> = (0..n)
+        .map(|i| mb.cw.world.bodies[mb.cw.links[i]].rotation().angle())
+        .collect();
+    let omega: Vec<f64> = (0..n)
+        .map(|i| mb.cw.world.bodies[mb.cw.links[i]].angvel())
+        .collect();
+    let rel = ChainSample::relative(&angle);
+    let rel_w = ChainSample::relative(&omega);
+    let mut wanted = nalgebra::DVector::<f64>::zeros(mb.ndofs);
+    let turn = std::f64::consts::TAU;
+    for j in 0..n {
+        // The angle error wrapped to (−π, π]: rapier's rotations are wrapped.
+        let e = (rel_ref[j] - rel[j] + turn / 2.0).rem_euclid(turn) - turn / 2.0;
+        wanted[mb.dofs[j].0] = kp * e + kd * (rel_ref_w[j] - rel_w[j]);
+    }
+    let lu = mb.multibody().inv_augmented_mass();
+    let mut fb = lu.l() * (lu.u() * wanted);
+    lu.p().inv_permute_rows(&mut fb);
+    (0..n).map(|j| fb[mb.dofs[j].0]).collect()
 }

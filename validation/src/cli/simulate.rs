@@ -5,7 +5,7 @@ use std::str::FromStr;
 
 use clap::Args;
 use sagittal_model::ModelError;
-use sagittal_sim::{ProbeKind, ProbeSettings, SimError};
+use sagittal_sim::{Feedback, ProbeKind, ProbeSettings, SimError};
 
 use crate::cli::inputs::parse_number;
 use crate::cli::{BodyArgs, ChoiceArgs, DynamicChoiceArgs, MotionArgs, OutputArgs};
@@ -35,6 +35,21 @@ pub struct SimulateArgs {
     /// 1e-6): it refuses (exit code 1) if the loads still change by more at 64000 iterations.
     #[arg(long, value_name = "REL", allow_hyphen_values = true)]
     pub tolerance: Option<String>,
+
+    /// The replay's torques: `inverse` (default: the inverse probe's joint moments, open
+    /// loop) or `model` (the model's joint moments plus PD feedback on the motion, the
+    /// stabilised replay of `validate`'s replay-motion section; the moments printed are what
+    /// the engine needed: the model's plus the feedback).
+    #[arg(long, value_name = "SOURCE")]
+    pub feed_forward: Option<String>,
+
+    /// The stabilised replay's feedback frequency ωn, rad/s (default 60).
+    #[arg(long, value_name = "RAD/S", allow_hyphen_values = true)]
+    pub natural_frequency: Option<String>,
+
+    /// The stabilised replay's damping ratio ζ (default 1).
+    #[arg(long, value_name = "ZETA", allow_hyphen_values = true)]
+    pub damping_ratio: Option<String>,
 
     #[command(flatten)]
     pub body: BodyArgs,
@@ -155,4 +170,64 @@ pub fn probe_settings(
     }
     let settings = settings.validate().map_err(option_error)?;
     Ok((kind, settings))
+}
+
+/// The stabilised replay's feedback from the command line, checked: `None` for any other run
+/// (the open-loop replay, the other probes); feedback options without `--feed-forward model`
+/// are refused rather than ignored.
+pub fn replay_feedback(
+    kind: ProbeKind,
+    feed_forward: Option<&str>,
+    natural_frequency: Option<&str>,
+    damping_ratio: Option<&str>,
+) -> Result<Option<Feedback>, ModelError> {
+    let tracking = match feed_forward.map(str::trim) {
+        None | Some("inverse") => false,
+        Some("model") => true,
+        Some(other) => {
+            return Err(ModelError::new(
+                "--feed-forward",
+                format!("'{other}'"),
+                "inverse or model",
+            ))
+        }
+    };
+    if tracking && kind != ProbeKind::Replay {
+        return Err(ModelError::new(
+            "--feed-forward",
+            "model",
+            "no value: only the replay probe takes torques",
+        ));
+    }
+    if !tracking {
+        for (option, value) in [
+            ("--natural-frequency", natural_frequency),
+            ("--damping-ratio", damping_ratio),
+        ] {
+            if let Some(v) = value {
+                return Err(ModelError::new(
+                    option,
+                    v,
+                    "no value without --probe replay --feed-forward model (the stabilised replay)",
+                ));
+            }
+        }
+        return Ok(None);
+    }
+    let mut feedback = Feedback::DEFAULT;
+    if let Some(v) = natural_frequency {
+        feedback.natural_frequency = parse_number("--natural-frequency", v)?;
+    }
+    if let Some(v) = damping_ratio {
+        feedback.damping_ratio = parse_number("--damping-ratio", v)?;
+    }
+    let feedback = feedback.validate().map_err(|e| match e {
+        SimError::Invalid {
+            field,
+            value,
+            expected,
+        } => ModelError::new(format!("--{}", field.replace(' ', "-")), value, expected),
+        SimError::Model(e) => e,
+    })?;
+    Ok(Some(feedback))
 }

@@ -31,8 +31,10 @@ use serde::Serialize;
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
-use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, SimulateArgs};
-use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
+use crate::cli::simulate::{
+    check_probe_steps, option_error, probe_settings, replay_feedback, SimulateArgs,
+};
+use crate::crosscheck::probe::{run_probe, run_tracking_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
 use crate::finite::check_output;
 use crate::report::dynamic_case::DynamicCase;
@@ -168,6 +170,12 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         args.iterations.as_deref(),
         args.tolerance.as_deref(),
     )?;
+    let feedback = replay_feedback(
+        kind,
+        args.feed_forward.as_deref(),
+        args.natural_frequency.as_deref(),
+        args.damping_ratio.as_deref(),
+    )?;
     let body = inputs::body(&args.body, &args.choices, units)?;
     let mut options = inputs::options(&args.choices, units, args.allow_any_posture)?;
     options.formulation = inputs::formulation(args.dynamics.formulation);
@@ -175,6 +183,14 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     let pelvis_fraction = inputs::pelvis_fraction(&args.choices)?;
 
     if let Some(text) = &args.posture {
+        if feedback.is_some() {
+            return Err(ModelError::new(
+                "--feed-forward",
+                "model",
+                "a motion (--from/--to or --motion): the stabilised replay follows one",
+            )
+            .into());
+        }
         let posture = inputs::posture(text)?;
         let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
         let states = [(0.0, LinkMotion::at_rest(link_angles))];
@@ -226,8 +242,19 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
             .motion
             .link_motion(t, options.trunk_split, lengths.pelvis, lengths.torso)
     };
-    let run = run_probe(kind, &body, load, &states, Some(&trajectory), &settings)
-        .map_err(option_error)?;
+    let run = match feedback {
+        Some(feedback) => run_tracking_probe(
+            &body,
+            load,
+            &states,
+            &trajectory,
+            &options,
+            feedback,
+            &settings,
+        ),
+        None => run_probe(kind, &body, load, &states, Some(&trajectory), &settings),
+    }
+    .map_err(option_error)?;
     let Some(loads) = &run.loads else {
         return report_failure(&run, args.output.json, out);
     };

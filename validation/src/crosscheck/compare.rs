@@ -7,11 +7,11 @@
 use sagittal_model::motion_analysis::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
-    probe_body_along, replay_body, replay_body_along, Health, ProbeKind, ProbeMetadata,
-    ProbeSettings,
+    probe_body_along, replay_body, replay_body_along, track_body_along, Feedback, Health,
+    ProbeKind, ProbeMetadata, ProbeSettings,
 };
 
-use crate::crosscheck::metrics::{channel_values, CaseSeries, ChannelValues};
+use crate::crosscheck::metrics::{channel_values, CaseSeries, ChannelValues, Quantity};
 use crate::crosscheck::strategies::CaseSpec;
 
 /// The model's channel values at each state.
@@ -102,6 +102,7 @@ pub fn compare_case(
         t: states.iter().map(|s| s.0).collect(),
         model,
         engine,
+        only: None,
     });
     let peak_omega = states
         .iter()
@@ -149,6 +150,71 @@ pub fn replay_deviation(
         Some(f) => Ok(f.max_angle_deviation()),
         None => Err(r.health),
     })
+}
+
+/// The stabilised replay of a motion case driven by the *model's* joint moments (under
+/// `options`, which may carry a fault) at every step, with `feedback` on the prescribed
+/// motion: what the engine needed beyond the model's torques to follow the motion.
+#[derive(Debug, Clone)]
+pub struct ReplayTracking {
+    /// The joint moments only: the model's, and the engine's — the model's plus the feedback
+    /// torque each instant's state calls for, the torque rapier needed to follow the motion.
+    pub series: CaseSeries,
+    /// rad: max over links and instants of |θ followed − θ prescribed|.
+    pub angle_deviation: f64,
+}
+
+/// Runs [`ReplayTracking`] on a motion case at `settings`; `Err(health)` when the replay
+/// failed (diverged, non-finite), `Err` outright for a static case or bad input.
+pub fn replay_tracking(
+    spec: &CaseSpec,
+    options: &Options,
+    feedback: Feedback,
+    settings: &ProbeSettings,
+) -> anyhow::Result<Result<ReplayTracking, Health>> {
+    let body = spec.body()?;
+    let states = spec.states(&body)?;
+    let Some(trajectory) = spec.trajectory(&body)? else {
+        anyhow::bail!("the replay follows a motion: a static case has none");
+    };
+    let model = model_values(&body, &states, spec.load, options)?;
+    // A model error at some step is a NaN row, which the replay reports as its health.
+    let at = |t: f64| {
+        analyse_states(&body, &[(t, trajectory(t))], spec.load, options)
+            .map_or([f64::NAN; 7], |a| a.instants[0].evaluation.loads.moment)
+    };
+    let r = track_body_along(
+        &body,
+        spec.load,
+        &states,
+        &at,
+        &*trajectory,
+        feedback,
+        settings,
+    )?;
+    let Some(followed) = r.output else {
+        return Ok(Err(r.health));
+    };
+    let engine = model
+        .iter()
+        .zip(&followed.feedback_torque)
+        .map(|(m, fb)| {
+            let mut e = *m;
+            for (j, f) in fb.iter().enumerate() {
+                e[3 * j + 2] += f;
+            }
+            e
+        })
+        .collect();
+    Ok(Ok(ReplayTracking {
+        series: CaseSeries {
+            t: states.iter().map(|s| s.0).collect(),
+            model,
+            engine,
+            only: Some(Quantity::Moment),
+        },
+        angle_deviation: followed.max_angle_deviation(),
+    }))
 }
 
 /// The case a sweep runs at refinement `r` of `base_step`, and the probe's dt there: a motion
@@ -232,6 +298,7 @@ pub fn dt_sweep(
                             .filter(|(i, _)| pick(i))
                             .map(|x| *x.1)
                             .collect(),
+                        only: None,
                     })
                 }
             };

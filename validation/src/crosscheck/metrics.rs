@@ -19,7 +19,7 @@ pub const COMPRESSION: usize = 3 * 7;
 pub const SHEAR: usize = 3 * 7 + 1;
 
 /// The quantity a channel carries.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Quantity {
     Fx,
@@ -140,9 +140,19 @@ pub struct CaseSeries {
     pub t: Vec<f64>,
     pub model: Vec<ChannelValues>,
     pub engine: Vec<ChannelValues>,
+    /// The one quantity the engine measured, when it measured one only (the replay measures
+    /// the joint moments it needed, no forces); `None`: every channel. The other channels
+    /// carry no error and appear in no figure.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub only: Option<Quantity>,
 }
 
 impl CaseSeries {
+    /// Whether the engine measured channel `i`.
+    pub fn measures(&self, i: usize) -> bool {
+        self.only.is_none_or(|q| Channel::all()[i].quantity == q)
+    }
+
     /// Per class, the case's largest |model value|: the scale of its relative errors.
     fn class_scales(&self) -> [f64; 3] {
         let channels = Channel::all();
@@ -163,7 +173,7 @@ impl CaseSeries {
         let channels = Channel::all();
         let mut out = [0.0f64; CHANNELS];
         for (m, e) in self.model.iter().zip(&self.engine) {
-            for i in 0..CHANNELS {
+            for i in (0..CHANNELS).filter(|&i| self.measures(i)) {
                 let scale = scales[channels[i].quantity.class().index()];
                 let err = (e[i] - m[i]).abs();
                 // A class that is zero throughout (no load anywhere) has no relative scale:
@@ -188,7 +198,7 @@ impl CaseSeries {
         let channels = Channel::all();
         let mut worst: Option<(usize, usize, f64)> = None;
         for (k, (m, e)) in self.model.iter().zip(&self.engine).enumerate() {
-            for i in 0..CHANNELS {
+            for i in (0..CHANNELS).filter(|&i| self.measures(i)) {
                 let scale = scales[channels[i].quantity.class().index()];
                 let err = (e[i] - m[i]).abs();
                 let rel = if scale > 0.0 {
@@ -253,7 +263,9 @@ pub struct ChannelStats {
 pub fn channel_stats(cases: &[CaseSeries]) -> Vec<ChannelStats> {
     let channels = Channel::all();
     let relative: Vec<ChannelValues> = cases.iter().map(|c| c.relative_errors()).collect();
+    // The channels every case measured (all of them but for the replay's moments-only series).
     (0..CHANNELS)
+        .filter(|&i| cases.iter().all(|c| c.measures(i)))
         .map(|i| {
             let mut n = 0usize;
             let (mut sum_sq, mut sum_sq_model) = (0.0f64, 0.0f64);
@@ -437,11 +449,13 @@ mod tests {
             t: vec![0.0, 0.5, 1.0],
             model: vec![row(|_| 1.0), row(|_| 2.0), row(|_| 3.0)],
             engine: vec![row(|_| 1.1), row(|_| 1.8), row(|_| 2.9)],
+            only: None,
         };
         let b = CaseSeries {
             t: vec![0.0],
             model: vec![row(|_| 10.0)],
             engine: vec![row(|_| 10.0)],
+            only: None,
         };
         let stats = channel_stats(&[a, b]);
         let s = &stats[5];
@@ -473,6 +487,7 @@ mod tests {
             t: vec![0.0],
             model: vec![model],
             engine: vec![engine],
+            only: None,
         };
         let r = c.relative_errors();
         assert!((r[0] - 0.01).abs() < 1e-15);
@@ -487,6 +502,7 @@ mod tests {
             t: vec![0.0, 1.0],
             model: vec![row(|_| 0.0), row(|_| 0.0)],
             engine: vec![row(|_| 0.0), row(|_| 1e-3)],
+            only: None,
         };
         let s = &channel_stats(std::slice::from_ref(&c))[0];
         assert_eq!(s.nrms, None);

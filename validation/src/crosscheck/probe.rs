@@ -9,10 +9,13 @@
 use std::fmt::Write as _;
 
 use sagittal_model::links::JOINT_COUNT;
+use sagittal_model::motion_analysis::analyse_states;
+use sagittal_model::Options;
 use sagittal_model::{Body, LinkMotion};
 use sagittal_sim::{
-    probe_body, probe_body_along, replay_body, replay_body_along, BodyLoads, BodyReplay, Health,
-    ProbeKind, ProbeMetadata, ProbeReport, ProbeSettings, SimError,
+    probe_body, probe_body_along, replay_body, replay_body_along, track_body_along, BodyLoads,
+    BodyReplay, Feedback, Health, JointLoad, L5S1Stress, ProbeKind, ProbeMetadata, ProbeReport,
+    ProbeSettings, SimError,
 };
 use serde::Serialize;
 
@@ -110,6 +113,83 @@ pub fn run_probe(
             })
         }
     }
+}
+
+/// Where a stabilised replay's document's numbers come from.
+pub const TRACKING_SOURCES: &str =
+    "joint moments: the stabilised replay (rapier2d) driven by the model's joint moments, each \
+    the model's moment plus the feedback torque rapier needed at the instant to follow the \
+    motion; joint forces: the inverse probe (rapier2d) on the same motion; l5s1: the moment and \
+    force above along the motion's torso orientation, by the sim's erector rule; positions and \
+    link table: the model's geometry";
+
+/// The stabilised replay along `trajectory`, driven by the model's joint moments (under
+/// `options`) at every step plus `feedback` on the prescribed motion, reported at `states`:
+/// each joint's moment is the model's plus the feedback torque the replay's state called for
+/// there — what the engine needed — and the forces the inverse probe's (the replay measures
+/// no forces). The model's moments are those `validate`'s replay-motion section uses.
+pub fn run_tracking_probe(
+    body: &Body,
+    load: f64,
+    states: &[(f64, LinkMotion)],
+    trajectory: &dyn Fn(f64) -> LinkMotion,
+    options: &Options,
+    feedback: Feedback,
+    settings: &ProbeSettings,
+) -> Result<ProbeRun, SimError> {
+    let inverse = probe_body(
+        ProbeKind::Inverse,
+        body,
+        load,
+        states,
+        &ProbeSettings::default_for(ProbeKind::Inverse),
+    )?;
+    let Some(loads) = inverse.output else {
+        return Ok(ProbeRun {
+            metadata: inverse.metadata,
+            health: inverse.health,
+            loads: None,
+            torques_from: None,
+            followed: None,
+        });
+    };
+    let model_moments = |t: f64, m: &LinkMotion| {
+        analyse_states(body, &[(t, *m)], load, options).map_or([f64::NAN; JOINT_COUNT], |a| {
+            a.instants[0].evaluation.loads.moment
+        })
+    };
+    let at = |t: f64| model_moments(t, &trajectory(t));
+    let replay = track_body_along(body, load, states, &at, trajectory, feedback, settings)?;
+    let loads = replay.output.as_ref().map(|f| {
+        loads
+            .iter()
+            .zip(states)
+            .zip(&f.feedback_torque)
+            .map(|((l, (t, m)), fb)| {
+                let ff = model_moments(*t, m);
+                let mut l = *l;
+                for j in 0..JOINT_COUNT {
+                    l.loads.moment[j] = ff[j] + fb[j];
+                }
+                let l5s1 = sagittal_model::Joint::L5S1.index();
+                l.l5s1 = L5S1Stress::from_joint_load(
+                    &JointLoad {
+                        force: l.loads.force[l5s1],
+                        moment: l.loads.moment[l5s1],
+                    },
+                    l.l5s1.torso.y.atan2(l.l5s1.torso.x),
+                );
+                l
+            })
+            .collect()
+    });
+    Ok(ProbeRun {
+        metadata: replay.metadata,
+        health: replay.health,
+        loads,
+        torques_from: Some(inverse.metadata),
+        followed: replay.output,
+    })
 }
 
 #[derive(Debug, Serialize)]
@@ -231,7 +311,8 @@ pub struct ProbeJson {
     pub health: HealthJson,
     /// Where the document's numbers come from.
     pub sources: &'static str,
-    /// The replay's torques: the inverse probe that produced them.
+    /// The replay's torques: the inverse probe that produced them (for the stabilised replay,
+    /// the joint forces).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub torques_from: Option<MetadataJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -243,7 +324,15 @@ impl ProbeJson {
         ProbeJson {
             metadata: MetadataJson::from(&run.metadata),
             health: HealthJson::from(&run.health),
-            sources: SOURCES,
+            sources: if run
+                .followed
+                .as_ref()
+                .is_some_and(|f| !f.feedback_torque.is_empty())
+            {
+                TRACKING_SOURCES
+            } else {
+                SOURCES
+            },
             torques_from: run.torques_from.as_ref().map(MetadataJson::from),
             followed: run.followed.as_ref().map(|f| {
                 f.samples
@@ -299,7 +388,14 @@ impl ProbeJson {
         }
         let _ = writeln!(s, "Probe sampling: {}", m.sampling);
         let _ = writeln!(s, "Sources: {}", self.sources);
-        if let Some(t) = &self.torques_from {
+        if let (Some(t), true) = (&self.torques_from, self.sources == TRACKING_SOURCES) {
+            let _ = writeln!(
+                s,
+                "Replayed torques: the model's joint moments plus PD feedback on the motion; \
+                 joint forces from the {} probe (dt {:e} s)",
+                t.probe, t.dt
+            );
+        } else if let Some(t) = &self.torques_from {
             let _ = writeln!(
                 s,
                 "Replayed torques: the {} probe's joint moments on the same motion (dt {:e} s)",

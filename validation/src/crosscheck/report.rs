@@ -26,6 +26,57 @@ fn cell(text: &str) -> String {
     text.replace('|', "\\|")
 }
 
+/// How the stabilised replay saw a fault, in a few words.
+fn replay_verdict(r: &crate::crosscheck::suite::ReplayFaultJson) -> String {
+    if !r.visible {
+        "not visible (no joint moment changes)".into()
+    } else if r.detected {
+        format!("caught ({:.1e} × tolerance)", r.error_over_tolerance)
+    } else {
+        format!("MISSED ({:.1e} × tolerance)", r.error_over_tolerance)
+    }
+}
+
+/// The stabilised replay's sweep as table rows: the feedback share and the tracking error at
+/// each dt with their observed orders.
+fn replay_convergence_rows(r: &ValidationReport) -> Vec<[String; 5]> {
+    let opt = |v: Option<f64>| v.map(|x| format!("{x:.2}")).unwrap_or("—".into());
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|v| format!("{v:.2e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    r.replay_convergence
+        .iter()
+        .map(|c| {
+            [
+                c.case.clone(),
+                list(&c.feedback_share.engine),
+                opt(c.feedback_share.observed_order),
+                list(&c.tracking_error.engine),
+                opt(c.tracking_error.observed_order),
+            ]
+        })
+        .collect()
+}
+
+const REPLAY_CONVERGENCE_HEADER: [&str; 5] = [
+    "case",
+    "feedback share at dt = 1, 2, 4 ms",
+    "observed order",
+    "tracking error (rad) at dt = 1, 2, 4 ms",
+    "observed order",
+];
+
+const REPLAY_CONVERGENCE_NOTE: &str = "The stabilised replay is driven by the model's joint \
+    moments plus PD feedback on the prescribed motion (ωn = 60 rad/s, ζ = 1, through rapier's \
+    mass matrix). The feedback share is the feedback's largest torque over the case's largest \
+    model joint moment; the tracking error the largest link-angle deviation. With the model \
+    right, all the feedback corrects is rapier's first-order integration error, so both halve \
+    with dt (observed order near 1); an error in the model's moments is a feedback that does \
+    not shrink.";
+
 /// The lines printed on the terminal.
 pub fn summary(r: &ValidationReport) -> String {
     let mut s = String::new();
@@ -45,11 +96,12 @@ pub fn summary(r: &ValidationReport) -> String {
         for f in faults {
             let _ = writeln!(
                 s,
-                "fault {:<32} {} (error {:.2e}, tolerance {:.0e})",
+                "fault {:<32} {} (error {:.2e}, tolerance {:.0e}); replay: {}",
                 f.name,
                 if f.detected { "caught" } else { "MISSED" },
                 f.error,
-                f.tolerance
+                f.tolerance,
+                replay_verdict(&f.replay)
             );
         }
     }
@@ -201,22 +253,37 @@ pub fn markdown(r: &ValidationReport) -> String {
             opt(c.peak_compression.gci, 1)
         );
     }
+    let _ = writeln!(s, "\n## Convergence of the stabilised replay in dt\n");
+    let _ = writeln!(s, "{REPLAY_CONVERGENCE_NOTE}\n");
+    let _ = writeln!(s, "| {} |", REPLAY_CONVERGENCE_HEADER.join(" | "));
+    let _ = writeln!(s, "|---|---|---|---|---|");
+    for row in replay_convergence_rows(r) {
+        let row: Vec<String> = row.iter().map(|c| cell(c)).collect();
+        let _ = writeln!(s, "| {} |", row.join(" | "));
+    }
     if let Some(faults) = &r.faults {
         let _ = writeln!(s, "\n## Seeded faults against the inverse probe\n");
         let _ = writeln!(
             s,
-            "| fault | detected | error | tolerance | shows most in |"
+            "The replay column: the same fault through the replay-motion section (the replay \
+             driven by the faulty model's moments); a fault that changes no joint moment \
+             cannot show in a replay, which measures moments only.\n"
         );
-        let _ = writeln!(s, "|---|---|---|---|---|");
+        let _ = writeln!(
+            s,
+            "| fault | detected | error | tolerance | shows most in | replay |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|");
         for f in faults {
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.2e} | {:.0e} | {} |",
+                "| {} | {} | {:.2e} | {:.0e} | {} | {} |",
                 f.name,
                 if f.detected { "yes" } else { "**no**" },
                 f.error,
                 f.tolerance,
-                cell(&f.worst_case)
+                cell(&f.worst_case),
+                replay_verdict(&f.replay)
             );
         }
     }
@@ -961,6 +1028,14 @@ pub fn html(r: &ValidationReport, plots: &PlotData) -> Result<String> {
         ),
     ));
 
+    let _ = writeln!(s, "<h2>Convergence of the stabilised replay in dt</h2>");
+    let _ = writeln!(s, "<p>{}</p>", escape(REPLAY_CONVERGENCE_NOTE));
+    let rows: Vec<Vec<String>> = replay_convergence_rows(r)
+        .into_iter()
+        .map(|row| row.iter().map(|c| escape(c)).collect())
+        .collect();
+    s.push_str(&table(&REPLAY_CONVERGENCE_HEADER, &rows));
+
     if let Some(faults) = &r.faults {
         let _ = writeln!(s, "<h2>Seeded faults against the inverse probe</h2>");
         let rows: Vec<Vec<String>> = faults
@@ -976,11 +1051,19 @@ pub fn html(r: &ValidationReport, plots: &PlotData) -> Result<String> {
                     format!("{:.2e}", f.error),
                     format!("{:.0e}", f.tolerance),
                     escape(&f.worst_case),
+                    escape(&replay_verdict(&f.replay)),
                 ]
             })
             .collect();
         s.push_str(&table(
-            &["fault", "detected", "error", "tolerance", "shows most in"],
+            &[
+                "fault",
+                "detected",
+                "error",
+                "tolerance",
+                "shows most in",
+                "replay",
+            ],
             &rows,
         ));
     }

@@ -360,6 +360,25 @@ pub fn motion_cases_every(step: f64) -> impl Strategy<Value = CaseSpec> {
     cases(shapes.boxed())
 }
 
+/// Motions of 0.5–4 s sampled every `step` seconds or a little less, for the stabilised
+/// replay: under the rigid trunk split, whose link rates are continuous (see
+/// [`smooth_short_motions`]) — a rate that jumps is a velocity no finite torque follows, and
+/// the feedback that corrects it would not shrink with dt.
+pub fn replay_motions(step: f64) -> impl Strategy<Value = CaseSpec> {
+    let shapes = (postures(), postures(), 0.5..=4.0f64).prop_map(move |(from, to, duration)| {
+        Shape::Motion {
+            from,
+            to,
+            duration,
+            samples: (duration / step).ceil() as usize + 1,
+        }
+    });
+    cases(shapes.boxed()).prop_map(|case| CaseSpec {
+        trunk_split: TrunkSplit::Rigid,
+        ..case
+    })
+}
+
 /// `n` values drawn from `strategy` by a generator seeded with `seed`: the same seed, the same
 /// values, on every machine (ChaCha).
 /// Short motions (0.5–1 s) sampled every 4 ms: fast enough that the constraint probe's dt

@@ -70,6 +70,19 @@ pub mod tolerances {
         solver floor; a model error adds to E(dt) but cancels in the difference";
     /// The constraint-motion sweep, s, finest first.
     pub const SWEEP: [f64; 3] = [1e-3, 2e-3, 4e-3];
+    /// The stabilised replay's feedback (`sagittal_sim::Feedback::DEFAULT`: ωn = 60 rad/s,
+    /// ζ = 1, gains through rapier's mass matrix; chosen and argued in `sim::replay`).
+    pub const REPLAY_FEEDBACK: sagittal_sim::Feedback = sagittal_sim::Feedback::DEFAULT;
+    /// The replay's floor, relative to the case's largest joint moment. The replay has no
+    /// solver iterations (a multibody in reduced coordinates, one LU solve a step), so its
+    /// floor is round-off in the feedback's M·(kp·e + kd·ė): measured below 1e-9 where the
+    /// first-order term vanishes (the chain at rest). 1e-7 leaves two decades for that.
+    pub const REPLAY_FLOOR: f64 = 1e-7;
+    pub const REPLAY_MOTION_RULE: &str = "F(dt) <= 1.5*(F(2dt) - F(dt)) + 1e-7 at dt = 1 ms, F \
+        the feedback's largest torque over the case's largest model joint moment: the replay \
+        is driven by the model's moments, so the feedback carries rapier's first-order \
+        integration error, which halves with dt, plus any error of the model's moments, which \
+        does not and so cancels in the difference";
 }
 
 /// `validate`'s options as given, before they are checked.
@@ -157,6 +170,15 @@ impl SuiteConfig {
     fn constraint_statics(&self) -> usize {
         if self.thorough {
             300
+        } else {
+            4
+        }
+    }
+
+    /// Random motions for the stabilised replay (besides case study 1 at both velocities).
+    fn replay_motions(&self) -> usize {
+        if self.thorough {
+            20
         } else {
             4
         }
@@ -294,6 +316,18 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
             seed.wrapping_add(1),
         ),
     ));
+    // Case study 1 at both velocities and random motions of 0.5–4 s, sampled every 20 ms:
+    // the replay steps at its own dt between samples with the model's moments and the
+    // reference state at every step, so the sampling only sets where it is compared.
+    let mut replay_motion = vec![case_study_1(25.0, 0.02), case_study_1(40.0, 0.02)];
+    replay_motion.extend(random(
+        "random motion",
+        sample(
+            crate::crosscheck::strategies::replay_motions(0.02),
+            config.replay_motions(),
+            seed.wrapping_add(4),
+        ),
+    ));
     let mut constraint_static = table3_cases(&[Sex::Male]);
     constraint_static.extend(random(
         "random static",
@@ -347,6 +381,14 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
             cases: constraint_motion,
             sweep: true,
         },
+        Plan {
+            name: "replay-motion",
+            kind: ProbeKind::Replay,
+            settings: ProbeSettings::fixed(tolerances::SWEEP[0], 1),
+            rule: tolerances::REPLAY_MOTION_RULE,
+            cases: replay_motion,
+            sweep: true,
+        },
     ]
 }
 
@@ -366,6 +408,9 @@ pub struct CaseResult {
     /// from the case and probe settings it was computed with (a shard's part carries them as
     /// text, so the merged report prints what the one run prints).
     reproduce: Option<(String, String)>,
+    /// The replay's largest tracking error (rad) at each dt of the sweep, finest first.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    tracking: Option<Vec<f64>>,
 }
 
 fn peak_compression(values: &[[f64; crate::crosscheck::metrics::CHANNELS]]) -> f64 {
@@ -384,7 +429,50 @@ fn failed(health: String) -> CaseResult {
         sweep_errors: None,
         sweep_peak: None,
         reproduce: None,
+        tracking: None,
     }
+}
+
+/// The stabilised replay of one motion at dt = 1, 2 and 4 ms, driven by the model's joint
+/// moments under `faulty`: the 1 ms feedback share against the first-order bound the sweep
+/// measures (an error of the model's moments is a feedback the halving dt does not shrink).
+fn run_replay_case(case: &CaseSpec, faulty: &Options) -> Result<CaseResult> {
+    let mut series = Vec::new();
+    let mut tracking = Vec::new();
+    for dt in tolerances::SWEEP {
+        match crate::crosscheck::compare::replay_tracking(
+            case,
+            faulty,
+            tolerances::REPLAY_FEEDBACK,
+            &ProbeSettings::fixed(dt, 1),
+        )? {
+            Ok(r) => {
+                tracking.push(r.angle_deviation);
+                series.push(r.series);
+            }
+            Err(h) => return Ok(failed(h.describe())),
+        }
+    }
+    let errors: Vec<f64> = series
+        .iter()
+        .map(|s| s.worst_relative_error(None))
+        .collect();
+    let tolerance = tolerances::FIRST_ORDER_FACTOR * (errors[1] - errors[0]).max(0.0)
+        + tolerances::REPLAY_FLOOR;
+    Ok(CaseResult {
+        relative_error: errors[0],
+        tolerance,
+        series: series.into_iter().next(),
+        health: "ok".into(),
+        sweep_errors: Some(errors),
+        sweep_peak: None,
+        reproduce: Some(reproduce_commands(
+            ProbeKind::Replay,
+            case,
+            &ProbeSettings::fixed(tolerances::SWEEP[0], 1),
+        )),
+        tracking: Some(tracking),
+    })
 }
 
 fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<CaseResult> {
@@ -396,6 +484,9 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         formulation: model_options.formulation,
         ..options
     };
+    if plan.kind == ProbeKind::Replay {
+        return run_replay_case(case, &faulty);
+    }
     if plan.sweep {
         // dt = 1, 2, 4 ms, each run sampled at its own dt, compared at the 4 ms instants.
         let runs = dt_sweep(
@@ -435,6 +526,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
                 &finest,
                 &ProbeSettings::fixed(dt, plan.settings.iterations),
             )),
+            tracking: None,
         });
     }
     let states = case.states(&body)?;
@@ -455,6 +547,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         t: states.iter().map(|s| s.0).collect(),
         model,
         engine,
+        only: None,
     };
     let tolerance = match plan.kind {
         ProbeKind::Inverse => tolerances::INVERSE,
@@ -468,6 +561,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         sweep_errors: None,
         sweep_peak: None,
         reproduce: Some(reproduce_commands(plan.kind, case, &plan.settings)),
+        tracking: None,
     })
 }
 
@@ -521,6 +615,19 @@ fn reproduce_commands(
 ) -> (String, String) {
     let args = spec.to_json().args;
     let case_args = args.split_once(' ').map(|x| x.1).unwrap_or("");
+    if kind == ProbeKind::Replay {
+        // The stabilised replay driven by the model's moments: `simulate` prints the joint
+        // moments the engine needed (feed-forward plus feedback) at each instant.
+        let f = tolerances::REPLAY_FEEDBACK;
+        return (
+            format!("sagittal {args}"),
+            format!(
+                "sagittal simulate --probe replay --feed-forward model --natural-frequency {} \
+                 --damping-ratio {} --dt {} --iterations {} {case_args}",
+                f.natural_frequency, f.damping_ratio, settings.dt, settings.iterations
+            ),
+        );
+    }
     (
         format!("sagittal {args}"),
         format!(
@@ -560,6 +667,16 @@ pub struct ConvergenceJson {
     pub peak_compression: Convergence,
 }
 
+/// The stabilised replay's two discrepancies on one case at dt = 1, 2 and 4 ms.
+#[derive(Debug, Serialize)]
+pub struct ReplayConvergenceJson {
+    pub case: String,
+    /// The feedback's largest torque over the case's largest model joint moment.
+    pub feedback_share: Convergence,
+    /// rad: the largest |θ followed − θ prescribed| of any link.
+    pub tracking_error: Convergence,
+}
+
 #[derive(Debug, Serialize)]
 pub struct FaultJson {
     pub name: String,
@@ -568,6 +685,25 @@ pub struct FaultJson {
     pub error: f64,
     pub tolerance: f64,
     /// The case where it shows most.
+    pub worst_case: String,
+    /// The same fault through the replay-motion section (the replay driven by the faulty
+    /// model's moments).
+    pub replay: ReplayFaultJson,
+}
+
+/// A fault as the stabilised replay sees it. The replay measures joint moments only (the
+/// torques the engine needs to follow the motion): a fault that leaves every joint moment of
+/// the model unchanged — one in the joint forces' use, the compression rule — cannot show in
+/// it, and is caught by the inverse sections alone.
+#[derive(Debug, Serialize)]
+pub struct ReplayFaultJson {
+    /// Whether the fault changes any joint moment of the model on the section's cases.
+    pub visible: bool,
+    /// Whether some case failed its replay-motion rule under the fault (false when not
+    /// visible: nothing was run).
+    pub detected: bool,
+    /// The largest 1 ms feedback share over its case's tolerance (0 when not visible).
+    pub error_over_tolerance: f64,
     pub worst_case: String,
 }
 
@@ -610,6 +746,8 @@ pub struct ValidationReport {
     pub metadata: MetadataJson,
     pub sections: Vec<SectionJson>,
     pub convergence: Vec<ConvergenceJson>,
+    /// The replay-motion section's sweep per case.
+    pub replay_convergence: Vec<ReplayConvergenceJson>,
     pub paper: PaperJson,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub faults: Option<Vec<FaultJson>>,
@@ -726,6 +864,7 @@ pub fn assemble(
     }
     let mut sections = Vec::new();
     let mut convergence_json = Vec::new();
+    let mut replay_convergence = Vec::new();
     let mut worst_series = Vec::new();
     // Engine numbers of the inverse sections, for the faults.
     let mut inverse_cases: Vec<(Labelled, CaseSeries)> = Vec::new();
@@ -776,7 +915,13 @@ pub fn assemble(
                 }
             });
         if let Some(w) = &worst {
-            if let Some(s) = &results[w.index].series {
+            // The plots draw every channel: a moments-only series (the replay's) has none
+            // of the others to draw.
+            if let Some(s) = results[w.index]
+                .series
+                .as_ref()
+                .filter(|s| s.only.is_none())
+            {
                 worst_series.push((plan.name.to_string(), w.label.clone(), s.clone()));
             }
         }
@@ -788,6 +933,13 @@ pub fn assemble(
             }
         }
         for (c, r) in plan.cases.iter().zip(&results) {
+            if let (Some(errors), Some(tracking)) = (&r.sweep_errors, &r.tracking) {
+                replay_convergence.push(ReplayConvergenceJson {
+                    case: c.label.clone(),
+                    feedback_share: convergence(&tolerances::SWEEP, errors, 0.0),
+                    tracking_error: convergence(&tolerances::SWEEP, tracking, 0.0),
+                });
+            }
             if let (Some(errors), Some((peaks, model_peak))) = (&r.sweep_errors, &r.sweep_peak) {
                 convergence_json.push(ConvergenceJson {
                     case: c.label.clone(),
@@ -817,14 +969,22 @@ pub fn assemble(
 
     let faults = if config.faults {
         let started = Instant::now();
-        let f = fault_checks(&inverse_cases)?;
+        let replay_cases = plans
+            .iter()
+            .find(|p| p.kind == ProbeKind::Replay)
+            .map(|p| p.cases.clone())
+            .unwrap_or_default();
+        let f = fault_checks(&inverse_cases, &replay_cases)?;
         timing.push(("faults".into(), started.elapsed().as_secs_f64()));
         Some(f)
     } else {
         None
     };
     let pass = sections.iter().all(|s| s.pass)
-        && faults.as_ref().is_none_or(|f| f.iter().all(|f| f.detected));
+        && faults.as_ref().is_none_or(|f| {
+            f.iter()
+                .all(|f| f.detected && (f.replay.detected || !f.replay.visible))
+        });
     let report = ValidationReport {
         schema: SCHEMA,
         pass,
@@ -853,6 +1013,7 @@ pub fn assemble(
         },
         sections,
         convergence: convergence_json,
+        replay_convergence,
         paper: PaperJson {
             table3: paper::table3()?,
             case_study_1: paper::fig5::report()?,
@@ -888,11 +1049,68 @@ pub fn fault_variants() -> Vec<(String, Options)> {
     v
 }
 
-/// Each fault against the engine numbers of `cases` (the inverse probe's).
-pub fn fault_checks(cases: &[(Labelled, CaseSeries)]) -> Result<Vec<FaultJson>> {
+/// A fault through the replay-motion section: visible when it changes some joint moment of
+/// the model on the cases (bit for bit), and then every case replayed under it.
+fn replay_fault_check(replay_cases: &[Labelled], variant: &Options) -> Result<ReplayFaultJson> {
+    let with = |c: &CaseSpec| Options {
+        fault: variant.fault,
+        formulation: variant.formulation,
+        ..c.options()
+    };
+    let moments_differ = replay_cases
+        .par_iter()
+        .map(|c| -> Result<bool> {
+            let body = c.spec.body()?;
+            let states = c.spec.states(&body)?;
+            let right = model_values(&body, &states, c.spec.load, &c.spec.options())?;
+            let faulty = model_values(&body, &states, c.spec.load, &with(&c.spec))?;
+            Ok(right
+                .iter()
+                .zip(&faulty)
+                .any(|(a, b)| (0..7).any(|j| a[3 * j + 2].to_bits() != b[3 * j + 2].to_bits())))
+        })
+        .collect::<Result<Vec<bool>>>()?;
+    if !moments_differ.iter().any(|&d| d) {
+        return Ok(ReplayFaultJson {
+            visible: false,
+            detected: false,
+            error_over_tolerance: 0.0,
+            worst_case: String::new(),
+        });
+    }
+    let ratios: Vec<f64> = replay_cases
+        .par_iter()
+        .map(|c| -> Result<f64> {
+            let r = run_replay_case(&c.spec, &with(&c.spec))?;
+            Ok(r.relative_error / r.tolerance)
+        })
+        .collect::<Result<_>>()?;
+    let (worst, ratio) =
+        ratios.iter().copied().enumerate().fold(
+            (0, 0.0f64),
+            |acc, (i, e)| if e > acc.1 { (i, e) } else { acc },
+        );
+    Ok(ReplayFaultJson {
+        visible: true,
+        detected: ratio > 1.0,
+        error_over_tolerance: ratio,
+        worst_case: replay_cases
+            .get(worst)
+            .map(|c| c.label.clone())
+            .unwrap_or_default(),
+    })
+}
+
+/// Each fault against the engine numbers of `cases` (the inverse probe's), and through the
+/// stabilised replay of `replay_cases`.
+pub fn fault_checks(
+    cases: &[(Labelled, CaseSeries)],
+    replay_cases: &[Labelled],
+) -> Result<Vec<FaultJson>> {
     fault_variants()
         .into_iter()
         .map(|(name, variant)| {
+            let replay = replay_fault_check(replay_cases, &variant)?;
             let errors: Vec<f64> = cases
                 .par_iter()
                 .map(|(c, engine)| {
@@ -908,6 +1126,7 @@ pub fn fault_checks(cases: &[(Labelled, CaseSeries)]) -> Result<Vec<FaultJson>> 
                         t: engine.t.clone(),
                         model,
                         engine: engine.engine.clone(),
+                        only: None,
                     }
                     .worst_relative_error(None))
                 })
@@ -930,6 +1149,7 @@ pub fn fault_checks(cases: &[(Labelled, CaseSeries)]) -> Result<Vec<FaultJson>> 
                     .get(worst)
                     .map(|c| c.0.label.clone())
                     .unwrap_or_default(),
+                replay,
             })
         })
         .collect()
