@@ -336,3 +336,64 @@ fn bad_probe_settings_are_one_line_naming_the_option_with_exit_code_2() {
     ]);
     assert!(stderr.contains("ankle"), "{stderr}");
 }
+
+/// The stabilised replay's feedback options: a gain that is zero, negative, non-finite or
+/// absurd, a feedback option without the stabilised replay, or the stabilised replay of a
+/// static posture, is one line naming the option, exit code 2; a feedback too weak to hold
+/// the chain is a finding (exit 1) with the replay's health figures, never a NaN.
+#[test]
+fn the_stabilised_replay_refuses_bad_gains_and_reports_a_divergence_as_a_finding() {
+    let tracking = ["--probe", "replay", "--feed-forward", "model"];
+    for (extra, option) in [
+        (vec!["--natural-frequency", "0"], "--natural-frequency"),
+        (vec!["--natural-frequency", "-20"], "--natural-frequency"),
+        (vec!["--natural-frequency", "nan"], "--natural-frequency"),
+        (vec!["--natural-frequency", "1e6"], "--natural-frequency"),
+        (vec!["--damping-ratio", "-1"], "--damping-ratio"),
+        (vec!["--damping-ratio", "inf"], "--damping-ratio"),
+        (vec!["--damping-ratio", "1e9"], "--damping-ratio"),
+    ] {
+        let args = [&["simulate"][..], &tracking, &extra, &STOOP[..]].concat();
+        let stderr = rejected(&args);
+        assert!(stderr.contains(option), "{args:?}: {stderr}");
+    }
+    for args in [
+        [
+            &["simulate", "--probe", "replay", "--natural-frequency", "60"][..],
+            &STOOP[..],
+        ]
+        .concat(),
+        [
+            &["simulate", "--probe", "inverse", "--feed-forward", "model"][..],
+            &STOOP[..],
+        ]
+        .concat(),
+        [
+            &["simulate", "--probe", "replay", "--feed-forward", "torques"][..],
+            &STOOP[..],
+        ]
+        .concat(),
+        [
+            &["simulate"][..],
+            &tracking,
+            &["--posture", "90,90,90,-90,-90,-90"],
+        ]
+        .concat(),
+    ] {
+        rejected(&args);
+    }
+    // ωn = 5 rad/s is below the chain's open-loop drift on this lift: it leaves the motion.
+    let args = [
+        &["simulate"][..],
+        &tracking,
+        &["--natural-frequency", "5"],
+        &STOOP[..],
+        &["--json"],
+    ]
+    .concat();
+    let out = sagittal().args(&args).assert().code(1).get_output().clone();
+    let doc: Value = serde_json::from_slice(&out.stdout).expect("JSON despite the failure");
+    assert_eq!(doc["probe"]["health"]["status"], "diverged");
+    assert!(num(&doc["probe"]["health"]["value"]) > num(&doc["probe"]["health"]["limit"]));
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("NaN"));
+}

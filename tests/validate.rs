@@ -50,9 +50,16 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     assert_eq!(report["metadata"]["seed"], 7);
     assert_eq!(report["metadata"]["precision"], "f64");
     let sections = report["sections"].as_array().unwrap();
-    assert_eq!(sections.len(), 4);
+    assert_eq!(sections.len(), 5);
     for s in sections {
-        assert_eq!(s["channels"].as_array().unwrap().len(), 23, "{}", s["name"]);
+        // The replay measures the joint moments it needed, no forces: seven channels.
+        let channels = if s["name"] == "replay-motion" { 7 } else { 23 };
+        assert_eq!(
+            s["channels"].as_array().unwrap().len(),
+            channels,
+            "{}",
+            s["name"]
+        );
         assert!(
             s["worst_case"]["case"]["args"]
                 .as_str()
@@ -70,6 +77,33 @@ fn the_report_is_complete_reproducible_and_catches_every_fault() {
     for f in faults {
         assert_eq!(f["detected"], true, "{f}");
         assert!(f["error"].as_f64().unwrap() > f["tolerance"].as_f64().unwrap());
+    }
+    // Through the replay too: every fault that changes a joint moment fails the
+    // replay-motion section; those that change none (the compression rule's) cannot show in
+    // a replay, which measures moments only.
+    for f in faults {
+        let replay = &f["replay"];
+        let compression_rule = f["name"].as_str().unwrap().starts_with("compression")
+            || f["name"] == "erector-lever-arm-5.5cm";
+        assert_eq!(replay["visible"], !compression_rule, "{f}");
+        if !compression_rule {
+            assert_eq!(replay["detected"], true, "{f}");
+            assert!(
+                replay["error_over_tolerance"].as_f64().unwrap() > 1.0
+                    || replay["diverged_cases"].as_u64().unwrap() > 0,
+                "{f}"
+            );
+        }
+    }
+    // The replay's sweep: both discrepancies first order in dt on every case (0.8–2.2:
+    // first order, the upper end for the feedback share's coarse pair, see report.md).
+    let replay = report["replay_convergence"].as_array().unwrap();
+    assert!(replay.len() >= 6);
+    for c in replay {
+        for key in ["feedback_share", "tracking_error"] {
+            let p = c[key]["observed_order"].as_f64().unwrap();
+            assert!((0.8..=2.2).contains(&p), "{}: {key} order {p}", c["case"]);
+        }
     }
     // The three faults in the compression rule are among them: the engine's own L5/S1
     // stress catches each.
@@ -268,6 +302,30 @@ fn a_fault_in_the_model_fails_the_report_with_exit_code_1() {
     assert_eq!(pass("inverse-static"), true);
     assert_eq!(pass("inverse-motion"), false);
     assert_eq!(pass("constraint-motion"), false);
+    // The replay driven by the faulty moments needs a feedback that does not shrink with dt.
+    assert_eq!(pass("replay-motion"), false);
+    // The faulted run's reproduce lines carry the fault, so they reproduce its figures.
+    let sections = report["sections"].as_array().unwrap();
+    for s in sections {
+        assert!(
+            s["worst_case"]["model_command"]
+                .as_str()
+                .unwrap()
+                .contains("--inject-fault inertia-omitted"),
+            "{}",
+            s["name"]
+        );
+    }
+    every_reproduce_pair_reproduces(sections);
+    // A fault name the model does not have is bad input there too.
+    let stderr = support::rejected(&[
+        "static",
+        "--posture",
+        "90,90,90,-90,-90,-90",
+        "--inject-fault",
+        "gremlins",
+    ]);
+    assert!(stderr.contains("--inject-fault"), "{stderr}");
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("Overall: FAIL"));
     // An unknown fault is bad input.

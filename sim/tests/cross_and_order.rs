@@ -156,9 +156,16 @@ fn constraint_error_is_first_order_in_dt() {
 /// terms of each step are those of the previous step's end, an |ω|·dt/2 lag), and with the
 /// end samples read on the motion's own continuation (no jerk·dt/6 start artefact) a
 /// second-order share is visible beside it: measured 1.2–1.6 over [`DTS`] at 1000–4000
-/// iterations. The bounds say "at least first order, at most second": 0.8 keeps a probe
-/// whose error stalls (a solver floor, interpolated targets: order ≈ 0) failing, 2.2 one
-/// that converges implausibly fast for a first-order scheme.
+/// iterations. The bounds say "at least first order, at most second", and that is what the
+/// error's form allows, no tighter: with E(dt) = a·dt + b·dt² and a, b of one sign (the lag
+/// and its second-order companion both follow the motion's rates), the ratio of successive
+/// differences (E(4h) − E(2h)) / (E(2h) − E(h)) = (2a + 12b·h) / (a + 3b·h) lies between 2
+/// and 4 whatever the mix, so the observed order lies in [1, 2], and where in it depends on
+/// a/b — on the motion and the iteration count, not on the probe being right. A narrower
+/// band fitted to today's 1.2–1.6 would fail a correct probe on another motion. The 0.2
+/// either side is for the third-order terms and the solver floor; 0.8 keeps a probe whose
+/// error stalls (a solver floor, interpolated targets: order ≈ 0) failing, 2.2 one that
+/// converges implausibly fast for a first-order scheme.
 const CONSTRAINT_ORDER: (f64, f64) = (0.8, 2.2);
 
 #[test]

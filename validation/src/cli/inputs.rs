@@ -3,8 +3,8 @@
 
 use sagittal_model::anthropometry::{Anthropometry, LinkLengths, Percentile, PresetSet, Sex};
 use sagittal_model::{
-    Body, CompressionLimit, Gyration, MassResidual, ModelError, Options, Posture, SegmentChoices,
-    TrunkMassSplit, TrunkSplit,
+    Body, CompressionLimit, Fault, Gyration, MassResidual, ModelError, Options, Posture,
+    SegmentChoices, TrunkMassSplit, TrunkSplit,
 };
 
 use crate::cli::{
@@ -157,8 +157,25 @@ pub fn options(
         },
         limit,
         allow_any_posture,
+        fault: args.inject_fault.as_deref().map(fault).transpose()?,
         ..Options::default()
     })
+}
+
+/// A seeded fault by its name (`Fault::name`).
+fn fault(name: &str) -> Result<Fault, InputError> {
+    Fault::ALL
+        .iter()
+        .copied()
+        .find(|f| f.name() == name.trim())
+        .ok_or_else(|| {
+            let names: Vec<String> = Fault::ALL.iter().map(|f| f.name()).collect();
+            ModelError::new(
+                "--inject-fault",
+                format!("'{name}'"),
+                format!("one of {}", names.join(", ")),
+            )
+        })
 }
 
 /// The body: a percentile preset (50th by default) or weight and stature, with optional

@@ -345,6 +345,11 @@ pub struct ChoiceArgs {
         allow_hyphen_values = true
     )]
     pub limit: String,
+
+    /// A seeded fault switched on in the model (a name from `validate --faults`' list), so
+    /// that the reproduce lines of a `validate --inject-fault` run reproduce it.
+    #[arg(long, value_name = "FAULT", hide = true)]
+    pub inject_fault: Option<String>,
 }
 
 /// How results are printed.

@@ -4,6 +4,7 @@
 //! own (the engine's from its own L5/S1 load and torso orientation). Nothing here computes
 //! mechanics.
 
+use rayon::prelude::*;
 use sagittal_model::motion_analysis::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
@@ -257,8 +258,11 @@ pub fn dt_sweep(
     iterations: usize,
 ) -> anyhow::Result<Vec<(f64, Result<CaseSeries, Health>)>> {
     let body = spec.body()?;
+    // The refinements run in parallel: the finest costs as much as the others together, so a
+    // section of few cases keeps both cores busy; collected in the order given, the figures do
+    // not depend on scheduling.
     refinements
-        .iter()
+        .par_iter()
         .map(|&r| {
             let (refined, dt) = refine(spec, base_step, r);
             let states = refined.states(&body)?;

@@ -30,6 +30,11 @@ fn cell(text: &str) -> String {
 fn replay_verdict(r: &crate::crosscheck::suite::ReplayFaultJson) -> String {
     if !r.visible {
         "not visible (no joint moment changes)".into()
+    } else if r.diverged_cases > 0 {
+        format!(
+            "caught ({} case(s) diverged; elsewhere up to {:.1e} × tolerance)",
+            r.diverged_cases, r.error_over_tolerance
+        )
     } else if r.detected {
         format!("caught ({:.1e} × tolerance)", r.error_over_tolerance)
     } else {

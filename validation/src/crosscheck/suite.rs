@@ -9,10 +9,17 @@
 //! - `constraint-static`: Table 3's male postures and a few random ones, constraint probe;
 //! - `constraint-motion`: the stoop and short random motions, constraint probe at dt = 4, 2
 //!   and 1 ms: the 1 ms figures against a tolerance derived from the measured first-order
-//!   term, and the convergence figures of the sweep.
+//!   term, and the convergence figures of the sweep;
+//! - `replay-motion`: case study 1 at 25 and 40 deg/s and random motions of 0.5–4 s, the
+//!   stabilised replay driven by the *model's* joint moments at dt = 4, 2 and 1 ms: the
+//!   feedback torque the engine needed to follow the motion against a first-order bound
+//!   derived from the sweep (a model error in the moments is feedback that does not shrink
+//!   with dt), and the tracking error's order.
 //!
 //! With `--faults`, every seeded fault of the model and the `literal` formulation are run
-//! against the inverse sections' engine numbers: each must exceed the inverse tolerance.
+//! against the inverse sections' engine numbers: each must exceed the inverse tolerance; and
+//! through the replay-motion section, where each fault that changes a joint moment must fail
+//! it (one that changes none, in the compression rule, cannot show in a replay).
 //!
 //! Cases run in parallel (rayon) and are reduced in case order, so the figures do not depend
 //! on scheduling. The report is written to a temporary directory beside `--out` and renamed
@@ -439,13 +446,20 @@ fn failed(health: String) -> CaseResult {
 fn run_replay_case(case: &CaseSpec, faulty: &Options) -> Result<CaseResult> {
     let mut series = Vec::new();
     let mut tracking = Vec::new();
-    for dt in tolerances::SWEEP {
-        match crate::crosscheck::compare::replay_tracking(
-            case,
-            faulty,
-            tolerances::REPLAY_FEEDBACK,
-            &ProbeSettings::fixed(dt, 1),
-        )? {
+    // The three dt in parallel, collected in order.
+    let runs = tolerances::SWEEP
+        .par_iter()
+        .map(|&dt| {
+            crate::crosscheck::compare::replay_tracking(
+                case,
+                faulty,
+                tolerances::REPLAY_FEEDBACK,
+                &ProbeSettings::fixed(dt, 1),
+            )
+        })
+        .collect::<Result<Vec<_>>>()?;
+    for run in runs {
+        match run {
             Ok(r) => {
                 tracking.push(r.angle_deviation);
                 series.push(r.series);
@@ -470,6 +484,7 @@ fn run_replay_case(case: &CaseSpec, faulty: &Options) -> Result<CaseResult> {
             ProbeKind::Replay,
             case,
             &ProbeSettings::fixed(tolerances::SWEEP[0], 1),
+            faulty,
         )),
         tracking: Some(tracking),
     })
@@ -525,6 +540,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
                 plan.kind,
                 &finest,
                 &ProbeSettings::fixed(dt, plan.settings.iterations),
+                &faulty,
             )),
             tracking: None,
         });
@@ -560,7 +576,7 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
         health: "ok".into(),
         sweep_errors: None,
         sweep_peak: None,
-        reproduce: Some(reproduce_commands(plan.kind, case, &plan.settings)),
+        reproduce: Some(reproduce_commands(plan.kind, case, &plan.settings, &faulty)),
         tracking: None,
     })
 }
@@ -612,8 +628,18 @@ fn reproduce_commands(
     kind: ProbeKind,
     spec: &CaseSpec,
     settings: &ProbeSettings,
+    model: &Options,
 ) -> (String, String) {
-    let args = spec.to_json().args;
+    // The run's fault in the model, as the model's commands take it: a seeded fault by name,
+    // the literal formulation as `dynamic`'s option (at rest it changes nothing).
+    let mut fault = String::new();
+    if let Some(f) = model.fault {
+        fault.push_str(&format!(" --inject-fault {}", f.name()));
+    }
+    if model.formulation == Formulation::Literal && !spec.is_static() {
+        fault.push_str(" --formulation literal");
+    }
+    let args = format!("{}{fault}", spec.to_json().args);
     let case_args = args.split_once(' ').map(|x| x.1).unwrap_or("");
     if kind == ProbeKind::Replay {
         // The stabilised replay driven by the model's moments: `simulate` prints the joint
@@ -628,10 +654,13 @@ fn reproduce_commands(
             ),
         );
     }
+    // The other probes take nothing from the model: their line is the case's alone.
+    let plain = spec.to_json().args;
+    let plain_args = plain.split_once(' ').map(|x| x.1).unwrap_or("");
     (
         format!("sagittal {args}"),
         format!(
-            "sagittal simulate --probe {} --dt {} --iterations {} {case_args}",
+            "sagittal simulate --probe {} --dt {} --iterations {} {plain_args}",
             kind.name(),
             settings.dt,
             settings.iterations
@@ -702,8 +731,12 @@ pub struct ReplayFaultJson {
     /// Whether some case failed its replay-motion rule under the fault (false when not
     /// visible: nothing was run).
     pub detected: bool,
-    /// The largest 1 ms feedback share over its case's tolerance (0 when not visible).
+    /// The largest 1 ms feedback share over its case's tolerance, over the cases whose
+    /// replay ran through (0 when not visible or none did).
     pub error_over_tolerance: f64,
+    /// Cases whose replay left the motion (diverged) under the faulty moments: each is a
+    /// finding of the section, with no share to report.
+    pub diverged_cases: usize,
     pub worst_case: String,
 }
 
@@ -892,7 +925,12 @@ pub fn assemble(
             .map(|c| {
                 let r = &results[c.index];
                 let (model_command, engine_command) = r.reproduce.clone().unwrap_or_else(|| {
-                    reproduce_commands(plan.kind, &plan.cases[c.index].spec, &plan.settings)
+                    reproduce_commands(
+                        plan.kind,
+                        &plan.cases[c.index].spec,
+                        &plan.settings,
+                        &config.model,
+                    )
                 });
                 let worst = r.series.as_ref().and_then(|s| {
                     s.worst_point().map(|(ch, k, rel)| WorstPointJson {
@@ -1075,25 +1113,33 @@ fn replay_fault_check(replay_cases: &[Labelled], variant: &Options) -> Result<Re
             visible: false,
             detected: false,
             error_over_tolerance: 0.0,
+            diverged_cases: 0,
             worst_case: String::new(),
         });
     }
-    let ratios: Vec<f64> = replay_cases
+    // `None`: the replay failed (its result has no series).
+    let ratios: Vec<Option<f64>> = replay_cases
         .par_iter()
-        .map(|c| -> Result<f64> {
+        .map(|c| -> Result<Option<f64>> {
             let r = run_replay_case(&c.spec, &with(&c.spec))?;
-            Ok(r.relative_error / r.tolerance)
+            Ok(r.series.is_some().then(|| r.relative_error / r.tolerance))
         })
         .collect::<Result<_>>()?;
-    let (worst, ratio) =
-        ratios.iter().copied().enumerate().fold(
+    let diverged_cases = ratios.iter().filter(|r| r.is_none()).count();
+    let (worst, ratio) = ratios
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| r.map(|r| (i, r)))
+        .fold(
             (0, 0.0f64),
             |acc, (i, e)| if e > acc.1 { (i, e) } else { acc },
         );
+    let worst = ratios.iter().position(|r| r.is_none()).unwrap_or(worst);
     Ok(ReplayFaultJson {
         visible: true,
-        detected: ratio > 1.0,
+        detected: ratio > 1.0 || diverged_cases > 0,
         error_over_tolerance: ratio,
+        diverged_cases,
         worst_case: replay_cases
             .get(worst)
             .map(|c| c.label.clone())
