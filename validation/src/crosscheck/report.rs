@@ -79,8 +79,9 @@ const REPLAY_CONVERGENCE_NOTE: &str = "The stabilised replay is driven by the mo
     mass matrix). The feedback share is the feedback's largest torque over the case's largest \
     model joint moment; the tracking error the largest link-angle deviation. With the model \
     right, all the feedback corrects is rapier's first-order integration error, so both halve \
-    with dt (observed order near 1); an error in the model's moments is a feedback that does \
-    not shrink.";
+    with dt (observed order near 1; on a fast motion whose 4 ms replay strays tenths of a \
+    radian the coarse pair is outside the asymptotic range and its order reads otherwise); an \
+    error in the model's moments is a feedback that does not shrink.";
 
 /// The lines printed on the terminal.
 pub fn summary(r: &ValidationReport) -> String {

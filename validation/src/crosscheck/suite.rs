@@ -82,10 +82,13 @@ pub mod tolerances {
     pub const REPLAY_FEEDBACK: sagittal_sim::Feedback = sagittal_sim::Feedback::DEFAULT;
     /// The replay's floor, relative to the case's largest joint moment. The replay has no
     /// solver iterations (a multibody in reduced coordinates, one LU solve a step), so its
-    /// floor is round-off in the feedback's M·(kp·e + kd·ė): measured below 1e-9 where the
-    /// first-order term vanishes (the chain at rest). 1e-7 leaves two decades for that.
+    /// floor is round-off in the feedback's M·(kp·e + kd·ė): measured 1.1e-13 where the
+    /// first-order term vanishes (a posture held still for 1 s with 300 N, `simulate --probe
+    /// replay --feed-forward model --from P --to P`). 1e-7 sits far above that and far below
+    /// what any seeded fault leaves (at least 9.8e4 times the bound, README).
     pub const REPLAY_FLOOR: f64 = 1e-7;
-    pub const REPLAY_MOTION_RULE: &str = "F(dt) <= 1.5*(F(2dt) - F(dt)) + 1e-7 at dt = 1 ms, F \
+    pub const REPLAY_MOTION_RULE: &str = "stabilised replay, feedback omega_n = 60 rad/s, \
+        zeta = 1: F(dt) <= 1.5*(F(2dt) - F(dt)) + 1e-7 at dt = 1 ms, F \
         the feedback's largest torque over the case's largest model joint moment: the replay \
         is driven by the model's moments, so the feedback carries rapier's first-order \
         integration error, which halves with dt, plus any error of the model's moments, which \
@@ -1199,4 +1202,18 @@ pub fn fault_checks(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tolerances::*;
+
+    /// The replay section's rule, printed in every report, names the feedback it ran with.
+    #[test]
+    fn the_replay_rule_names_the_feedback_it_runs_with() {
+        let f = REPLAY_FEEDBACK;
+        assert!(REPLAY_MOTION_RULE.contains(&format!("omega_n = {} rad/s", f.natural_frequency)));
+        assert!(REPLAY_MOTION_RULE.contains(&format!("zeta = {}:", f.damping_ratio)));
+        assert!(REPLAY_MOTION_RULE.contains(&format!("+ {REPLAY_FLOOR:e}")));
+    }
 }
