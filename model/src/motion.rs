@@ -15,6 +15,7 @@ use crate::kernels::Kernels;
 use std::f64::consts::TAU;
 
 mod shared_clock;
+pub mod smoothing_spline;
 
 use self::shared_clock::SharedClock;
 use crate::error::ModelError;
@@ -78,7 +79,8 @@ pub fn cycloid_phase(fraction: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// A cubic (or lower-order) piecewise polynomial in csaps' pp form, with its derivatives.
+/// A cubic (or lower-order) piecewise polynomial in pp form (breaks and per-piece
+/// coefficients, highest power first), with its derivatives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PiecewisePolynomial {
     breaks: Vec<f64>,
@@ -87,18 +89,24 @@ pub struct PiecewisePolynomial {
 }
 
 impl PiecewisePolynomial {
+    /// The breaks, the first and last the fitted interval's ends.
+    pub fn breaks(&self) -> &[f64] {
+        &self.breaks
+    }
+
+    /// `coefficients()[k][piece]` multiplies (t − break)^(order − 1 − k).
+    pub fn coefficients(&self) -> &[Vec<f64>] {
+        &self.coefficients
+    }
+
     /// (value, first, second derivative) at `t`, clamped to the fitted interval.
     pub fn state(&self, t: f64) -> (f64, f64, f64) {
         let first = self.breaks[0];
         let last = *self.breaks.last().expect("at least two breaks");
         let t = t.clamp(first, last);
-        let piece = match self.breaks[1..self.breaks.len() - 1]
-            .iter()
-            .position(|&b| t < b)
-        {
-            Some(p) => p,
-            None => self.breaks.len() - 2,
-        };
+        // The piece whose interval holds t, by bisection (a motion file may have 10^5 rows):
+        // the count of interior breaks at or before t; past the last, the last piece.
+        let piece = self.breaks[1..self.breaks.len() - 1].partition_point(|&b| b <= t);
         let x = t - self.breaks[piece];
         let order = self.coefficients.len();
         // Horner's rule on the value and its two derivatives at once.
@@ -134,8 +142,9 @@ pub enum MotionFit {
     /// Each angle follows the Slote–Stone law from its first to its last sample (default).
     #[default]
     SloteStone,
-    /// A cubic smoothing spline through the samples (csaps), for measured data; `smoothing`
-    /// in [0, 1] (0 a straight line, 1 the interpolating spline), `None` chosen by csaps.
+    /// A cubic smoothing spline through the samples (csaps' formulation, solved in linear
+    /// time: `motion::smoothing_spline`), for measured data; `smoothing` in [0, 1] (0 a
+    /// straight line, 1 the interpolating spline), `None` chosen as csaps chooses it.
     Spline { smoothing: Option<f64> },
 }
 
@@ -510,28 +519,7 @@ fn smoothing_spline(
             ));
         }
     }
-    let spline = csaps::CubicSmoothingSpline::new(times, values)
-        .with_optional_smooth(smoothing)
-        .make()
-        .map_err(|e| {
-            ModelError::new(
-                "motion",
-                "the samples",
-                format!("samples a smoothing spline can fit ({e})"),
-            )
-        })?;
-    let pp = spline.spline().expect("made");
-    let breaks = pp.breaks().to_vec();
-    let coeffs = pp.coeffs();
-    let pieces = pp.pieces();
-    let order = pp.order();
-    let coefficients = (0..order)
-        .map(|k| (0..pieces).map(|p| coeffs[[0, k * pieces + p]]).collect())
-        .collect();
-    Ok(PiecewisePolynomial {
-        breaks,
-        coefficients,
-    })
+    smoothing_spline::fit(times, values, smoothing)
 }
 
 /// All eight link states from the input states: the foot at rest, θ3 and θ4 by the split with
