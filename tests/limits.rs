@@ -1,13 +1,19 @@
 //! Bounded memory and time: every size a user sets is refused above its limit (README,
 //! "Limits") before anything is allocated or run — exit code 2, one line with the estimate —
 //! never a "capacity overflow" panic, an allocation abort or a run of hours. Each command has
-//! a time limit, so a regression fails here instead of hanging the suite.
+//! a time limit, so a regression fails here instead of hanging the suite. The worst inputs
+//! that are allowed run within a stated memory and time bound, and a long run says its
+//! estimate before it starts.
 
+#[path = "support/bounded.rs"]
+mod bounded;
 mod support;
 
-use std::io::Write;
+use std::io::{BufRead, Write};
+use std::process::Stdio;
 use std::time::Duration;
 
+use bounded::run_bounded;
 use support::sagittal;
 
 const UPRIGHT: &str = "90,90,90,-90,-90,-90";
@@ -143,4 +149,206 @@ fn diff_inputs_are_read_within_a_limit() {
     assert!(e.contains("bytes"), "{e}");
     let e = refused(&["diff", "/dev/zero", b.to_str().unwrap()]);
     assert!(e.contains("regular file"), "{e}");
+}
+
+/// The address space every allowed input runs in (README, "Limits"). The largest measured
+/// is 270 MB resident (`max-load --dynamic` over a 10^5-row motion); the rest of the gigabyte
+/// is the headroom of virtual over resident memory (thread stacks, the allocator's arenas).
+const MEMORY_BOUND: u64 = 1 << 30;
+
+/// The wall time each worst allowed input is given: they took 3–14 s on the shared two-core
+/// machine under a load average of 5–7, so 60 s holds under four times that load, and a run
+/// that is quadratic where it should be linear (10^5 spline rows took 169 s before its fit
+/// and evaluation became linear) does not fit.
+const TIME_BOUND: Duration = Duration::from_secs(60);
+
+/// Runs `args` under the bounds: exit 0, 1 or 2, in time, no panic, and within the memory.
+fn within_bounds(args: &[&str]) {
+    let run = run_bounded(args, MEMORY_BOUND, TIME_BOUND, false);
+    assert!(
+        !run.timed_out,
+        "{args:?}: still running after {TIME_BOUND:?}"
+    );
+    assert!(
+        matches!(run.code, Some(0..=2)),
+        "{args:?}: exit {:?} (a signal: an allocation past {MEMORY_BOUND} bytes aborts) \
+         after {:?}: {}",
+        run.code,
+        run.elapsed,
+        run.stderr
+    );
+    assert!(!run.stderr.contains("panicked"), "{args:?}: {}", run.stderr);
+}
+
+#[test]
+fn the_most_instants_allowed_run_within_the_bounds() {
+    for command in [
+        &["dynamic"][..],
+        &["max-load", "--dynamic"],
+        &["simulate", "--probe", "inverse"],
+    ] {
+        let args = with(command, &["--samples", "100000", "--json"]);
+        within_bounds(&strs(&args));
+    }
+}
+
+/// A motion file at both limits at once: 10^5 rows (the row limit) of seven 20-digit numbers,
+/// 15 MB (the byte limit is 16 MiB), as CSV and as JSON, fitted by the spline (its worst
+/// fit) and by the Slote–Stone law.
+#[test]
+fn the_largest_motion_file_allowed_runs_within_the_bounds() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("m.csv");
+    let json = dir.path().join("m.json");
+    let mut c = std::io::BufWriter::new(std::fs::File::create(&csv).unwrap());
+    let mut j = std::io::BufWriter::new(std::fs::File::create(&json).unwrap());
+    writeln!(c, "t,theta1,theta2,theta8,theta5,theta6,theta7").unwrap();
+    write!(j, "[").unwrap();
+    for i in 0..100_000 {
+        let t = i as f64 * 1e-3;
+        let a = |k: f64| format!("{:.17}", 90.0 + 10.0 * (t * k).sin());
+        let row = [
+            a(0.1),
+            a(0.2),
+            a(0.3),
+            format!("-{}", a(0.4)),
+            format!("-{}", a(0.5)),
+            format!("-{}", a(0.6)),
+        ];
+        writeln!(c, "{t:.17},{}", row.join(",")).unwrap();
+        let sep = if i == 0 { "" } else { "," };
+        write!(
+            j,
+            "{sep}{{\"t\":{t:.17},\"theta1\":{},\"theta2\":{},\"theta8\":{},\"theta5\":{},\
+             \"theta6\":{},\"theta7\":{}}}",
+            row[0], row[1], row[2], row[3], row[4], row[5]
+        )
+        .unwrap();
+    }
+    write!(j, "]").unwrap();
+    drop((c, j));
+    let bytes = std::fs::metadata(&csv).unwrap().len();
+    assert!(bytes > 14_000_000 && bytes <= 16 << 20, "{bytes} bytes");
+    let csv = csv.to_str().unwrap();
+    let json = json.to_str().unwrap();
+    within_bounds(&[
+        "dynamic",
+        "--motion",
+        csv,
+        "--motion-fit",
+        "spline",
+        "--json",
+    ]);
+    within_bounds(&[
+        "max-load",
+        "--dynamic",
+        "--motion",
+        csv,
+        "--motion-fit",
+        "spline",
+        "--json",
+    ]);
+    within_bounds(&["dynamic", "--motion", json, "--json"]);
+}
+
+/// `critical`'s memory grows with one angle's values, not with the grid (BENCHMARKS.md: 12 MB
+/// at 2°, 23 MB at 1°), and its time is said before it starts (below); the 2° grid with a load
+/// is run here, the finest allowed (about 0.5°) takes minutes.
+#[test]
+fn a_fine_critical_search_runs_within_the_bounds() {
+    within_bounds(&[
+        "critical",
+        "--range",
+        "floor-reach",
+        "--step",
+        "2",
+        "--load",
+        "200",
+        "--json",
+    ]);
+}
+
+/// `diff` at just under its byte limit on both sides: two 60 MB documents of 3.3 × 10^6
+/// numbers each.
+#[test]
+fn the_largest_diff_allowed_runs_within_the_bounds() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.json"), dir.path().join("b.json"));
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&a).unwrap());
+    write!(f, "{{\"x\": [").unwrap();
+    for i in 0..3_300_000u32 {
+        let sep = if i == 0 { "" } else { "," };
+        write!(f, "{sep}{:.15}", f64::from(i) * 1e-7).unwrap();
+    }
+    write!(f, "]}}").unwrap();
+    drop(f);
+    std::fs::copy(&a, &b).unwrap();
+    let bytes = std::fs::metadata(&a).unwrap().len();
+    assert!(bytes > 55_000_000 && bytes <= 64 << 20, "{bytes} bytes");
+    within_bounds(&["diff", a.to_str().unwrap(), b.to_str().unwrap()]);
+}
+
+/// The memory bound is a real one: the same largest motion file's dynamic run in an eighth of
+/// it (128 MiB, less than it needs) fails its allocation, which `within_bounds` would refuse.
+#[test]
+fn the_memory_bound_bites() {
+    let args = with(&["dynamic"], &["--samples", "100000", "--json"]);
+    let run = run_bounded(&strs(&args), MEMORY_BOUND / 8, TIME_BOUND, false);
+    assert_eq!(run.code, None, "ran in 128 MiB: the bound would not bite");
+}
+
+/// The first line of stderr of `args`, read while the command runs (it is then killed): a
+/// long run's estimate comes before its work.
+fn first_stderr_line(args: &[&str]) -> String {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let stderr = child.stderr.take().unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let _ = std::io::BufReader::new(stderr).read_line(&mut line);
+        let _ = tx.send(line);
+    });
+    // Parsing and the estimate take milliseconds; the runs below take tens of seconds.
+    let line = rx.recv_timeout(Duration::from_secs(5)).unwrap_or_default();
+    let _ = child.kill();
+    let _ = child.wait();
+    line
+}
+
+#[test]
+fn a_long_run_says_its_estimate_before_it_starts() {
+    // The 1° grid: 21–38 s measured (BENCHMARKS.md).
+    let line = first_stderr_line(&["critical", "--range", "floor-reach", "--step", "1"]);
+    assert!(
+        line.starts_with(
+            "critical: 5.74e12 grid postures (the bound-pruned search); expected \
+                          to take tens of seconds"
+        ),
+        "{line:?}"
+    );
+    let line = first_stderr_line(&[
+        "critical",
+        "--range",
+        "floor-reach",
+        "--step",
+        "2",
+        "--exhaustive",
+    ]);
+    assert!(
+        line.contains("the exhaustive sweep") && line.contains("tens of minutes"),
+        "{line:?}"
+    );
+    // 2 s at dt = 10 µs: 2 × 10^5 replay steps.
+    let args = with(&["simulate", "--probe", "replay"], &["--dt", "1e-5"]);
+    let line = first_stderr_line(&strs(&args));
+    assert!(
+        line.starts_with("simulate: 2.00e5 rapier steps; expected to take tens of seconds"),
+        "{line:?}"
+    );
 }

@@ -100,10 +100,7 @@ pub fn check_probe_steps(
     if kind == ProbeKind::Inverse {
         return Ok(());
     }
-    let steps: f64 = times
-        .windows(2)
-        .map(|w| ((w[1] - w[0]) / settings.dt).ceil().max(1.0))
-        .sum();
+    let steps = probe_steps(settings, times);
     limits::check(
         "--dt",
         limits::shown(settings.dt),
@@ -111,6 +108,49 @@ pub fn check_probe_steps(
         steps,
         MAX_PROBE_STEPS,
     )
+}
+
+/// The rapier steps of `settings.dt` a replay or constraint probe takes over the instants
+/// `times`: each sampling interval in whole steps, at least one.
+pub fn probe_steps(settings: &ProbeSettings, times: &[f64]) -> f64 {
+    times
+        .windows(2)
+        .map(|w| ((w[1] - w[0]) / settings.dt).ceil().max(1.0))
+        .sum()
+}
+
+/// What a probe run over `times` does and how long it is expected to take, s, measured on the
+/// shared two-core machine (a 2 s lift sampled at five instants, dt 1 ms, under load): a
+/// replay step about 6e-5 s; a constraint step 3e-7 s per solver iteration, run at least twice
+/// (its iterations and twice as many) when it iterates to a tolerance. The inverse probe takes
+/// no steps of dt: its time is the samples'.
+pub fn expected_probe_work(
+    kind: ProbeKind,
+    settings: &ProbeSettings,
+    times: &[f64],
+) -> (String, f64) {
+    let steps = probe_steps(settings, times);
+    match kind {
+        ProbeKind::Inverse => (format!("{} instants", times.len()), 0.0),
+        ProbeKind::Replay => (format!("{steps:.2e} rapier steps"), steps * 6e-5),
+        ProbeKind::Constraint => {
+            let runs = if settings.convergence.is_some() {
+                3.0
+            } else {
+                1.0
+            };
+            let work = format!(
+                "{steps:.2e} rapier steps at {} solver iterations{}",
+                settings.iterations,
+                if runs > 1.0 {
+                    " and more until converged"
+                } else {
+                    ""
+                }
+            );
+            (work, steps * settings.iterations as f64 * 3e-7 * runs)
+        }
+    }
 }
 
 /// The probe and its settings from the command line, checked.

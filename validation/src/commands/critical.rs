@@ -21,7 +21,7 @@ use crate::cli::inputs;
 use crate::files::OutputFile;
 use crate::finite::check_output;
 use crate::limits::{self, MAX_CRITICAL_POSTURES, MAX_PRUNED_POSTURES};
-use crate::progress::progress_bar;
+use crate::progress::{announce, progress_bar};
 use crate::report::critical::{
     from_part, to_json, to_part, to_text, write_plot, CriticalPart, Outcome, RunFrame,
 };
@@ -34,6 +34,8 @@ struct Inputs {
     body: Body,
     options: Options,
     spec: SweepSpec,
+    /// The grid's postures, for the estimate said before a long search.
+    postures: f64,
 }
 
 fn inputs(args: &CriticalArgs) -> Result<Inputs> {
@@ -50,13 +52,8 @@ fn inputs(args: &CriticalArgs) -> Result<Inputs> {
     } else {
         (MAX_PRUNED_POSTURES, "grid postures")
     };
-    limits::check(
-        "--step",
-        &args.step,
-        what,
-        grid_postures(&increments),
-        limit,
-    )?;
+    let postures = grid_postures(&increments);
+    limits::check("--step", &args.step, what, postures, limit)?;
     let band = band(&args.band, units)?;
     let load = match &args.load {
         Some(text) => Some(inputs::load(Some(text), units)?),
@@ -78,6 +75,7 @@ fn inputs(args: &CriticalArgs) -> Result<Inputs> {
         body,
         options,
         spec,
+        postures,
     })
 }
 
@@ -102,6 +100,13 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
         .map(|path| OutputFile::create("--plot", path))
         .transpose()?;
     let inp = inputs(args)?;
+    let count = shard.map_or(1, |s| s.count);
+    let (work, seconds) = expected_work(
+        inp.postures / count as f64,
+        args.exhaustive,
+        args.load.is_some(),
+    );
+    announce("critical", &work, seconds);
     let bar = progress_bar(0);
     bar.set_message(match shard {
         Some(s) => format!("shard {}/{}", s.index, s.count),
@@ -242,6 +247,23 @@ pub fn merge(args: &CriticalArgs, parts: &[(&Path, Part<CriticalPart>)], out: &P
 /// An upper estimate of the grid's size: each input angle's values over the span of the range
 /// of motion that bounds it, multiplied (the grid steps each angle relative to the one before
 /// it, so the product counts it to within the rounding at the ends).
+/// What a search of `postures` grid postures does and how long it is expected to take, s.
+/// The exhaustive sweep considers about 10^8 postures a second on two cores (1.9 × 10^8
+/// unloaded, 3 × 10^7 loaded by other sessions, BENCHMARKS.md). The pruned search's time grows
+/// as about the 0.63rd power of the grid (2° to 1° of floor–reach: a grid 61 times larger took
+/// 12.6 to 14.5 times as long), from 21 s alone and 38 s with a load at the 1° grid of
+/// 4.66 × 10^12 postures, measured on the shared two-core machine (BENCHMARKS.md).
+fn expected_work(postures: f64, exhaustive: bool, loaded: bool) -> (String, f64) {
+    if exhaustive {
+        let work = format!("{postures:.2e} grid postures (the exhaustive sweep)");
+        (work, postures / 1e8)
+    } else {
+        let at_one_degree = if loaded { 38.0 } else { 21.0 };
+        let work = format!("{postures:.2e} grid postures (the bound-pruned search)");
+        (work, at_one_degree * (postures / 4.66e12).powf(0.63))
+    }
+}
+
 fn grid_postures(increments: &Increments) -> f64 {
     BOUNDING_JOINT
         .iter()

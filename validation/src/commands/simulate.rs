@@ -31,10 +31,13 @@ use serde::Serialize;
 
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
-use crate::cli::simulate::{check_probe_steps, option_error, probe_settings, SimulateArgs};
+use crate::cli::simulate::{
+    check_probe_steps, expected_probe_work, option_error, probe_settings, SimulateArgs,
+};
 use crate::crosscheck::probe::{run_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
 use crate::finite::check_output;
+use crate::progress::announce;
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::static_case::StaticCase;
 use crate::units::Units;
@@ -217,6 +220,8 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     }
     let motion = motion_input::motion(m)?;
     check_probe_steps(kind, &settings, &motion.times)?;
+    let (work, seconds) = expected_probe_work(kind, &settings, &motion.times);
+    announce("simulate", &work, seconds);
     let states =
         link_motions(&body, &motion.motion, &motion.times, &options).map_err(with_posture_hint)?;
     // The samples' own trajectory, so the constraint probe's targets between samples are exact.

@@ -1,0 +1,87 @@
+//! The binary run under a memory and a time limit: its address space capped by
+//! `setrlimit(RLIMIT_AS)` in the child before it starts, its run killed at the deadline. A
+//! command that needs more memory fails its allocation (an abort, signal 6) and one that runs
+//! away is killed (signal 9): either leaves no exit code, which the callers' checks of 0, 1 or
+//! 2 refuse.
+
+use std::io::Read;
+use std::os::unix::process::CommandExt;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// What a bounded run did.
+pub struct Bounded {
+    /// The exit code; `None` after a signal (an abort, or the kill at the deadline).
+    pub code: Option<i32>,
+    pub stdout: Vec<u8>,
+    pub stderr: String,
+    pub elapsed: Duration,
+    pub timed_out: bool,
+}
+
+/// Runs the binary with `args` and at most `memory` bytes of address space for `limit` of wall
+/// time. Its stdout is kept when `keep_stdout`, else discarded (a 10^5-instant JSON is
+/// hundreds of MB).
+pub fn run_bounded(args: &[&str], memory: u64, limit: Duration, keep_stdout: bool) -> Bounded {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"));
+    command
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(if keep_stdout {
+            Stdio::piped()
+        } else {
+            Stdio::null()
+        })
+        .stderr(Stdio::piped());
+    let cap = libc::rlimit {
+        rlim_cur: memory as libc::rlim_t,
+        rlim_max: memory as libc::rlim_t,
+    };
+    // SAFETY: setrlimit is async-signal-safe and touches only the child's own limits; `cap`
+    // is a plain value copied into the closure.
+    unsafe {
+        command.pre_exec(move || {
+            if libc::setrlimit(libc::RLIMIT_AS, &cap) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let started = Instant::now();
+    let mut child = command.spawn().expect("the binary starts");
+    // Both pipes drained on threads, so a large output cannot stall the child.
+    let mut out = child.stdout.take();
+    let mut err = child.stderr.take().expect("piped");
+    let out_reader = std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        if let Some(o) = out.as_mut() {
+            let _ = o.read_to_end(&mut bytes);
+        }
+        bytes
+    });
+    let err_reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = err.read_to_string(&mut text);
+        text
+    });
+    let mut timed_out = false;
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if started.elapsed() > limit {
+            timed_out = true;
+            let _ = child.kill();
+            break child.wait().expect("wait");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let elapsed = started.elapsed();
+    Bounded {
+        code: status.code(),
+        stdout: out_reader.join().expect("stdout reader"),
+        stderr: err_reader.join().expect("stderr reader"),
+        elapsed,
+        timed_out,
+    }
+}
