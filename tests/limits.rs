@@ -92,6 +92,27 @@ fn a_critical_grid_is_bounded() {
 }
 
 #[test]
+fn the_critical_list_is_bounded() {
+    // Uncapped, an exhaustive 5° sweep with a load listed 2.3 GB of critical postures.
+    for cap in ["100001", "18446744073709551615"] {
+        let e = refused(&[
+            "critical",
+            "--range",
+            "floor-reach",
+            "--load",
+            "200",
+            "--exhaustive",
+            "--critical-cap",
+            cap,
+        ]);
+        assert!(
+            e.contains("--critical-cap") && e.contains("at most 1e5"),
+            "{e}"
+        );
+    }
+}
+
+#[test]
 fn probe_steps_and_iterations_are_bounded() {
     let args = with(&["simulate", "--probe", "constraint"], &["--dt", "1e-9"]);
     let e = refused(&strs(&args));

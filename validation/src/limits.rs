@@ -29,6 +29,12 @@ pub const MAX_CRITICAL_POSTURES: f64 = 1e11;
 /// grid past 10^14 (a step under about 0.5°) is refused.
 pub const MAX_PRUNED_POSTURES: f64 = 1e14;
 
+/// Critical postures `critical --critical-cap` lists: each is about 230 bytes of JSON and is
+/// held up to twice over per worker while the search trims its list, so 10^5 is about 25 MB of
+/// output and less in memory; an uncapped list of an exhaustive 5° sweep with a load was
+/// 2.3 GB of JSON and 3.5 GB resident. The default is 100.
+pub const MAX_CRITICAL_LISTED: f64 = 1e5;
+
 /// Solver iterations per probe step (`simulate --iterations`): `validate` uses 16,000; ten
 /// times that still converges no better, and the work grows linearly with it.
 pub const MAX_ITERATIONS: f64 = 1e5;
@@ -91,10 +97,16 @@ pub fn check(
     if estimate <= limit {
         return Ok(());
     }
+    // A count just over a limit is shown whole (100001, not 1.00e5, which reads as the limit).
+    let estimate = if estimate.fract() == 0.0 && estimate < 1e7 {
+        format!("{estimate}")
+    } else {
+        format!("{estimate:.2e}")
+    };
     Err(ModelError::new(
         option,
         value,
-        format!("at most {limit:.0e} {what} (this would be {estimate:.2e})"),
+        format!("at most {limit:.0e} {what} (this would be {estimate})"),
     ))
 }
 
@@ -141,6 +153,8 @@ mod tests {
              4.29e9)"
         );
         assert!(check("--samples", 5, "instants", 1e5, 1e5).is_ok());
+        let e = check("--critical-cap", 100001, "critical postures listed", 100001.0, 1e5);
+        assert!(e.unwrap_err().to_string().ends_with("(this would be 100001)"));
         assert!(check("--step", 0, "instants", f64::INFINITY, 1e5).is_err());
         assert!(check("--step", 0, "instants", f64::NAN, 1e5).is_err());
     }

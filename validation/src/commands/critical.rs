@@ -20,7 +20,7 @@ use crate::cli::critical::{band, increments, shard, CriticalArgs};
 use crate::cli::inputs;
 use crate::files::OutputFile;
 use crate::finite::check_output;
-use crate::limits::{self, MAX_CRITICAL_POSTURES, MAX_PRUNED_POSTURES};
+use crate::limits::{self, MAX_CRITICAL_LISTED, MAX_CRITICAL_POSTURES, MAX_PRUNED_POSTURES};
 use crate::progress::{announce, progress_bar};
 use crate::report::critical::{
     from_part, to_json, to_part, to_text, write_plot, CriticalPart, Outcome, RunFrame,
@@ -54,6 +54,13 @@ fn inputs(args: &CriticalArgs) -> Result<Inputs> {
     };
     let postures = grid_postures(&increments);
     limits::check("--step", &args.step, what, postures, limit)?;
+    limits::check(
+        "--critical-cap",
+        args.critical_cap,
+        "critical postures listed",
+        args.critical_cap as f64,
+        MAX_CRITICAL_LISTED,
+    )?;
     let band = band(&args.band, units)?;
     let load = match &args.load {
         Some(text) => Some(inputs::load(Some(text), units)?),
