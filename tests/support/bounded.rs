@@ -3,6 +3,8 @@
 //! command that needs more memory fails its allocation (an abort, signal 6) and one that runs
 //! away is killed (signal 9): either leaves no exit code, which the callers' checks of 0, 1 or
 //! 2 refuse.
+// Each test file is its own crate and uses a different subset of these.
+#![allow(dead_code)]
 
 use std::io::Read;
 use std::os::unix::process::CommandExt;

@@ -153,8 +153,17 @@ mod tests {
              4.29e9)"
         );
         assert!(check("--samples", 5, "instants", 1e5, 1e5).is_ok());
-        let e = check("--critical-cap", 100001, "critical postures listed", 100001.0, 1e5);
-        assert!(e.unwrap_err().to_string().ends_with("(this would be 100001)"));
+        let e = check(
+            "--critical-cap",
+            100001,
+            "critical postures listed",
+            100001.0,
+            1e5,
+        );
+        assert!(e
+            .unwrap_err()
+            .to_string()
+            .ends_with("(this would be 100001)"));
         assert!(check("--step", 0, "instants", f64::INFINITY, 1e5).is_err());
         assert!(check("--step", 0, "instants", f64::NAN, 1e5).is_err());
     }
