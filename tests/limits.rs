@@ -79,7 +79,7 @@ fn validate_cases_are_bounded_before_the_run() {
     }
     // --thorough draws five times as many.
     let e = refused(&["validate", "--cases", "50000", "--thorough"]);
-    assert!(e.contains("2.50e5"), "{e}");
+    assert!(e.contains("(this would be 250000)"), "{e}");
 }
 
 #[test]

@@ -251,14 +251,11 @@ pub fn merge(args: &CriticalArgs, parts: &[(&Path, Part<CriticalPart>)], out: &P
     out.write_bytes(&bytes)
 }
 
-/// An upper estimate of the grid's size: each input angle's values over the span of the range
-/// of motion that bounds it, multiplied (the grid steps each angle relative to the one before
-/// it, so the product counts it to within the rounding at the ends).
 /// What a search of `postures` grid postures does and how long it is expected to take, s.
 /// The exhaustive sweep considers about 10^8 postures a second on two cores (1.9 × 10^8
 /// unloaded, 3 × 10^7 loaded by other sessions, BENCHMARKS.md). The pruned search's time grows
 /// as about the 0.63rd power of the grid (2° to 1° of floor–reach: a grid 61 times larger took
-/// 12.6 to 14.5 times as long), from 21 s alone and 38 s with a load at the 1° grid of
+/// 12.6 to 14.5 times as long), from 21 s without a load and 38 s with one at the 1° grid of
 /// 4.66 × 10^12 postures, measured on the shared two-core machine (BENCHMARKS.md).
 fn expected_work(postures: f64, exhaustive: bool, loaded: bool) -> (String, f64) {
     if exhaustive {
@@ -271,6 +268,9 @@ fn expected_work(postures: f64, exhaustive: bool, loaded: bool) -> (String, f64)
     }
 }
 
+/// An upper estimate of the grid's size: each input angle's values over the span of the range
+/// of motion that bounds it, multiplied (the grid steps each angle relative to the one before
+/// it, so the product counts it to within the rounding at the ends).
 fn grid_postures(increments: &Increments) -> f64 {
     BOUNDING_JOINT
         .iter()
