@@ -29,9 +29,17 @@ pub const MAX_CRITICAL_POSTURES: f64 = 1e11;
 /// grid past 10^14 (a step under about 0.5°) is refused.
 pub const MAX_PRUNED_POSTURES: f64 = 1e14;
 
-/// Solver iterations per probe step (`simulate --iterations`): `validate` uses 16,000; ten
-/// times that still converges no better, and the work grows linearly with it.
-pub const MAX_ITERATIONS: f64 = 1e5;
+/// Critical postures `critical --critical-cap` lists: each is about 230 bytes of JSON and is
+/// held up to twice over per worker while the search trims its list, so 10^5 is about 25 MB of
+/// output and less in memory; an uncapped list of an exhaustive 5° sweep with a load was
+/// 2.3 GB of JSON and 3.5 GB resident. The default is 100.
+pub const MAX_CRITICAL_LISTED: f64 = 1e5;
+
+/// Solver iterations per probe step (`simulate --iterations`): the probe's own ceiling, the
+/// count past which its convergence doubling gives up (`sagittal_sim::MAX_ITERATIONS`,
+/// 64,000), so that the CLI and the probe refuse the same counts; the work grows linearly
+/// with it.
+pub const MAX_ITERATIONS: f64 = sagittal_sim::MAX_ITERATIONS as f64;
 
 /// rapier steps a probe run takes (`simulate --dt` on a motion, replay and constraint
 /// probes): 10^6 steps of the constraint probe at its default 1,000 iterations are about an
@@ -91,10 +99,23 @@ pub fn check(
     if estimate <= limit {
         return Ok(());
     }
+    // A count just over a limit is shown whole (100001, not 1.00e5, which reads as the limit);
+    // so is a limit that is no power of ten (64000, not 6e4).
+    let whole = |x: f64| x.fract() == 0.0 && x < 1e7;
+    let estimate = if whole(estimate) {
+        format!("{estimate}")
+    } else {
+        format!("{estimate:.2e}")
+    };
+    let limit = if whole(limit) && limit != 10f64.powf(limit.log10().round()) {
+        format!("{limit}")
+    } else {
+        format!("{limit:.0e}")
+    };
     Err(ModelError::new(
         option,
         value,
-        format!("at most {limit:.0e} {what} (this would be {estimate:.2e})"),
+        format!("at most {limit} {what} (this would be {estimate})"),
     ))
 }
 
@@ -141,6 +162,17 @@ mod tests {
              4.29e9)"
         );
         assert!(check("--samples", 5, "instants", 1e5, 1e5).is_ok());
+        let e = check(
+            "--critical-cap",
+            100001,
+            "critical postures listed",
+            100001.0,
+            1e5,
+        );
+        assert!(e
+            .unwrap_err()
+            .to_string()
+            .ends_with("(this would be 100001)"));
         assert!(check("--step", 0, "instants", f64::INFINITY, 1e5).is_err());
         assert!(check("--step", 0, "instants", f64::NAN, 1e5).is_err());
     }
