@@ -7,7 +7,7 @@
 //! holds the two together. Unit weights: every sample counts the same.
 
 use super::PiecewisePolynomial;
-use crate::ModelError;
+use crate::error::{Field, ModelError};
 
 /// The smoothing spline through `(times, values)`: `times` strictly increasing, at least two;
 /// `smoothing` in [0, 1], or `None` for csaps' automatic choice
@@ -19,7 +19,7 @@ pub fn fit(
 ) -> Result<PiecewisePolynomial, ModelError> {
     let unfit = |why: &str| {
         ModelError::new(
-            "motion",
+            Field::Motion,
             "the samples",
             format!("samples a smoothing spline can fit ({why})"),
         )
