@@ -64,3 +64,17 @@ pub fn cycloidal_motion(
 /// A stoop: legs upright, trunk from 20° to 80°, arms from hanging to forward.
 pub const STOOP_FROM: [f64; 8] = [0.0, 90.0, 90.0, 20.0, 20.0, -90.0, -60.0, -60.0];
 pub const STOOP_TO: [f64; 8] = [0.0, 85.0, 100.0, 80.0, 80.0, -60.0, -10.0, 0.0];
+
+/// Asserts that README.md quotes `text` (line breaks and runs of spaces read as one space).
+/// The figures README quotes from these tests are checked where they are measured, so that a
+/// change to a probe that moves one fails here until README says what the tree prints.
+pub fn assert_readme_quotes(text: &str) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md");
+    let readme = std::fs::read_to_string(path).expect("README.md beside sim/");
+    let flat = readme.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(
+        flat.contains(text),
+        "README.md does not say {text:?}: update it with what `cargo test --release -p \
+         sagittal-sim --test cross_and_order -- --nocapture` prints"
+    );
+}
