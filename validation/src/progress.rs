@@ -1,4 +1,5 @@
-//! The one progress bar of long runs (the critical sweep, the validation suite): on stderr
+//! The one progress bar of long runs (the critical sweep, the validation suite; a spinner for
+//! a probe run, which cannot count its steps from outside rapier): on stderr
 //! when it is a terminal, with the time elapsed and left; hidden otherwise (pipes, CI), so
 //! that nothing it draws reaches an output that is read. And the estimate a long run says
 //! before it starts — the work it will do and the time class to expect — so that a user who
@@ -20,6 +21,35 @@ pub fn progress_bar(total: u64) -> ProgressBar {
         bar.set_style(style.progress_chars("=> "));
     }
     bar
+}
+
+/// While a long run that cannot count its own steps works (a probe run inside rapier): on a
+/// terminal, a spinner with the time elapsed beside the estimate said at the start, so that a
+/// user sees the run is alive and how far it is against what was expected; hidden otherwise,
+/// and for runs expected under [`ANNOUNCED_FROM_S`]. Dropping it clears it.
+pub struct Working(ProgressBar);
+
+impl Working {
+    pub fn start(command: &str, seconds: f64) -> Working {
+        if seconds < ANNOUNCED_FROM_S || !std::io::stderr().is_terminal() {
+            return Working(ProgressBar::hidden());
+        }
+        let bar = ProgressBar::new_spinner();
+        if let Ok(style) = ProgressStyle::with_template(&format!(
+            "{{spinner}} {command}: {{elapsed}} elapsed (expected about {})",
+            rough_duration(seconds)
+        )) {
+            bar.set_style(style);
+        }
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        Working(bar)
+    }
+}
+
+impl Drop for Working {
+    fn drop(&mut self) {
+        self.0.finish_and_clear();
+    }
 }
 
 /// Runs expected to be shorter than this, s, start without a word: a user waits that long for

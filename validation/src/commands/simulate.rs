@@ -35,7 +35,7 @@ use crate::cli::simulate::{
 use crate::crosscheck::probe::{run_probe, run_tracking_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
 use crate::finite::check_output;
-use crate::progress::announce;
+use crate::progress::{announce, Working};
 use crate::report::case::{CaseHeader, InstantFigures, MotionRow};
 use crate::report::dynamic_case::DynamicCase;
 use crate::report::static_case::StaticCase;
@@ -235,6 +235,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     check_probe_steps(kind, &settings, &motion.times)?;
     let (work, seconds) = expected_probe_work(kind, &settings, &motion.times);
     announce("simulate", &work, seconds);
+    let working = Working::start("simulate", seconds);
     let states =
         link_motions(&body, &motion.motion, &motion.times, &options).map_err(with_posture_hint)?;
     // The samples' own trajectory, so the constraint probe's targets between samples are exact.
@@ -257,6 +258,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         None => run_probe(kind, &body, load, &states, Some(&trajectory), &settings),
     }
     .map_err(option_error)?;
+    drop(working);
     let Some(loads) = &run.loads else {
         return report_failure(&run, args.case.output.json, out);
     };
