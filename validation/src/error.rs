@@ -79,7 +79,7 @@ pub fn exit_code(error: &anyhow::Error) -> u8 {
 
 /// The longest word a message shows whole; a longer one (a 100,000-character value, 1e308
 /// written out) keeps its two ends.
-const LONGEST_WORD: usize = 80;
+pub const LONGEST_WORD: usize = 80;
 
 /// A message made fit for one line of stderr: control characters (a newline in a value)
 /// escaped as Rust writes them, and words longer than [`LONGEST_WORD`] characters shortened

@@ -5,7 +5,7 @@
 //! [`sweep`](super::sweep::sweep), ties broken by the same rule (the smaller grid key), but not
 //! the counts of kept and critical postures, which only visiting every posture gives.
 //!
-//! It is the sweep's own loops ([`sweep_with`]) asked at each trunk posture (θ1, θ2, θ8), each
+//! It is the sweep's own loops (`sweep::sweep_with`) asked at each trunk posture (θ1, θ2, θ8), each
 //! upper arm (θ5) and each forearm (θ6) whether the postures below can change any band's
 //! extreme; every posture that is evaluated passes the sweep's filters and gets its figures
 //! exactly as the sweep computes them. What makes skipping sound:
@@ -21,7 +21,7 @@
 //!   lever about L5/S1 is affine in `G`. The compression is non-decreasing in the moment; the
 //!   largest safe load is non-increasing in the body's moment and in the lever (a larger
 //!   moment at every load shrinks the safe set), and every operation of its closed form
-//!   ([`leaf_max_load`]) is monotone, so this holds as computed, not only in exact arithmetic.
+//!   (`leaf_max_load`) is monotone, so this holds as computed, not only in exact arithmetic.
 //!   A kept posture is balanced, which caps `Q` from both sides.
 //! - So each band's figures over a subtree are bounded by evaluating the same closed forms at
 //!   the ends of those ranges, widened by a margin (`1e-9` of the scale of each quantity) far

@@ -21,7 +21,7 @@ const FIGURE_HEADER: u32 = 56;
 const FIGURE_MIN_WIDTH: u32 = 500;
 /// The most frames a strobe shows: enough to read the motion, few enough that each frame
 /// stays large.
-const STROBE_FRAMES: usize = 8;
+pub const STROBE_FRAMES: usize = 8;
 
 /// Writes the stick figure of `kinematics` with `load` newtons at the grip to `path`.
 /// `caption` goes under the title (compression and limit, say).
