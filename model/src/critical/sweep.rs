@@ -279,7 +279,9 @@ impl Acc {
             return;
         }
         self.critical.push(c);
-        if self.critical.len() >= 2 * self.cap.max(16) {
+        // The list is trimmed back to the cap once it doubles; a cap near usize::MAX (a
+        // library caller's "no cap") saturates instead of overflowing.
+        if self.critical.len() >= self.cap.max(16).saturating_mul(2) {
             self.trim_critical();
         }
     }
