@@ -75,6 +75,43 @@ const REPLAY_CONVERGENCE_HEADER: [&str; 5] = [
     "observed order",
 ];
 
+/// The constraint probe's sweep as table rows: the relative error at each dt, its orders and
+/// Richardson extrapolation, and the peak compression's convergence figures.
+fn convergence_rows(r: &ValidationReport) -> Vec<[String; 8]> {
+    let opt = |v: Option<f64>, p: usize| v.map(|x| format!("{x:.p$e}")).unwrap_or("—".into());
+    r.convergence
+        .iter()
+        .map(|c| {
+            let e = &c.relative_error;
+            [
+                c.case.clone(),
+                e.engine
+                    .iter()
+                    .map(|v| format!("{v:.2e}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                opt(e.observed_order, 2),
+                opt(e.fitted_order, 2),
+                opt(e.extrapolated, 2),
+                opt(c.peak_compression.observed_order, 2),
+                opt(c.peak_compression.extrapolated_discrepancy, 2),
+                opt(c.peak_compression.gci, 1),
+            ]
+        })
+        .collect()
+}
+
+const CONVERGENCE_HEADER: [&str; 8] = [
+    "case",
+    "relative error at dt = 1, 2, 4 ms",
+    "observed order",
+    "fitted order",
+    "Richardson at dt → 0",
+    "peak compression: observed order",
+    "extrapolated − model (N)",
+    "GCI",
+];
+
 const REPLAY_CONVERGENCE_NOTE: &str = "The stabilised replay is driven by the model's joint \
     moments plus PD feedback on the prescribed motion (ωn = 60 rad/s, ζ = 1, through rapier's \
     mass matrix). The feedback share is the feedback's largest torque over the case's largest \
@@ -233,32 +270,11 @@ pub fn markdown(r: &ValidationReport) -> String {
         let _ = writeln!(s);
     }
     let _ = writeln!(s, "## Convergence of the constraint probe in dt\n");
-    let _ = writeln!(
-        s,
-        "| case | relative error at dt = 1, 2, 4 ms | observed order | fitted order | \
-         Richardson at dt → 0 | peak compression: observed order | extrapolated − model (N) \
-         | GCI |"
-    );
+    let _ = writeln!(s, "| {} |", CONVERGENCE_HEADER.join(" | "));
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
-    for c in &r.convergence {
-        let e = &c.relative_error;
-        let opt = |v: Option<f64>, p: usize| v.map(|x| format!("{x:.p$e}")).unwrap_or("—".into());
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} |",
-            cell(&c.case),
-            e.engine
-                .iter()
-                .map(|v| format!("{v:.2e}"))
-                .collect::<Vec<_>>()
-                .join(", "),
-            opt(e.observed_order, 2),
-            opt(e.fitted_order, 2),
-            opt(e.extrapolated, 2),
-            opt(c.peak_compression.observed_order, 2),
-            opt(c.peak_compression.extrapolated_discrepancy, 2),
-            opt(c.peak_compression.gci, 1)
-        );
+    for row in convergence_rows(r) {
+        let row: Vec<String> = row.iter().map(|c| cell(c)).collect();
+        let _ = writeln!(s, "| {} |", row.join(" | "));
     }
     let _ = writeln!(s, "\n## Convergence of the stabilised replay in dt\n");
     let _ = writeln!(s, "{REPLAY_CONVERGENCE_NOTE}\n");
@@ -947,41 +963,11 @@ pub fn html(r: &ValidationReport, plots: &PlotData) -> Result<String> {
     }
 
     let _ = writeln!(s, "<h2>Convergence of the constraint probe in dt</h2>");
-    let opt = |v: Option<f64>, p: usize| v.map(|x| format!("{x:.p$e}")).unwrap_or("—".into());
-    let rows: Vec<Vec<String>> = r
-        .convergence
-        .iter()
-        .map(|c| {
-            let e = &c.relative_error;
-            vec![
-                escape(&c.case),
-                e.engine
-                    .iter()
-                    .map(|v| format!("{v:.2e}"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                opt(e.observed_order, 2),
-                opt(e.fitted_order, 2),
-                opt(e.extrapolated, 2),
-                opt(c.peak_compression.observed_order, 2),
-                opt(c.peak_compression.extrapolated_discrepancy, 2),
-                opt(c.peak_compression.gci, 1),
-            ]
-        })
+    let rows: Vec<Vec<String>> = convergence_rows(r)
+        .into_iter()
+        .map(|row| row.iter().map(|c| escape(c)).collect())
         .collect();
-    s.push_str(&table(
-        &[
-            "case",
-            "relative error at dt = 1, 2, 4 ms",
-            "observed order",
-            "fitted order",
-            "Richardson at dt → 0",
-            "peak compression: observed order",
-            "extrapolated − model (N)",
-            "GCI",
-        ],
-        &rows,
-    ));
+    s.push_str(&table(&CONVERGENCE_HEADER, &rows));
     let key: Vec<String> = r
         .convergence
         .iter()
