@@ -81,11 +81,6 @@ pub struct SimulateArgs {
     pub dynamics: DynamicChoiceArgs,
 }
 
-/// A sim input error as the CLI names it (the option table's [`fields::from_sim`]).
-pub fn option_error(e: SimError) -> ModelError {
-    fields::from_sim(e)
-}
-
 /// Refuses a probe run whose steps of `settings.dt` over the instants `times` exceed
 /// [`MAX_PROBE_STEPS`]; the inverse probe takes no such steps.
 pub fn check_probe_steps(
@@ -156,7 +151,7 @@ pub fn probe_settings(
     iterations: Option<&str>,
     tolerance: Option<&str>,
 ) -> Result<(ProbeKind, ProbeSettings), ModelError> {
-    let kind = ProbeKind::from_str(probe.trim()).map_err(option_error)?;
+    let kind = ProbeKind::from_str(probe.trim()).map_err(fields::from_sim)?;
     let mut settings = ProbeSettings::default_for(kind);
     if let Some(dt) = dt {
         settings.dt = parse_number("--dt", dt)?;
@@ -189,7 +184,7 @@ pub fn probe_settings(
         }
         settings.convergence = Some(parse_number("--tolerance", tol)?);
     }
-    let settings = settings.validate().map_err(option_error)?;
+    let settings = settings.validate().map_err(fields::from_sim)?;
     Ok((kind, settings))
 }
 

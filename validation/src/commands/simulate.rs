@@ -26,11 +26,11 @@ use sagittal_model::{Body, Kinematics, LinkMotion, ModelError, Options, Vec2, L5
 use sagittal_sim::BodyLoads;
 use serde::Serialize;
 
+use crate::cli::fields;
 use crate::cli::inputs::{self, with_posture_hint};
 use crate::cli::motion as motion_input;
 use crate::cli::simulate::{
-    check_probe_steps, expected_probe_work, option_error, probe_settings, replay_feedback,
-    SimulateArgs,
+    check_probe_steps, expected_probe_work, probe_settings, replay_feedback, SimulateArgs,
 };
 use crate::crosscheck::probe::{run_probe, run_tracking_probe, ProbeJson, ProbeRun};
 use crate::error::Finding;
@@ -194,7 +194,8 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
         let states = [(0.0, LinkMotion::at_rest(link_angles))];
         // A posture is one instant: nothing between samples.
-        let run = run_probe(kind, &body, load, &states, None, &settings).map_err(option_error)?;
+        let run =
+            run_probe(kind, &body, load, &states, None, &settings).map_err(fields::from_sim)?;
         let Some(loads) = &run.loads else {
             return report_failure(&run, args.case.output.json, out);
         };
@@ -257,7 +258,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         ),
         None => run_probe(kind, &body, load, &states, Some(&trajectory), &settings),
     }
-    .map_err(option_error)?;
+    .map_err(fields::from_sim)?;
     drop(working);
     let Some(loads) = &run.loads else {
         return report_failure(&run, args.case.output.json, out);
