@@ -47,15 +47,21 @@ pub struct Feedback {
 }
 
 impl Feedback {
-    /// ωn = 60 rad/s, ζ = 1. How they were chosen: ωn well above the lift's own frequencies
+    /// ωn = 120 rad/s, ζ = 1. How they were chosen: ωn well above the lift's own frequencies
     /// and above the chain's fastest open-loop drift — measured on case study 1 (300 N in the
     /// hands, trunk to 80°): with ωn = 20 a mode still grew at about 13 /s near the end of the
-    /// lift (1.25° off at t = 1 s), with 60 the whole lift stays within 0.03° at dt = 1 ms —
-    /// and far below the integrator's limit (semi-implicit Euler on a PD loop needs
-    /// 2ζ·ωn·dt < 2 and ωn·dt < 2: 0.48 and 0.24 at dt = 4 ms, the coarsest step `validate`
-    /// runs); critical damping so the correction does not overshoot.
+    /// lift (1.25° off at t = 1 s), with 60 the whole lift stays within 0.03° at dt = 1 ms.
+    /// 60 was the default until a light body with a heavy load showed it too low: `validate
+    /// --thorough`'s random motion 14 (44 kg holding 382 N, the upper leg swinging through
+    /// 180°) never tracks at 60 (11.4° off at every dt — the loop's error, not the step's),
+    /// and at 120 it tracks at first order (3.1e-3°, 6.3e-3°, 1.26e-2° at dt = 0.5, 1, 2 ms).
+    /// The step limits the gain: at 120 the 4 ms replay of that motion diverges (ωn·dt =
+    /// 0.48), so `validate` runs the replay at ωn·dt ≤ 0.24 (dt ≤ 2 ms), the product at
+    /// which 60 ran at 4 ms — the textbook bound for semi-implicit Euler on a PD loop
+    /// (ωn·dt < 2) is far from the measured one, because the feedback acts through the mass
+    /// matrix of the step before. Critical damping, so the correction does not overshoot.
     pub const DEFAULT: Feedback = Feedback {
-        natural_frequency: 60.0,
+        natural_frequency: 120.0,
         damping_ratio: 1.0,
     };
 

@@ -419,9 +419,12 @@ fn the_stabilised_replay_tracks_the_whole_lift_the_open_loop_leaves() {
         open.health
     );
 
+    // dt = 2, 1 and 0.5 ms: at ωn = 120 rad/s the 4 ms step is past the loop's measured
+    // stability limit (ωn·dt = 0.48 diverges, 0.24 holds; `Feedback::DEFAULT`).
+    let dts = &DTS[1..];
     let mut deviations = vec![];
     let mut shares = vec![];
-    for &dt in &DTS {
+    for &dt in dts {
         let r = sagittal_sim::replay::probe_tracking(
             &chain,
             &samples,
@@ -439,8 +442,8 @@ fn the_stabilised_replay_tracks_the_whole_lift_the_open_loop_leaves() {
     }
     let fmt = |e: &[f64]| e.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>();
     let (p_dev, p_share) = (
-        observed_order(&DTS, &deviations),
-        observed_order(&DTS, &shares),
+        observed_order(dts, &deviations),
+        observed_order(dts, &shares),
     );
     eprintln!(
         "stabilised replay: angle deviation {:?} (order {p_dev:.2}), feedback share {:?} (order {p_share:.2})",
@@ -451,9 +454,9 @@ fn the_stabilised_replay_tracks_the_whole_lift_the_open_loop_leaves() {
     // removes rapier's first-order drift, so both discrepancies fall at its order (0.8 keeps a
     // stalled one failing, as for the other probes).
     assert!(
-        deviations[2] < 1e-2,
+        deviations[1] < 1e-2,
         "deviation {:e} rad at 1 ms",
-        deviations[2]
+        deviations[1]
     );
     assert!(p_dev > 0.8 && p_share > 0.8, "orders {p_dev}, {p_share}");
 }

@@ -47,7 +47,7 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "SOURCE")]
     pub feed_forward: Option<String>,
 
-    /// The stabilised replay's feedback frequency ωn, rad/s (default 60).
+    /// The stabilised replay's feedback frequency ωn, rad/s (default 120).
     #[arg(long, value_name = "RAD/S", allow_hyphen_values = true)]
     pub natural_frequency: Option<String>,
 

@@ -69,9 +69,9 @@ fn replay_convergence_rows(r: &ValidationReport) -> Vec<[String; 5]> {
 
 const REPLAY_CONVERGENCE_HEADER: [&str; 5] = [
     "case",
-    "feedback share at dt = 1, 2, 4 ms",
+    "feedback share at dt = 0.25, 0.5, 1 ms",
     "observed order",
-    "tracking error (rad) at dt = 1, 2, 4 ms",
+    "tracking error (rad) at dt = 0.25, 0.5, 1 ms",
     "observed order",
 ];
 
@@ -113,11 +113,11 @@ const CONVERGENCE_HEADER: [&str; 8] = [
 ];
 
 const REPLAY_CONVERGENCE_NOTE: &str = "The stabilised replay is driven by the model's joint \
-    moments plus PD feedback on the prescribed motion (ωn = 60 rad/s, ζ = 1, through rapier's \
+    moments plus PD feedback on the prescribed motion (ωn = 120 rad/s, ζ = 1, through rapier's \
     mass matrix). The feedback share is the feedback's largest torque over the case's largest \
     model joint moment; the tracking error the largest link-angle deviation. With the model \
     right, all the feedback corrects is rapier's first-order integration error, so both halve \
-    with dt (observed order near 1; on a fast motion whose 4 ms replay strays tenths of a \
+    with dt (observed order near 1; on a fast motion whose 1 ms replay strays tenths of a \
     radian the coarse pair is outside the asymptotic range and its order reads otherwise); an \
     error in the model's moments is a feedback that does not shrink.";
 

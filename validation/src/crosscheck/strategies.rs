@@ -381,8 +381,12 @@ pub fn replay_motions(step: f64) -> impl Strategy<Value = CaseSpec> {
 
 /// `n` values drawn from `strategy` by a generator seeded with `seed`: the same seed, the same
 /// values, on every machine (ChaCha).
-/// Short motions (0.5–1 s) sampled every 4 ms: fast enough that the constraint probe's dt
-/// term dominates its solver floor, short enough to afford that probe at three dt.
+/// Short motions (0.5–0.75 s) sampled every 4 ms: fast enough that the constraint probe's dt
+/// term dominates its solver floor, short enough to afford that probe at three dt (its cost
+/// is about 10 s of CPU per second of motion at 16000 iterations, so eight of them fit
+/// `validate`'s 30 s on two cores). Not shorter: at 0.25–0.5 s, 3 of 30 random motions with
+/// heavy loads (up to 477 N) came apart in the constraint probe (joint separation past its
+/// limit), a failure of the probe, not of the model.
 pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
     (
         bodies(),
@@ -391,7 +395,7 @@ pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
         loads(),
         postures(),
         postures(),
-        0.5..=1.0f64,
+        0.5..=0.75f64,
     )
         .prop_map(
             |(body, trunk_split, limit, load, from, to, duration)| CaseSpec {

@@ -7,11 +7,11 @@
 //! - `inverse-static`: Table 3's postures and random static cases, inverse probe;
 //! - `inverse-motion`: case study 1's stoop and random motions, inverse probe;
 //! - `constraint-static`: Table 3's male postures and a few random ones, constraint probe;
-//! - `constraint-motion`: the stoop and short random motions, constraint probe at dt = 4, 2
-//!   and 1 ms: the 1 ms figures against a tolerance derived from the measured first-order
+//! - `constraint-motion`: 8 short random motions (with `--thorough` 29 and the stoop),
+//!   constraint probe at dt = 4, 2 and 1 ms: the 1 ms figures against a tolerance derived from the measured first-order
 //!   term, and the convergence figures of the sweep;
 //! - `replay-motion`: case study 1 at 25 and 40 deg/s and random motions of 0.5–4 s, the
-//!   stabilised replay driven by the *model's* joint moments at dt = 4, 2 and 1 ms: the
+//!   stabilised replay driven by the *model's* joint moments at dt = 1, 0.5 and 0.25 ms: the
 //!   feedback torque the engine needed to follow the motion against a first-order bound
 //!   derived from the sweep (a model error in the moments is feedback that does not shrink
 //!   with dt), and the tracking error's order.
@@ -77,7 +77,14 @@ pub mod tolerances {
         solver floor; a model error adds to E(dt) but cancels in the difference";
     /// The constraint-motion sweep, s, finest first.
     pub const SWEEP: [f64; 3] = [1e-3, 2e-3, 4e-3];
-    /// The stabilised replay's feedback (`sagittal_sim::Feedback::DEFAULT`: ωn = 60 rad/s,
+    /// The replay-motion sweep, s, finest first: a quarter of the constraint probe's. The
+    /// feedback that tracks every motion (ωn = 120 rad/s) diverges at ωn·dt = 0.48 and holds
+    /// at 0.24 (`sagittal_sim::Feedback::DEFAULT`); at 0.24 (dt = 2 ms) the feedback share is
+    /// still off its asymptotic order (0.5, 1, 2 ms read a three-point order of 0.36 on case
+    /// study 1, the finer pair 0.90), so the sweep stops at 1 ms, ωn·dt = 0.12. The replay is
+    /// cheap (no solver iterations): the whole section takes under a second.
+    pub const REPLAY_SWEEP: [f64; 3] = [0.25e-3, 0.5e-3, 1e-3];
+    /// The stabilised replay's feedback (`sagittal_sim::Feedback::DEFAULT`: ωn = 120 rad/s,
     /// ζ = 1, gains through rapier's mass matrix; chosen and argued in `sim::replay`).
     pub const REPLAY_FEEDBACK: sagittal_sim::Feedback = sagittal_sim::Feedback::DEFAULT;
     /// The replay's floor, relative to the case's largest joint moment. The replay has no
@@ -87,8 +94,8 @@ pub mod tolerances {
     /// replay --feed-forward model --from P --to P`). 1e-7 sits far above that and far below
     /// what any seeded fault leaves (at least 9.8e4 times the bound, README).
     pub const REPLAY_FLOOR: f64 = 1e-7;
-    pub const REPLAY_MOTION_RULE: &str = "stabilised replay, feedback omega_n = 60 rad/s, \
-        zeta = 1: F(dt) <= 1.5*(F(2dt) - F(dt)) + 1e-7 at dt = 1 ms, F \
+    pub const REPLAY_MOTION_RULE: &str = "stabilised replay, feedback omega_n = 120 rad/s, \
+        zeta = 1: F(dt) <= 1.5*(F(2dt) - F(dt)) + 1e-7 at dt = 0.25 ms, F \
         the feedback's largest torque over the case's largest model joint moment: the replay \
         is driven by the model's moments, so the feedback carries rapier's first-order \
         integration error, which halves with dt, plus any error of the model's moments, which \
@@ -194,12 +201,23 @@ impl SuiteConfig {
         }
     }
 
+    /// Random short motions for the constraint probe: one per 25 random static cases, from 1
+    /// to 8 (8 at the default 200); with --thorough 29, and case study 1 besides. Each costs
+    /// about 6 s of CPU (0.5–0.75 s at dt = 1, 2 and 4 ms at 16000 PGS iterations, 71% of it
+    /// in rapier's joint solve, by callgrind); case study 1 at 40 deg/s is a 2 s lift, so the
+    /// default leaves it to inverse-motion and replay-motion and stays within 30 s
+    /// (BENCHMARKS.md). Scaling with --cases keeps the small runs of the tests small.
     fn constraint_motions(&self) -> usize {
         if self.thorough {
-            4
+            29
         } else {
-            1
+            (self.cases / 25).clamp(1, 8)
         }
+    }
+
+    /// Whether constraint-motion runs case study 1 (at 40 deg/s) as well.
+    fn constraint_case_study(&self) -> bool {
+        self.thorough
     }
 }
 
@@ -347,7 +365,10 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
             seed.wrapping_add(2),
         ),
     ));
-    let mut constraint_motion = vec![case_study_1(40.0, 0.004)];
+    let mut constraint_motion = Vec::new();
+    if config.constraint_case_study() {
+        constraint_motion.push(case_study_1(40.0, 0.004));
+    }
     constraint_motion.extend(random(
         "random short motion",
         // Continuous link rates (see `smooth_short_motions`): the section's bound is first
@@ -394,7 +415,7 @@ fn plans(config: &SuiteConfig) -> Vec<Plan> {
         Plan {
             name: "replay-motion",
             kind: ProbeKind::Replay,
-            settings: ProbeSettings::fixed(tolerances::SWEEP[0], 1),
+            settings: ProbeSettings::fixed(tolerances::REPLAY_SWEEP[0], 1),
             rule: tolerances::REPLAY_MOTION_RULE,
             cases: replay_motion,
             sweep: true,
@@ -443,14 +464,14 @@ fn failed(health: String) -> CaseResult {
     }
 }
 
-/// The stabilised replay of one motion at dt = 1, 2 and 4 ms, driven by the model's joint
-/// moments under `faulty`: the 1 ms feedback share against the first-order bound the sweep
+/// The stabilised replay of one motion at dt = 0.25, 0.5 and 1 ms, driven by the model's joint
+/// moments under `faulty`: the 0.25 ms feedback share against the first-order bound the sweep
 /// measures (an error of the model's moments is a feedback the halving dt does not shrink).
 fn run_replay_case(case: &CaseSpec, faulty: &Options) -> Result<CaseResult> {
     let mut series = Vec::new();
     let mut tracking = Vec::new();
     // The three dt in parallel, collected in order.
-    let runs = tolerances::SWEEP
+    let runs = tolerances::REPLAY_SWEEP
         .par_iter()
         .map(|&dt| {
             crate::crosscheck::compare::replay_tracking(
@@ -486,7 +507,7 @@ fn run_replay_case(case: &CaseSpec, faulty: &Options) -> Result<CaseResult> {
         reproduce: Some(reproduce_commands(
             ProbeKind::Replay,
             case,
-            &ProbeSettings::fixed(tolerances::SWEEP[0], 1),
+            &ProbeSettings::fixed(tolerances::REPLAY_SWEEP[0], 1),
             faulty,
         )),
         tracking: Some(tracking),
@@ -699,7 +720,7 @@ pub struct ConvergenceJson {
     pub peak_compression: Convergence,
 }
 
-/// The stabilised replay's two discrepancies on one case at dt = 1, 2 and 4 ms.
+/// The stabilised replay's two discrepancies on one case at dt = 0.25, 0.5 and 1 ms.
 #[derive(Debug, Serialize)]
 pub struct ReplayConvergenceJson {
     pub case: String,
@@ -977,8 +998,8 @@ pub fn assemble(
             if let (Some(errors), Some(tracking)) = (&r.sweep_errors, &r.tracking) {
                 replay_convergence.push(ReplayConvergenceJson {
                     case: c.label.clone(),
-                    feedback_share: convergence(&tolerances::SWEEP, errors, 0.0),
-                    tracking_error: convergence(&tolerances::SWEEP, tracking, 0.0),
+                    feedback_share: convergence(&tolerances::REPLAY_SWEEP, errors, 0.0),
+                    tracking_error: convergence(&tolerances::REPLAY_SWEEP, tracking, 0.0),
                 });
             }
             if let (Some(errors), Some((peaks, model_peak))) = (&r.sweep_errors, &r.sweep_peak) {
