@@ -218,32 +218,24 @@ fn readme_convergence(readme: &str) -> String {
 }
 
 /// The same sentence made from the run's convergence records, in README's rounding: the
-/// observed order of the worst relative error to two decimals, its Richardson extrapolation to
-/// dt → 0 to two significant digits, one figure per convergence case in the report's order.
+/// range of the observed orders of the worst relative error to two decimals and the range of
+/// its Richardson extrapolations to dt → 0 to two significant digits, over the convergence
+/// cases.
 fn convergence_sentence(report: &Value) -> String {
     let cases = report["convergence"].as_array().unwrap();
-    let figures = |key: &str, f: &dyn Fn(f64) -> String| {
-        let each: Vec<String> = cases
+    let range = |key: &str| {
+        cases
             .iter()
-            .map(|c| f(c["relative_error"][key].as_f64().expect(key)))
-            .collect();
-        let (last, rest) = each.split_last().expect("at least one convergence case");
-        if rest.is_empty() {
-            last.clone()
-        } else {
-            format!("{} and {last}", rest.join(", "))
-        }
+            .map(|c| c["relative_error"][key].as_f64().expect(key))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |a, v| {
+                (a.0.min(v), a.1.max(v))
+            })
     };
+    let (order_lo, order_hi) = range("observed_order");
+    let (extra_lo, extra_hi) = range("extrapolated");
     format!(
-        "The constraint probe's observed order on the {} motions is {}, the discrepancy \
-         extrapolated to dt → 0 at {} relative.",
-        match cases.len() {
-            1 => "one".to_string(),
-            2 => "two".to_string(),
-            3 => "three".to_string(),
-            n => n.to_string(),
-        },
-        figures("observed_order", &|v| format!("{v:.2}")),
-        figures("extrapolated", &|v| format!("{v:.1e}")),
+        "The constraint probe's observed order on the {} motions is {order_lo:.2}–{order_hi:.2}, \
+         the discrepancy extrapolated to dt → 0 from {extra_lo:.1e} to {extra_hi:.1e} relative.",
+        cases.len(),
     )
 }
