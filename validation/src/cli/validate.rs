@@ -7,7 +7,8 @@ use clap::Args;
 /// Options of `validate`.
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
-    /// Random static cases in the sample (motions: a tenth as many, at least two).
+    /// Random static cases in the sample (motions: a tenth as many, at least two; motions
+    /// through the constraint probe: one per 25 cases, from 1 to 8).
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub cases: Option<String>,
 
@@ -19,8 +20,8 @@ pub struct ValidateArgs {
     #[arg(long, value_name = "DIR", default_value = "report")]
     pub out: PathBuf,
 
-    /// Five times the random cases, 300 random postures and four random motions for the
-    /// constraint probe.
+    /// Five times the random cases; for the constraint probe 300 random postures and 30
+    /// motions (case study 1 and 29 random); 20 random motions for the replay.
     #[arg(long)]
     pub thorough: bool,
 
