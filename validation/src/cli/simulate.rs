@@ -47,7 +47,8 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "SOURCE")]
     pub feed_forward: Option<String>,
 
-    /// The stabilised replay's feedback frequency ωn, rad/s (default 120).
+    /// The stabilised replay's feedback frequency ωn, rad/s (default 120). Keep ωn·dt at
+    /// 0.24 or below: at 0.48 the loop has been seen to diverge, a finding (exit code 1).
     #[arg(long, value_name = "RAD/S", allow_hyphen_values = true)]
     pub natural_frequency: Option<String>,
 
