@@ -20,7 +20,11 @@
 //! achieved residual in the metadata, a health failure past [`MAX_ITERATIONS`]). Gauss–Seidel's
 //! floor on this stiff chain is heavy-tailed over postures, so no one fixed count is right.
 //! A pre-roll of [`PRE_ROLL_STEPS`] steps before the first sample lets the chain's velocities
-//! settle before the first reading.
+//! settle before the first reading. Every step of a run takes the same count: the solver's
+//! shortfall is carried from step to step in the bodies' velocities, so a change of count is
+//! itself a transient (a pre-roll at 64000 before readings at 16000 failed 144 of 305
+//! postures, BENCHMARKS.md), and rapier's joint warm start changes nothing here
+//! (`sim/tests/engine_facts.rs`).
 //! Steps end on every sample instant (dt shortened to divide the sampling interval), so the
 //! loads are read at the samples themselves, never interpolated. Motor targets at the steps
 //! between samples come from the motion's own trajectory when the caller has one
