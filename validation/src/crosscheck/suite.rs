@@ -8,8 +8,8 @@
 //! - `inverse-motion`: case study 1's stoop and random motions, inverse probe;
 //! - `constraint-static`: Table 3's male postures and a few random ones, constraint probe;
 //! - `constraint-motion`: 8 short random motions (with `--thorough` 29 and the stoop),
-//!   constraint probe at dt = 4, 2 and 1 ms: the 1 ms figures against a tolerance derived from the measured first-order
-//!   term, and the convergence figures of the sweep;
+//!   constraint probe at dt = 4, 2 and 1 ms: the 1 ms figures against a tolerance derived
+//!   from the measured first-order term, and the convergence figures of the sweep;
 //! - `replay-motion`: case study 1 at 25 and 40 deg/s and random motions of 0.5–4 s, the
 //!   stabilised replay driven by the *model's* joint moments at dt = 1, 0.5 and 0.25 ms: the
 //!   feedback torque the engine needed to follow the motion against a first-order bound
@@ -80,7 +80,7 @@ pub mod tolerances {
     /// The replay-motion sweep, s, finest first: a quarter of the constraint probe's. The
     /// feedback that tracks every motion (ωn = 120 rad/s) diverges at ωn·dt = 0.48 and holds
     /// at 0.24 (`sagittal_sim::Feedback::DEFAULT`); at 0.24 (dt = 2 ms) the feedback share is
-    /// still off its asymptotic order (0.5, 1, 2 ms read a three-point order of 0.36 on case
+    /// still off its asymptotic order (0.5, 1, 2 ms read a three-point order of 0.37 on case
     /// study 1, the finer pair 0.90), so the sweep stops at 1 ms, ωn·dt = 0.12. The replay is
     /// cheap (no solver iterations): the whole section takes under a second.
     pub const REPLAY_SWEEP: [f64; 3] = [0.25e-3, 0.5e-3, 1e-3];
@@ -92,7 +92,7 @@ pub mod tolerances {
     /// floor is round-off in the feedback's M·(kp·e + kd·ė): measured 1.1e-13 where the
     /// first-order term vanishes (a posture held still for 1 s with 300 N, `simulate --probe
     /// replay --feed-forward model --from P --to P`). 1e-7 sits far above that and far below
-    /// what any seeded fault leaves (at least 9.8e4 times the bound, README).
+    /// what any seeded fault leaves (at least 4.8e4 times the bound, README).
     pub const REPLAY_FLOOR: f64 = 1e-7;
     pub const REPLAY_MOTION_RULE: &str = "stabilised replay, feedback omega_n = 120 rad/s, \
         zeta = 1: F(dt) <= 1.5*(F(2dt) - F(dt)) + 1e-7 at dt = 0.25 ms, F \
@@ -203,7 +203,7 @@ impl SuiteConfig {
 
     /// Random short motions for the constraint probe: one per 25 random static cases, from 1
     /// to 8 (8 at the default 200); with --thorough 29, and case study 1 besides. Each costs
-    /// about 6 s of CPU (0.5–0.75 s at dt = 1, 2 and 4 ms at 16000 PGS iterations, 71% of it
+    /// about 5 s of CPU (0.5–0.75 s at dt = 1, 2 and 4 ms at 16000 PGS iterations, 71% of it
     /// in rapier's joint solve, by callgrind); case study 1 at 40 deg/s is a 2 s lift, so the
     /// default leaves it to inverse-motion and replay-motion and stays within 30 s
     /// (BENCHMARKS.md). Scaling with --cases keeps the small runs of the tests small.
