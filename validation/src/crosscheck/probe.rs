@@ -62,20 +62,9 @@ pub fn run_probe(
             kind, body, load, states, trajectory, settings,
         )?)),
         ProbeKind::Replay => {
-            let inverse = probe_body(
-                ProbeKind::Inverse,
-                body,
-                load,
-                states,
-                &ProbeSettings::default_for(ProbeKind::Inverse),
-            )?;
-            let Some(loads) = inverse.output else {
-                // The torques could not be obtained: the inverse probe's failure is the run's.
-                return Ok(from_report(ProbeReport {
-                    metadata: inverse.metadata,
-                    health: inverse.health,
-                    output: None,
-                }));
+            let (loads, inverse_metadata) = match inverse_on(body, load, states)? {
+                Ok(found) => found,
+                Err(failed) => return Ok(failed),
             };
             let replay = match trajectory {
                 // Each replay step driven by the inverse probe's moments at its own instant:
@@ -108,11 +97,38 @@ pub fn run_probe(
                 metadata: replay.metadata,
                 health: replay.health,
                 loads: ok.then_some(loads),
-                torques_from: Some(inverse.metadata),
+                torques_from: Some(inverse_metadata),
                 followed: replay.output,
             })
         }
     }
+}
+
+/// The inverse probe at its exact default on `states`: its loads and metadata, or, when it
+/// fails, its failure as the run's — a replay without the inverse probe's torques or forces
+/// has nothing to report.
+fn inverse_on(
+    body: &Body,
+    load: f64,
+    states: &[(f64, LinkMotion)],
+) -> Result<Result<(Vec<BodyLoads>, ProbeMetadata), ProbeRun>, SimError> {
+    let inverse = probe_body(
+        ProbeKind::Inverse,
+        body,
+        load,
+        states,
+        &ProbeSettings::default_for(ProbeKind::Inverse),
+    )?;
+    Ok(match inverse.output {
+        Some(loads) => Ok((loads, inverse.metadata)),
+        None => Err(ProbeRun {
+            metadata: inverse.metadata,
+            health: inverse.health,
+            loads: None,
+            torques_from: None,
+            followed: None,
+        }),
+    })
 }
 
 /// Where a stabilised replay's document's numbers come from.
@@ -137,21 +153,9 @@ pub fn run_tracking_probe(
     feedback: Feedback,
     settings: &ProbeSettings,
 ) -> Result<ProbeRun, SimError> {
-    let inverse = probe_body(
-        ProbeKind::Inverse,
-        body,
-        load,
-        states,
-        &ProbeSettings::default_for(ProbeKind::Inverse),
-    )?;
-    let Some(loads) = inverse.output else {
-        return Ok(ProbeRun {
-            metadata: inverse.metadata,
-            health: inverse.health,
-            loads: None,
-            torques_from: None,
-            followed: None,
-        });
+    let (loads, inverse_metadata) = match inverse_on(body, load, states)? {
+        Ok(found) => found,
+        Err(failed) => return Ok(failed),
     };
     let model_moments = |t: f64, m: &LinkMotion| {
         analyse_states(body, &[(t, *m)], load, options).map_or([f64::NAN; JOINT_COUNT], |a| {
@@ -187,7 +191,7 @@ pub fn run_tracking_probe(
         metadata: replay.metadata,
         health: replay.health,
         loads,
-        torques_from: Some(inverse.metadata),
+        torques_from: Some(inverse_metadata),
         followed: replay.output,
     })
 }
