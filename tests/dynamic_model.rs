@@ -3,29 +3,21 @@
 //! rest, the exact largest dynamic load, and the paper's case study 1 — and seeded faults that
 //! these checks must catch.
 
+mod support;
+
 use std::f64::consts::TAU;
 
 use proptest::prelude::*;
-use sagittal_model::anthropometry::{Percentile, PresetSet, Sex};
 use sagittal_model::evaluation::evaluate;
 use sagittal_model::motion::{cycloid_phase, AngleLaw, Cycloid};
 use sagittal_model::motion_analysis::analyse;
 use sagittal_model::units::GRAVITY;
 use sagittal_model::{
     evaluate_static, Body, Fault, Formulation, Kinematics, LinkMotion, MaxLoad, Motion, Options,
-    Posture, SegmentChoices, TrunkSplit, Vec2,
+    Posture, TrunkSplit, Vec2,
 };
 use sagittal_validation::paper::fig5;
-
-fn male50() -> Body {
-    Body::preset(
-        Sex::Male,
-        Percentile::P50,
-        PresetSet::NhanesII,
-        SegmentChoices::default(),
-    )
-    .unwrap()
-}
+use support::male50;
 
 fn posture(a: [f64; 6]) -> Posture {
     Posture::from_array(a).unwrap()

@@ -7,21 +7,10 @@
 
 mod support;
 
-use sagittal_model::{evaluate_static, Body, Options, Percentile, Posture, PresetSet};
-use sagittal_model::{SegmentChoices, Sex};
+use sagittal_model::{evaluate_static, Body, Options, Posture};
 use sagittal_validation::report::chart::TEXT_PX;
 use sagittal_validation::report::stick::{self, Box2, Layout, Pose, SCALE_BAR};
-use support::sagittal;
-
-fn body() -> Body {
-    Body::preset(
-        Sex::Male,
-        Percentile::P50,
-        PresetSet::NhanesII,
-        SegmentChoices::default(),
-    )
-    .unwrap()
-}
+use support::{male50, sagittal};
 
 /// Postures over the ranges of motion, three to four values an angle; those the model
 /// refuses (out of a joint's range) are left out.
@@ -85,7 +74,7 @@ fn inside(p: (f64, f64), b: &Box2) -> bool {
 
 #[test]
 fn every_labelled_figure_is_cropped_scaled_floored_and_its_labels_miss_the_links() {
-    let body = body();
+    let body = male50();
     let postures = postures(&body);
     assert!(postures.len() > 100, "only {} postures", postures.len());
     let mut narrow = 0;
@@ -166,7 +155,7 @@ fn every_labelled_figure_is_cropped_scaled_floored_and_its_labels_miss_the_links
 
 #[test]
 fn a_strobe_puts_its_frames_side_by_side_each_over_its_time() {
-    let body = body();
+    let body = male50();
     let postures = postures(&body);
     let chosen: Vec<_> = postures
         .iter()

@@ -4,7 +4,20 @@
 #![allow(dead_code)]
 
 use assert_cmd::Command;
+use sagittal_model::{Body, Percentile, PresetSet, SegmentChoices, Sex};
 use serde_json::Value;
+
+/// The 50th-percentile male of NHANES II with the default segment choices: the body the
+/// closed-form and drawing tests reason about.
+pub fn male50() -> Body {
+    Body::preset(
+        Sex::Male,
+        Percentile::P50,
+        PresetSet::NhanesII,
+        SegmentChoices::default(),
+    )
+    .unwrap()
+}
 
 /// The binary under test.
 pub fn sagittal() -> Command {
