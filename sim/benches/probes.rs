@@ -1,5 +1,6 @@
 //! Probe speed: the inverse probe per instant (target ≤ 25 µs), a 3.2 s motion at 1 ms steps
-//! through it (3201 instants, target ≤ 100 ms), and the constraint probe's cost per step.
+//! through it (3201 instants, target ≤ 100 ms), the constraint probe's cost per step, and that
+//! cost when SIMD_BATCH chains share one rapier world (`constraint::probe_together`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use sagittal_model::{Body, LinkMotion, Percentile, PresetSet, SegmentChoices, Sex};
@@ -58,12 +59,43 @@ fn probes(c: &mut Criterion) {
         .iter()
         .map(|(t, m)| ChainSample::from_link_motion(*t, m))
         .collect();
-    let settings = ProbeSettings::default_for(ProbeKind::Constraint);
+    let settings = ProbeSettings::fixed(1e-3, 16_000);
     let mut group = c.benchmark_group("constraint probe");
     group.sample_size(10);
-    group.bench_function("100 ms at 1 ms, 1000 iterations (121 steps)", |b| {
+    group.bench_function("100 ms at 1 ms, 16000 iterations (121 steps)", |b| {
         b.iter(|| black_box(constraint::probe(&chain, &short, &settings).unwrap()))
     });
+    // SIMD_BATCH chains (loads 0 to 230 N) along 20 ms of the lift, 41 steps each with the
+    // pre-roll, at 4000 iterations: one world each, then all in one world.
+    let chains: Vec<Chain> = (0..constraint::SIMD_BATCH)
+        .map(|i| Chain::from_body(&body, 10.0 * i as f64).unwrap())
+        .collect();
+    let brief = &short[..=20];
+    let fewer = ProbeSettings::fixed(1e-3, 4000);
+    let jobs: Vec<constraint::ConstraintJob> = chains
+        .iter()
+        .map(|chain| constraint::ConstraintJob {
+            chain,
+            motion: brief,
+            between: sagittal_sim::Between::Hermite,
+            settings: fewer,
+        })
+        .collect();
+    let n = constraint::SIMD_BATCH;
+    group.bench_function(
+        format!("{n} chains x 41 steps at 4000 iterations, each alone"),
+        |b| {
+            b.iter(|| {
+                for j in &jobs {
+                    black_box(constraint::probe(j.chain, j.motion, &j.settings).unwrap());
+                }
+            })
+        },
+    );
+    group.bench_function(
+        format!("{n} chains x 41 steps at 4000 iterations, one world"),
+        |b| b.iter(|| black_box(constraint::probe_together(&jobs).unwrap())),
+    );
     group.finish();
 }
 

@@ -103,6 +103,58 @@ pub fn probe_body_along(
     }
 }
 
+/// A chain's state at any time, from a body's trajectory.
+type ChainTrajectory<'a> = Box<dyn Fn(f64) -> ChainSample + 'a>;
+
+/// One constraint run on the model's inputs for [`probe_constraint_together`]: as
+/// [`probe_body_along`] takes them, at a fixed iteration count.
+#[derive(Clone, Copy)]
+pub struct ConstraintBodyJob<'a> {
+    pub body: &'a Body,
+    pub load: f64,
+    pub motion: &'a [(f64, LinkMotion)],
+    pub trajectory: Option<&'a dyn Fn(f64) -> LinkMotion>,
+    pub settings: ProbeSettings,
+}
+
+/// The constraint probe's runs of `jobs` stepped together in one rapier world
+/// ([`constraint::probe_together`]: each run's loads are its loads alone, bit for bit; the
+/// runs must agree in their steps, [`constraint::plan_batches`]). One report per job, in order.
+pub fn probe_constraint_together(
+    jobs: &[ConstraintBodyJob<'_>],
+) -> Result<Vec<ProbeReport<Vec<BodyLoads>>>, SimError> {
+    let chains = jobs
+        .iter()
+        .map(|j| Chain::from_body(j.body, j.load))
+        .collect::<Result<Vec<_>, _>>()?;
+    let samples: Vec<Vec<ChainSample>> = jobs.iter().map(|j| chain_motion(j.motion)).collect();
+    let exact: Vec<Option<ChainTrajectory>> = jobs
+        .iter()
+        .map(|j| {
+            j.trajectory.map(|f| {
+                Box::new(move |t: f64| ChainSample::from_link_motion(t, &f(t))) as ChainTrajectory
+            })
+        })
+        .collect();
+    let runs: Vec<constraint::ConstraintJob> = jobs
+        .iter()
+        .enumerate()
+        .map(|(i, j)| constraint::ConstraintJob {
+            chain: &chains[i],
+            motion: &samples[i],
+            between: match &exact[i] {
+                Some(f) => Between::Exact(f.as_ref()),
+                None => Between::Hermite,
+            },
+            settings: j.settings,
+        })
+        .collect();
+    Ok(constraint::probe_together(&runs)?
+        .into_iter()
+        .map(|r| r.map(|run| to_body(run.loads)))
+        .collect())
+}
+
 /// Replays `motion` on `body` with `load` newtons in the hands, driven by the joint moments
 /// `torques` (one row per sample, N·m, ankle to wrist).
 pub fn replay_body(

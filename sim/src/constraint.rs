@@ -25,8 +25,9 @@
 //! itself a transient (a pre-roll at 64000 before readings at 16000 failed 144 of 305
 //! postures, BENCHMARKS.md), and rapier's joint warm start changes nothing here
 //! (`sim/tests/engine_facts.rs`).
-//! Steps end on every sample instant (dt shortened to divide the sampling interval), so the
-//! loads are read at the samples themselves, never interpolated. Motor targets at the steps
+//! Steps end on every sample instant (dt shortened to divide the sampling interval; a dt
+//! within [`SNAP`] of the requested one taken as that one), so the loads are read at the
+//! samples themselves, never interpolated. Motor targets at the steps
 //! between samples come from the motion's own trajectory when the caller has one
 //! ([`Between::Exact`], [`probe_along`]) — then the probe's error is its own, first order in dt
 //! (the velocity terms are those of the previous step's end) — or, for measured samples only,
@@ -43,13 +44,22 @@
 //! acceleration that the motion does not have: on a cycloidal lift, whose jerk is largest at
 //! its ends, that made every channel worst at t = 0 and t = T (3.1e-4 of the moments at any
 //! iteration count, against 1.3e-5 in the middle at dt = 1 ms).
+//!
+//! Shared worlds. Runs at one iteration count whose steps have the same dt may step together
+//! in one rapier world ([`probe_together`], grouped by [`plan_batches`]); a chain leaves the
+//! world when its run ends. Each chain's loads are then those of its run alone, bit for bit
+//! (`sim/tests/batch.rs`): nothing collides, and rapier's solver colours the joints (a chain's
+//! alternate along it) and solves a colour's body-disjoint joints one by one, or — when the
+//! colour holds 64 or more — four at a time in SIMD lanes, in the same order and arithmetic
+//! per joint. What changes is the time: at 16000 iterations a chain-step costs about half as
+//! much in a world of [`SIMD_BATCH`] chains or more as alone (BENCHMARKS.md).
 
 use crate::chain::Chain;
 use crate::error::SimError;
 use crate::motion::{check_motion, extrapolate, reflect, state_within, Between, ChainSample};
 use crate::report::{Health, ProbeMetadata, ProbeReport};
 use crate::settings::{steps_per_interval, ProbeKind, ProbeSettings, MAX_ITERATIONS};
-use crate::world::ChainWorld;
+use crate::world::{insert_chain, parent_of, physics_world};
 use crate::{InstantLoads, JointLoad};
 use rapier2d_f64::prelude::*;
 use std::time::Instant;
@@ -103,29 +113,35 @@ impl RowMetric {
 /// A reading step's joint loads and the links' angles at its start.
 type StepReading = (Vec<JointLoad>, Vec<f64>);
 
+/// One chain of the probe inside a world that other chains may share: its bodies, its joints
+/// and the joints' anchors on their parents.
 struct ImpulseChain {
-    cw: ChainWorld,
+    base: RigidBodyHandle,
+    links: Vec<RigidBodyHandle>,
     joints: Vec<ImpulseJointHandle>,
     anchors: Vec<Vector>,
 }
 
+/// What a reading needs from the start of its step: the row metrics and the links' angles.
+type Pending = Option<(Vec<RowMetric>, Vec<f64>)>;
+
 impl ImpulseChain {
-    fn new(chain: &Chain, state: (&[f64], &[f64]), dt: f64, iterations: usize) -> Self {
-        let mut cw = ChainWorld::free_bodies(chain, dt, iterations);
+    fn new(world: &mut PhysicsWorld, chain: &Chain, state: (&[f64], &[f64])) -> Self {
+        let (base, links) = insert_chain(world, chain);
         let (angle, omega) = state;
         let rel = ChainSample::relative(angle);
         let mut joints = Vec::new();
         let mut anchors = Vec::new();
         for i in 0..chain.len() {
-            let (parent, anchor) = cw.parent(chain, i);
+            let (parent, anchor) = parent_of(chain, base, &links, i);
             // Place link i: its proximal joint where the parent's anchor is, its velocity at
             // that point the parent's (rapier's velocity_at_point), spinning at ω_i.
             let (joint_point, joint_velocity) = {
-                let p = &cw.world.bodies[parent];
+                let p = &world.bodies[parent];
                 let point = p.position().transform_point(anchor);
                 (point, p.velocity_at_point(point))
             };
-            let child = &mut cw.world.bodies[cw.links[i]];
+            let child = &mut world.bodies[links[i]];
             child.set_position(Pose::new(joint_point, angle[i]), true);
             let com = child.center_of_mass();
             let r = joint_point - com;
@@ -138,15 +154,12 @@ impl ImpulseChain {
                 .local_anchor2(Vector::ZERO)
                 .motor_position(rel[i], MOTOR_STIFFNESS, 0.0)
                 .build();
-            joints.push(
-                cw.world
-                    .impulse_joints
-                    .insert(parent, cw.links[i], joint, true),
-            );
+            joints.push(world.impulse_joints.insert(parent, links[i], joint, true));
             anchors.push(anchor);
         }
         ImpulseChain {
-            cw,
+            base,
+            links,
             joints,
             anchors,
         }
@@ -154,17 +167,17 @@ impl ImpulseChain {
 
     fn parent_of(&self, i: usize) -> RigidBodyHandle {
         if i == 0 {
-            self.cw.base
+            self.base
         } else {
-            self.cw.links[i - 1]
+            self.links[i - 1]
         }
     }
 
-    fn metrics(&self) -> Vec<RowMetric> {
+    fn metrics(&self, world: &PhysicsWorld) -> Vec<RowMetric> {
         (0..self.joints.len())
             .map(|i| {
-                let p = &self.cw.world.bodies[self.parent_of(i)];
-                let c = &self.cw.world.bodies[self.cw.links[i]];
+                let p = &world.bodies[self.parent_of(i)];
+                let c = &world.bodies[self.links[i]];
                 let anchor1 = p.position().transform_point(self.anchors[i]);
                 let anchor2 = c.position().translation;
                 let (pm, cm) = (p.mass_properties(), c.mass_properties());
@@ -183,44 +196,43 @@ impl ImpulseChain {
             .collect()
     }
 
-    fn set_targets(&mut self, angle: &[f64]) {
-        let rel = ChainSample::relative(angle);
-        for (i, &h) in self.joints.iter().enumerate() {
-            let j = self
-                .cw
-                .world
-                .impulse_joints
-                .get_mut(h, false)
-                .expect("joint");
-            j.data
-                .set_motor_position(JointAxis::AngX, rel[i], MOTOR_STIFFNESS, 0.0);
-        }
-    }
-
     /// Each link's angle as its rapier body has it now, rad.
-    fn link_angles(&self) -> Vec<f64> {
-        self.cw
-            .links
+    fn link_angles(&self, world: &PhysicsWorld) -> Vec<f64> {
+        self.links
             .iter()
-            .map(|&h| self.cw.world.bodies[h].rotation().angle())
+            .map(|&h| world.bodies[h].rotation().angle())
             .collect()
     }
 
-    /// One step towards `target`; if `read`, the loads of the step and the links' angles at
-    /// its start (the pose the loads belong to).
+    /// Before the world's step: the motor targets set to `target`, and, if `read`, what the
+    /// step's reading needs from its start.
+    fn prepare(&self, world: &mut PhysicsWorld, target: &[f64], read: bool) -> Pending {
+        let rel = ChainSample::relative(target);
+        for (i, &h) in self.joints.iter().enumerate() {
+            let j = world.impulse_joints.get_mut(h, false).expect("joint");
+            j.data
+                .set_motor_position(JointAxis::AngX, rel[i], MOTOR_STIFFNESS, 0.0);
+        }
+        read.then(|| (self.metrics(world), self.link_angles(world)))
+    }
+
+    /// After the world's step of `dt`: the step's loads and the links' angles at its start
+    /// (when prepared for a reading), and how well the chain holds together towards `target`.
     // Parallel per-joint arrays (targets, anchors, bodies) are indexed by the joint number.
     #[allow(clippy::needless_range_loop)]
-    fn step(&mut self, target: &[f64], read: bool) -> (Option<StepReading>, f64, f64) {
-        self.set_targets(target);
-        let metrics = read.then(|| (self.metrics(), self.link_angles()));
-        self.cw.world.step();
-        let dt = self.cw.world.integration_parameters.dt;
-        let loads = metrics.map(|(metrics, angles)| {
+    fn conclude(
+        &self,
+        world: &PhysicsWorld,
+        target: &[f64],
+        pending: Pending,
+        dt: f64,
+    ) -> (Option<StepReading>, f64, f64) {
+        let loads = pending.map(|(metrics, angles)| {
             let joints = metrics
                 .iter()
                 .zip(&self.joints)
                 .map(|(m, &h)| {
-                    let j = self.cw.world.impulse_joints.get(h).expect("joint");
+                    let j = world.impulse_joints.get(h).expect("joint");
                     let (l0, l1) = (j.impulses[0], j.impulses[1]);
                     let kappa = m.mixing();
                     let p = (l0 - kappa * l1) * m.axes[0] + l1 * m.axes[1];
@@ -238,8 +250,8 @@ impl ImpulseChain {
         let mut separation: f64 = 0.0;
         let mut angle_error: f64 = 0.0;
         for i in 0..self.joints.len() {
-            let p = &self.cw.world.bodies[self.parent_of(i)];
-            let c = &self.cw.world.bodies[self.cw.links[i]];
+            let p = &world.bodies[self.parent_of(i)];
+            let c = &world.bodies[self.links[i]];
             let a1 = p.position().transform_point(self.anchors[i]);
             separation = separation.max((a1 - c.position().translation).length());
             let relative = (p.rotation().inverse() * *c.rotation()).angle();
@@ -248,6 +260,14 @@ impl ImpulseChain {
             angle_error = angle_error.max(if relative.is_finite() { e } else { f64::NAN });
         }
         (loads, separation, angle_error)
+    }
+
+    /// Takes the chain's bodies, and with them its joints, out of the world, so that the chains
+    /// still running do not carry it.
+    fn remove(&self, world: &mut PhysicsWorld) {
+        for &h in self.links.iter().rev().chain([&self.base]) {
+            world.remove_body(h);
+        }
     }
 }
 
@@ -338,58 +358,348 @@ fn load_change(a: &ConstraintRun, b: &ConstraintRun) -> f64 {
     rel(df, sf).max(rel(dm, sm))
 }
 
-/// One run of the probe at exactly `settings.iterations` (already checked).
+/// One run of the probe at exactly `settings.iterations` (already checked), in a world of
+/// its own.
 fn run(
     chain: &Chain,
     motion: &[ChainSample],
     between: Between<'_>,
     settings: &ProbeSettings,
 ) -> ProbeReport<ConstraintRun> {
-    let settings = *settings;
-    let started = Instant::now();
-    let first = &motion[0];
-    // The pre-roll steps at the first interval's step.
-    let first_dt = if motion.len() > 1 {
-        let interval = motion[1].t - first.t;
-        interval / steps_per_interval(interval, settings.dt) as f64
-    } else {
-        settings.dt
+    let job = ConstraintJob {
+        chain,
+        motion,
+        between,
+        settings: *settings,
     };
-    let pre_roll = PRE_ROLL_STEPS as f64 * first_dt;
-    let last = &motion[motion.len() - 1];
-    // The state `tau` seconds past an end sample `s` (before the first, after the last): the
-    // motion's continuation by reflection through `s` while the mirrored instant lies within
-    // the motion, else (a single sample, a motion shorter than the pre-roll) the Taylor
-    // expansion. See [`reflect`] for why the end samples need the jerk carried through.
-    let beyond = |s: &ChainSample, tau: f64| {
+    run_together(std::slice::from_ref(&job))
+        .pop()
+        .expect("one report per job")
+}
+
+/// One run of the constraint probe for [`probe_together`]: a chain along its samples, the
+/// motor targets between them from `between`, at a fixed iteration count.
+#[derive(Debug, Clone, Copy)]
+pub struct ConstraintJob<'a> {
+    pub chain: &'a Chain,
+    pub motion: &'a [ChainSample],
+    pub between: Between<'a>,
+    pub settings: ProbeSettings,
+}
+
+/// The steps of a run over each sampling interval: (steps, dt) for the interval starting at
+/// each sample, the last sample's being the one step that reads its loads. A dt within
+/// [`SNAP`] of the requested one is the requested one exactly (see [`step_schedule`]).
+fn intervals(times: &[f64], requested: f64) -> Vec<(usize, f64)> {
+    let mut out: Vec<(usize, f64)> = times
+        .windows(2)
+        .map(|w| {
+            let interval = w[1] - w[0];
+            let m = steps_per_interval(interval, requested);
+            let dt = interval / m as f64;
+            (
+                m,
+                if (dt - requested).abs() <= SNAP * requested {
+                    requested
+                } else {
+                    dt
+                },
+            )
+        })
+        .collect();
+    let last_dt = out.last().map_or(requested, |x| x.1);
+    out.push((1, last_dt));
+    out
+}
+
+/// A step's time step equal to the requested one to this, relative, is taken as the requested
+/// one. Sample instants computed as `duration·k/n` are whole multiples of a dt only to
+/// round-off, so each interval's own dt differs from the next one's and from another motion's
+/// in the last bits; taken as the requested dt, runs of one dt step alike, bit for bit, and
+/// can share a world ([`probe_together`]). The steps then end within 1e-12·dt of the sample
+/// instants, an error in time far below any the probe reports.
+pub const SNAP: f64 = 1e-12;
+
+/// Every step's dt in a constraint run on samples at `times` with `settings` (pre-roll
+/// included), in order: two runs at one iteration count can share a world when one's schedule
+/// begins with the other's.
+pub fn step_schedule(times: &[f64], settings: &ProbeSettings) -> Vec<f64> {
+    let iv = intervals(times, settings.dt);
+    std::iter::repeat_n(iv[0].1, PRE_ROLL_STEPS)
+        .chain(iv.iter().flat_map(|&(m, dt)| std::iter::repeat_n(dt, m)))
+        .collect()
+}
+
+/// Chains that rapier 0.36 solves in SIMD lanes when they share a world: its staged solver
+/// vectorises a colour of joints only when the colour holds at least 64 of them
+/// (`JOINT_BATCH·LAYOUT_REF_WORKERS/2`), and the probe's chains get there between 20 and 24 to
+/// a world. Measured at 16000 iterations (`cargo run --release -p sagittal-sim --example
+/// world_size`, BENCHMARKS.md): 3.9 ms per chain-step alone, 3.5 in worlds of 16 and 20, 2.0
+/// in a world of 24 and 1.9–2.0 in worlds of 32 and 64.
+pub const SIMD_BATCH: usize = 24;
+
+/// Groups the runs given as (sample times, settings) into worlds for [`probe_together`]: runs
+/// at one fixed iteration count whose step schedules agree ([`step_schedule`]) share a world
+/// when at least [`SIMD_BATCH`] of them do, split into up to `parallel` worlds (round robin)
+/// while each keeps [`SIMD_BATCH`], so that a caller with `parallel` threads can keep them
+/// busy; every other run is a world of its own. A run's loads are the same bit for bit
+/// whichever way it is grouped (`sim/tests/batch.rs`), so the grouping is a matter of speed
+/// only. Returns each world's runs, by index, ordered by their first run.
+pub fn plan_batches(runs: &[(&[f64], ProbeSettings)], parallel: usize) -> Vec<Vec<usize>> {
+    // (representative schedule, iterations, members)
+    let mut groups: Vec<(Vec<f64>, usize, Vec<usize>)> = Vec::new();
+    let mut alone = Vec::new();
+    for (i, (times, settings)) in runs.iter().enumerate() {
+        if settings.convergence.is_some() || times.is_empty() {
+            alone.push(i);
+            continue;
+        }
+        let schedule = step_schedule(times, settings);
+        let fits = |g: &(Vec<f64>, usize, Vec<usize>)| {
+            g.1 == settings.iterations
+                && g.0
+                    .iter()
+                    .zip(&schedule)
+                    .all(|(a, b)| a.to_bits() == b.to_bits())
+        };
+        match groups.iter_mut().find(|g| fits(g)) {
+            Some(g) => {
+                if schedule.len() > g.0.len() {
+                    g.0 = schedule;
+                }
+                g.2.push(i);
+            }
+            None => groups.push((schedule, settings.iterations, vec![i])),
+        }
+    }
+    let mut worlds: Vec<Vec<usize>> = Vec::new();
+    for (_, _, members) in groups {
+        if members.len() >= SIMD_BATCH {
+            let k = (members.len() / SIMD_BATCH).clamp(1, parallel.max(1));
+            worlds.extend((0..k).map(|w| members.iter().skip(w).step_by(k).copied().collect()));
+        } else {
+            worlds.extend(members.into_iter().map(|i| vec![i]));
+        }
+    }
+    worlds.extend(alone.into_iter().map(|i| vec![i]));
+    worlds.sort_by_key(|w| w[0]);
+    worlds
+}
+
+/// Runs several constraint probes in one rapier world, stepped together: each chain's loads
+/// are those of its run alone, bit for bit (the chains share nothing but the solver, which
+/// solves each chain's joints in the same order and arithmetic whether or not others are
+/// there: `sim/tests/batch.rs`), and a world of [`SIMD_BATCH`] or more lets rapier solve them
+/// in SIMD lanes, about twice as fast per chain. The runs must be at one fixed iteration count
+/// with agreeing step schedules ([`plan_batches`] groups them); a chain leaves the world when
+/// its run ends or fails. One report per job, in order; a report's wall time is the world's
+/// from its start to that run's end.
+pub fn probe_together(
+    jobs: &[ConstraintJob<'_>],
+) -> Result<Vec<ProbeReport<ConstraintRun>>, SimError> {
+    let mut schedules = Vec::with_capacity(jobs.len());
+    for job in jobs {
+        let settings = job.settings.validate()?;
+        check_motion(job.motion, job.chain.len())?;
+        job.between.check(job.motion, job.chain.len())?;
+        if let Some(tol) = settings.convergence {
+            return Err(SimError::invalid(
+                "convergence",
+                tol,
+                "none in a shared world: a convergence test repeats its own run (probe_along)",
+            ));
+        }
+        let times: Vec<f64> = job.motion.iter().map(|s| s.t).collect();
+        schedules.push((step_schedule(&times, &settings), settings.iterations));
+    }
+    if let Some((first, rest)) = schedules.split_first() {
+        for (s, it) in rest {
+            if *it != first.1 {
+                return Err(SimError::invalid(
+                    "iterations",
+                    it,
+                    format!("{} for every run in a shared world", first.1),
+                ));
+            }
+            let agree = s
+                .iter()
+                .zip(&first.0)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+            if !agree {
+                return Err(SimError::invalid(
+                    "dt",
+                    jobs[0].settings.dt,
+                    "runs whose steps share one dt at every step in a shared world",
+                ));
+            }
+        }
+    }
+    Ok(run_together(jobs))
+}
+
+/// Where a run is in its steps.
+#[derive(Debug, Clone, Copy)]
+enum Cursor {
+    /// The pre-roll's step `p`.
+    PreRoll(usize),
+    /// Step `step` of the interval that starts at sample `k`.
+    Sample {
+        k: usize,
+        step: usize,
+    },
+    Done,
+}
+
+/// One step a run asks of the world.
+struct Planned {
+    dt: f64,
+    target: Vec<f64>,
+    /// The sample whose loads this step reads, if any.
+    reads: Option<usize>,
+    t_end: f64,
+}
+
+/// A run of the probe in progress.
+struct Run<'j> {
+    job: &'j ConstraintJob<'j>,
+    ic: ImpulseChain,
+    intervals: Vec<(usize, f64)>,
+    first_dt: f64,
+    cursor: Cursor,
+    steps: usize,
+    largest_dt: f64,
+    health: Health,
+    max_sep: f64,
+    max_err: f64,
+    loads: Vec<InstantLoads>,
+    wall_time: Option<std::time::Duration>,
+}
+
+impl<'j> Run<'j> {
+    fn new(world: &mut PhysicsWorld, job: &'j ConstraintJob<'j>) -> Self {
+        let times: Vec<f64> = job.motion.iter().map(|s| s.t).collect();
+        let intervals = intervals(&times, job.settings.dt);
+        // The pre-roll steps at the first interval's step.
+        let first_dt = intervals[0].1;
+        let mut run = Run {
+            job,
+            ic: ImpulseChain {
+                base: RigidBodyHandle::invalid(),
+                links: Vec::new(),
+                joints: Vec::new(),
+                anchors: Vec::new(),
+            },
+            intervals,
+            first_dt,
+            cursor: Cursor::PreRoll(0),
+            steps: 0,
+            largest_dt: first_dt,
+            health: Health::Ok,
+            max_sep: 0.0,
+            max_err: 0.0,
+            loads: Vec::with_capacity(job.motion.len()),
+            wall_time: None,
+        };
+        let first = &job.motion[0];
+        let (a0, w0) = run.beyond(first, -run.pre_roll());
+        run.ic = ImpulseChain::new(world, job.chain, (&a0, &w0));
+        run
+    }
+
+    fn pre_roll(&self) -> f64 {
+        PRE_ROLL_STEPS as f64 * self.first_dt
+    }
+
+    /// The state `tau` seconds past an end sample `s` (before the first, after the last): the
+    /// motion's continuation by reflection through `s` while the mirrored instant lies within
+    /// the motion, else (a single sample, a motion shorter than the pre-roll) the Taylor
+    /// expansion. See [`reflect`] for why the end samples need the jerk carried through.
+    fn beyond(&self, s: &ChainSample, tau: f64) -> (Vec<f64>, Vec<f64>) {
+        let motion = self.job.motion;
+        let (first, last) = (&motion[0], &motion[motion.len() - 1]);
         let mirrored = s.t - tau;
         if motion.len() > 1 && (first.t..=last.t).contains(&mirrored) {
-            reflect(s, -tau, &state_within(motion, between, mirrored))
+            reflect(s, -tau, &state_within(motion, self.job.between, mirrored))
         } else {
             extrapolate(s, tau)
         }
-    };
-    let (a0, w0) = beyond(first, -pre_roll);
-    let mut ic = ImpulseChain::new(chain, (&a0, &w0), first_dt, settings.iterations);
+    }
 
-    let mut steps = 0;
-    let mut largest_dt = first_dt;
-    let mut health = Health::Ok;
-    let mut max_sep: f64 = 0.0;
-    let mut max_err: f64 = 0.0;
-    let mut loads = Vec::with_capacity(motion.len());
-    let mut check = |t: f64, sep: f64, err: f64, health: &mut Health| -> bool {
+    /// The next step this run needs, or `None` when it is over.
+    fn plan(&self) -> Option<Planned> {
+        let motion = self.job.motion;
+        let first = &motion[0];
+        match self.cursor {
+            Cursor::Done => None,
+            Cursor::PreRoll(p) => {
+                let tau = -self.pre_roll() + (p + 1) as f64 * self.first_dt;
+                Some(Planned {
+                    dt: self.first_dt,
+                    target: self.beyond(first, tau).0,
+                    reads: None,
+                    t_end: first.t + tau,
+                })
+            }
+            Cursor::Sample { k, step } => {
+                let s = &motion[k];
+                let dt = self.intervals[k].1;
+                let t_end = s.t + (step + 1) as f64 * dt;
+                let target = if k + 1 < motion.len() {
+                    self.job.between.state(s, &motion[k + 1], t_end).0
+                } else {
+                    self.beyond(s, dt).0
+                };
+                Some(Planned {
+                    dt,
+                    target,
+                    reads: (step == 0).then_some(k),
+                    t_end,
+                })
+            }
+        }
+    }
+
+    /// Books the step just taken; false when the run has ended (done or failed).
+    fn record(
+        &mut self,
+        planned: &Planned,
+        reading: Option<StepReading>,
+        sep: f64,
+        err: f64,
+    ) -> bool {
+        self.steps += 1;
+        self.largest_dt = self.largest_dt.max(planned.dt);
+        if let (Some(k), Some((joints, link_angles))) = (planned.reads, reading) {
+            let t = self.job.motion[k].t;
+            if joints
+                .iter()
+                .any(|l| !(l.force.iter().all(|v| v.is_finite()) && l.moment.is_finite()))
+                || link_angles.iter().any(|a| !a.is_finite())
+            {
+                self.health = Health::NonFinite {
+                    t,
+                    quantity: "joint impulses".into(),
+                };
+                return false;
+            }
+            self.loads.push(InstantLoads {
+                t,
+                joints,
+                link_angles,
+            });
+        }
+        let t = planned.t_end;
         if !(sep.is_finite() && err.is_finite()) {
-            *health = Health::NonFinite {
+            self.health = Health::NonFinite {
                 t,
                 quantity: "body poses".into(),
             };
             return false;
         }
-        max_sep = max_sep.max(sep);
-        max_err = max_err.max(err);
+        self.max_sep = self.max_sep.max(sep);
+        self.max_err = self.max_err.max(err);
         if sep > SEPARATION_LIMIT {
-            *health = Health::Diverged {
+            self.health = Health::Diverged {
                 t,
                 quantity: "joint separation (m)".into(),
                 value: sep,
@@ -397,87 +707,80 @@ fn run(
             };
             return false;
         }
-        true
-    };
+        self.cursor = match self.cursor {
+            Cursor::PreRoll(p) if p + 1 < PRE_ROLL_STEPS => Cursor::PreRoll(p + 1),
+            Cursor::PreRoll(_) => Cursor::Sample { k: 0, step: 0 },
+            Cursor::Sample { k, step } if step + 1 < self.intervals[k].0 => {
+                Cursor::Sample { k, step: step + 1 }
+            }
+            Cursor::Sample { k, .. } if k + 1 < self.job.motion.len() => {
+                Cursor::Sample { k: k + 1, step: 0 }
+            }
+            _ => Cursor::Done,
+        };
+        !matches!(self.cursor, Cursor::Done)
+    }
 
-    'run: {
-        for p in 0..PRE_ROLL_STEPS {
-            let tau = -pre_roll + (p + 1) as f64 * first_dt;
-            let (target, _) = beyond(first, tau);
-            let (_, sep, err) = ic.step(&target, false);
-            steps += 1;
-            if !check(first.t + tau, sep, err, &mut health) {
-                break 'run;
-            }
+    fn report(self) -> ProbeReport<ConstraintRun> {
+        let settings = self.job.settings;
+        let metadata = ProbeMetadata {
+            probe: ProbeKind::Constraint,
+            rapier_version: crate::RAPIER_VERSION,
+            precision: "f64",
+            requested_dt: settings.dt,
+            dt: self.largest_dt,
+            iterations: settings.iterations,
+            residual: None,
+            steps: self.steps,
+            sampling: match self.job.between {
+                Between::Exact(_) => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets from the trajectory itself at every step",
+                Between::Hermite => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets between samples from the cubic Hermite curve through them (measured samples only: its error does not shrink with dt)",
+            },
+            wall_time: self.wall_time.unwrap_or_default(),
+        };
+        let ok = self.health.is_ok();
+        ProbeReport {
+            metadata,
+            health: self.health,
+            output: ok.then_some(ConstraintRun {
+                loads: self.loads,
+                max_joint_separation: self.max_sep,
+                max_angle_error: self.max_err,
+            }),
         }
-        for k in 0..motion.len() {
-            let s = &motion[k];
-            let (m, dt) = if k + 1 < motion.len() {
-                let interval = motion[k + 1].t - s.t;
-                let m = steps_per_interval(interval, settings.dt);
-                (m, interval / m as f64)
-            } else {
-                // One step past the last sample, to read its loads.
-                (1, ic.cw.world.integration_parameters.dt)
-            };
-            largest_dt = largest_dt.max(dt);
-            ic.cw.world.integration_parameters.dt = dt;
-            for step in 0..m {
-                let t_end = s.t + (step + 1) as f64 * dt;
-                let target = if k + 1 < motion.len() {
-                    between.state(s, &motion[k + 1], t_end).0
-                } else {
-                    beyond(s, dt).0
-                };
-                let (read, sep, err) = ic.step(&target, step == 0);
-                steps += 1;
-                if let Some((joints, link_angles)) = read {
-                    if joints
-                        .iter()
-                        .any(|l| !(l.force.iter().all(|v| v.is_finite()) && l.moment.is_finite()))
-                        || link_angles.iter().any(|a| !a.is_finite())
-                    {
-                        health = Health::NonFinite {
-                            t: s.t,
-                            quantity: "joint impulses".into(),
-                        };
-                        break 'run;
-                    }
-                    loads.push(InstantLoads {
-                        t: s.t,
-                        joints,
-                        link_angles,
-                    });
-                }
-                if !check(t_end, sep, err, &mut health) {
-                    break 'run;
-                }
+    }
+}
+
+/// The runs of `jobs` (checked, schedules agreeing) stepped together in one world.
+fn run_together(jobs: &[ConstraintJob<'_>]) -> Vec<ProbeReport<ConstraintRun>> {
+    let started = Instant::now();
+    let iterations = jobs.first().map_or(1, |j| j.settings.iterations);
+    let mut world = physics_world(ProbeSettings::INTEGRATING_DT, iterations);
+    let mut runs: Vec<Run> = jobs.iter().map(|j| Run::new(&mut world, j)).collect();
+    loop {
+        let planned: Vec<Option<Planned>> = runs.iter().map(Run::plan).collect();
+        let Some(dt) = planned.iter().flatten().map(|p| p.dt).next() else {
+            break;
+        };
+        world.integration_parameters.dt = dt;
+        let pending: Vec<Pending> = runs
+            .iter()
+            .zip(&planned)
+            .map(|(r, p)| {
+                p.as_ref()
+                    .and_then(|p| r.ic.prepare(&mut world, &p.target, p.reads.is_some()))
+            })
+            .collect();
+        world.step();
+        for ((r, p), pending) in runs.iter_mut().zip(&planned).zip(pending) {
+            let Some(p) = p else { continue };
+            let (reading, sep, err) = r.ic.conclude(&world, &p.target, pending, dt);
+            if !r.record(p, reading, sep, err) {
+                r.cursor = Cursor::Done;
+                r.wall_time = Some(started.elapsed());
+                r.ic.remove(&mut world);
             }
         }
     }
-    let metadata = ProbeMetadata {
-        probe: ProbeKind::Constraint,
-        rapier_version: crate::RAPIER_VERSION,
-        precision: "f64",
-        requested_dt: settings.dt,
-        dt: largest_dt,
-        iterations: settings.iterations,
-        residual: None,
-        steps,
-        sampling: match between {
-            Between::Exact(_) => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets from the trajectory itself at every step",
-            Between::Hermite => "a whole number of steps per sampling interval (dt shortened to divide it); loads from the step starting at each sample; motor targets between samples from the cubic Hermite curve through them (measured samples only: its error does not shrink with dt)",
-        },
-        wall_time: started.elapsed(),
-    };
-    let ok = health.is_ok();
-    ProbeReport {
-        metadata,
-        health,
-        output: ok.then_some(ConstraintRun {
-            loads,
-            max_joint_separation: max_sep,
-            max_angle_error: max_err,
-        }),
-    }
+    runs.into_iter().map(Run::report).collect()
 }

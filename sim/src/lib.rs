@@ -29,8 +29,8 @@ pub mod settings;
 mod world;
 
 pub use body::{
-    probe_body, probe_body_along, replay_body, replay_body_along, track_body_along, BodyLoads,
-    BodyReplay,
+    probe_body, probe_body_along, probe_constraint_together, replay_body, replay_body_along,
+    track_body_along, BodyLoads, BodyReplay, ConstraintBodyJob,
 };
 pub use chain::{BaseShape, Chain, LinkSpec};
 pub use error::SimError;

@@ -1,7 +1,8 @@
 //! Building the chain in rapier: a fixed base and one dynamic rigid body per link, with the
 //! link's mass properties set explicitly and a capsule collider that collides with nothing
 //! (zero density, empty interaction groups), joined either as a multibody (reduced
-//! coordinates) or by impulse joints (maximal coordinates).
+//! coordinates) or by impulse joints (maximal coordinates). A multibody has a world of its
+//! own; impulse-joint chains may share one (the constraint probe's shared worlds).
 
 use crate::chain::Chain;
 use rapier2d_f64::prelude::*;
@@ -23,67 +24,91 @@ pub(crate) struct ChainWorld {
     pub links: Vec<RigidBodyHandle>,
 }
 
-impl ChainWorld {
-    /// The base at the origin and every link's rigid body, collider and mass properties. The
-    /// links start along +x; the caller places them.
-    fn new(chain: &Chain, dt: f64, iterations: usize) -> Self {
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::new(0.0, -sagittal_model::units::GRAVITY);
-        let params = &mut world.integration_parameters;
-        params.dt = dt;
-        // One substep: every reading below belongs to one state at the start of the step.
-        params.num_solver_iterations = 1;
-        params.num_internal_pgs_iterations = iterations;
+/// An empty rapier world with gravity and the probes' solver settings: time step `dt`, one
+/// substep (every reading belongs to one state at the start of the step), `iterations`
+/// internal PGS iterations.
+pub(crate) fn physics_world(dt: f64, iterations: usize) -> PhysicsWorld {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::new(0.0, -sagittal_model::units::GRAVITY);
+    let params = &mut world.integration_parameters;
+    params.dt = dt;
+    params.num_solver_iterations = 1;
+    params.num_internal_pgs_iterations = iterations;
+    world
+}
 
-        let base = world.bodies.insert(RigidBodyBuilder::fixed().build());
-        if let Some(shape) = chain.base {
-            let c = ColliderBuilder::capsule_from_endpoints(
-                Vector::new(shape.from[0], shape.from[1]),
-                Vector::new(shape.to[0], shape.to[1]),
-                shape.radius,
-            )
-            .density(0.0)
-            .collision_groups(InteractionGroups::none())
+/// Inserts the chain's fixed base at the origin and one rigid body per link, with its
+/// collider and mass properties, into `world`: (base, links). The links start along +x; the
+/// caller places them. Several chains may share a world: nothing collides, so they only share
+/// its solver.
+pub(crate) fn insert_chain(
+    world: &mut PhysicsWorld,
+    chain: &Chain,
+) -> (RigidBodyHandle, Vec<RigidBodyHandle>) {
+    let base = world.bodies.insert(RigidBodyBuilder::fixed().build());
+    if let Some(shape) = chain.base {
+        let c = ColliderBuilder::capsule_from_endpoints(
+            Vector::new(shape.from[0], shape.from[1]),
+            Vector::new(shape.to[0], shape.to[1]),
+            shape.radius,
+        )
+        .density(0.0)
+        .collision_groups(InteractionGroups::none())
+        .build();
+        world
+            .colliders
+            .insert_with_parent(c, base, &mut world.bodies);
+    }
+    let mut links = Vec::with_capacity(chain.len());
+    for spec in &chain.links {
+        let rb = RigidBodyBuilder::dynamic()
+            // A body held still in a posture must still be solved every step.
+            .can_sleep(false)
+            .additional_mass_properties(spec.mass_properties())
             .build();
-            world
-                .colliders
-                .insert_with_parent(c, base, &mut world.bodies);
-        }
-        let mut links = Vec::with_capacity(chain.len());
-        for spec in &chain.links {
-            let rb = RigidBodyBuilder::dynamic()
-                // A body held still in a posture must still be solved every step.
-                .can_sleep(false)
-                .additional_mass_properties(spec.mass_properties())
-                .build();
-            let h = world.bodies.insert(rb);
-            let c = ColliderBuilder::capsule_from_endpoints(
-                Vector::ZERO,
-                Vector::new(spec.length, 0.0),
-                spec.radius,
-            )
-            .density(0.0)
-            .collision_groups(InteractionGroups::none())
-            .build();
-            world.colliders.insert_with_parent(c, h, &mut world.bodies);
-            // rapier folds the additional mass properties in only at the next step; the
-            // multibody's first forward kinematics needs the centres of mass now.
-            world.bodies[h].recompute_mass_properties_from_colliders(&world.colliders);
-            links.push(h);
-        }
+        let h = world.bodies.insert(rb);
+        let c = ColliderBuilder::capsule_from_endpoints(
+            Vector::ZERO,
+            Vector::new(spec.length, 0.0),
+            spec.radius,
+        )
+        .density(0.0)
+        .collision_groups(InteractionGroups::none())
+        .build();
+        world.colliders.insert_with_parent(c, h, &mut world.bodies);
+        // rapier folds the additional mass properties in only at the next step; the
+        // multibody's first forward kinematics needs the centres of mass now.
+        world.bodies[h].recompute_mass_properties_from_colliders(&world.colliders);
+        links.push(h);
+    }
+    (base, links)
+}
+
+/// The parent body of link `i` (the base for link 0) and the joint anchor on it.
+pub(crate) fn parent_of(
+    chain: &Chain,
+    base: RigidBodyHandle,
+    links: &[RigidBodyHandle],
+    i: usize,
+) -> (RigidBodyHandle, Vector) {
+    if i == 0 {
+        (base, Vector::ZERO)
+    } else {
+        (links[i - 1], Vector::new(chain.links[i - 1].length, 0.0))
+    }
+}
+
+impl ChainWorld {
+    /// A world of its own holding the chain.
+    fn new(chain: &Chain, dt: f64, iterations: usize) -> Self {
+        let mut world = physics_world(dt, iterations);
+        let (base, links) = insert_chain(&mut world, chain);
         ChainWorld { world, base, links }
     }
 
     /// The parent body of link `i` (the base for link 0) and the joint anchor on it.
     pub fn parent(&self, chain: &Chain, i: usize) -> (RigidBodyHandle, Vector) {
-        if i == 0 {
-            (self.base, Vector::ZERO)
-        } else {
-            (
-                self.links[i - 1],
-                Vector::new(chain.links[i - 1].length, 0.0),
-            )
-        }
+        parent_of(chain, self.base, &self.links, i)
     }
 
     /// The chain as one multibody rooted at the fixed base, joint damping zeroed (rapier puts
@@ -123,11 +148,6 @@ impl ChainWorld {
             .expect("inserted");
         mb.damping_mut().fill(0.0);
         (cw, joints)
-    }
-
-    /// The chain's bodies only, for impulse joints; the caller places them and adds joints.
-    pub fn free_bodies(chain: &Chain, dt: f64, iterations: usize) -> Self {
-        Self::new(chain, dt, iterations)
     }
 }
 
