@@ -97,6 +97,7 @@ fn constraint_errors(case: &CaseSpec, refinements: &[usize]) -> Vec<f64> {
         0.004,
         refinements,
         CONSTRAINT_ITERATIONS,
+        None,
     )
     .expect("valid inputs")
     .into_iter()
@@ -146,5 +147,64 @@ proptest! {
         let errors = constraint_errors(&case, &[1, 2, 4]);
         let p = fitted_order(&dts, &errors).expect("positive errors");
         prop_assert!(p >= 0.8, "order {p} from {errors:?}: {}", case.to_json().args);
+    }
+}
+
+/// The suite's constraint runs in shared rapier worlds (`compare::constraint_outcomes`) give
+/// each motion the engine values of its run alone, bit for bit: so batching, which halves
+/// `validate --thorough`'s constraint-motion time, changes no figure. The suite's own random
+/// motions, enough of them to share one world; at dt = 4 ms and 200 iterations to keep the
+/// test short (few enough that the loads are far from converged, so another order of solving
+/// would move their bits, `sim/tests/batch.rs`).
+#[test]
+fn shared_worlds_give_every_motion_its_engine_values_alone() {
+    use sagittal_validation::crosscheck::compare::{constraint_outcomes, probe_values, sweep_runs};
+    use sagittal_validation::crosscheck::strategies::{sample, short_motions};
+    let motions = sample(short_motions(), sagittal_sim::constraint::SIMD_BATCH + 1, 7);
+    let runs: Vec<_> = motions
+        .iter()
+        .flat_map(|m| sweep_runs(m, 0.004, &[1], 200))
+        .collect();
+    // Every duration a whole number of 4 ms steps, so every run asks for exactly 4 ms.
+    assert!(runs.iter().all(|r| r.settings.dt == 0.004));
+    // And so they share one world.
+    let times: Vec<Vec<f64>> = runs
+        .iter()
+        .map(|r| {
+            let body = r.spec.body().unwrap();
+            r.spec.states(&body).unwrap().iter().map(|s| s.0).collect()
+        })
+        .collect();
+    let plan: Vec<(&[f64], ProbeSettings)> = times
+        .iter()
+        .zip(&runs)
+        .map(|(t, r)| (t.as_slice(), r.settings))
+        .collect();
+    let worlds = sagittal_sim::constraint::plan_batches(&plan, 2);
+    assert_eq!(worlds, vec![(0..runs.len()).collect::<Vec<_>>()]);
+    let shared = constraint_outcomes(&runs).unwrap();
+    for (run, together) in runs.iter().zip(&shared) {
+        let body = run.spec.body().unwrap();
+        let states = run.spec.states(&body).unwrap();
+        let trajectory = run.spec.trajectory(&body).unwrap();
+        let alone = probe_values(
+            ProbeKind::Constraint,
+            &body,
+            &states,
+            trajectory.as_deref(),
+            run.spec.load,
+            &run.settings,
+        )
+        .unwrap();
+        assert_eq!(alone.health, together.health, "{}", run.spec.to_json().args);
+        let bits = |v: &Option<Vec<_>>| -> Option<Vec<u64>> {
+            v.as_ref().map(
+                |rows: &Vec<[f64; sagittal_validation::crosscheck::metrics::CHANNELS]>| {
+                    rows.iter().flatten().map(|x| x.to_bits()).collect()
+                },
+            )
+        };
+        let same_bits = bits(&alone.values) == bits(&together.values);
+        assert!(same_bits, "{}", run.spec.to_json().args);
     }
 }

@@ -8,8 +8,9 @@ use rayon::prelude::*;
 use sagittal_model::motion_analysis::analyse_states;
 use sagittal_model::{Body, LinkMotion, Options};
 use sagittal_sim::{
-    probe_body_along, replay_body, replay_body_along, track_body_along, Feedback, Health,
-    ProbeKind, ProbeMetadata, ProbeSettings,
+    probe_body_along, probe_constraint_together, replay_body, replay_body_along, track_body_along,
+    BodyLoads, ConstraintBodyJob, Feedback, Health, ProbeKind, ProbeMetadata, ProbeReport,
+    ProbeSettings,
 };
 
 use crate::crosscheck::metrics::{channel_values, CaseSeries, ChannelValues, Quantity};
@@ -57,17 +58,93 @@ pub fn probe_values(
     settings: &ProbeSettings,
 ) -> anyhow::Result<ProbeOutcome> {
     let report = probe_body_along(kind, body, load, states, trajectory, settings)?;
+    Ok(outcome(report))
+}
+
+/// A probe's report as channel values.
+fn outcome(report: ProbeReport<Vec<BodyLoads>>) -> ProbeOutcome {
     let values = report.output.map(|loads| {
         loads
             .iter()
             .map(|l| channel_values(&l.loads, l.l5s1.compression, l.l5s1.shear))
             .collect()
     });
-    Ok(ProbeOutcome {
+    ProbeOutcome {
         metadata: report.metadata,
         health: report.health,
         values,
-    })
+    }
+}
+
+/// One engine run a section needs: the case as the probe runs it, at the probe's settings.
+#[derive(Debug, Clone)]
+pub struct EngineRun {
+    pub spec: CaseSpec,
+    pub settings: ProbeSettings,
+}
+
+/// The constraint probe's outcome on each of `runs`, as [`probe_values`] gives it for one:
+/// the runs that step alike share a rapier world (`sagittal_sim::constraint::plan_batches`,
+/// as many worlds per group as rayon has threads), where rapier solves them in SIMD lanes,
+/// and the worlds run in parallel. Each outcome is that of its run alone, bit for bit
+/// (`sim/tests/batch.rs`), so batching changes no figure, only the time.
+pub fn constraint_outcomes(runs: &[EngineRun]) -> anyhow::Result<Vec<ProbeOutcome>> {
+    let inputs = runs
+        .iter()
+        .map(|r| {
+            let body = r.spec.body()?;
+            let states = r.spec.states(&body)?;
+            Ok((body, states))
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let times: Vec<Vec<f64>> = inputs
+        .iter()
+        .map(|(_, states)| states.iter().map(|s| s.0).collect())
+        .collect();
+    let plan: Vec<(&[f64], ProbeSettings)> = times
+        .iter()
+        .zip(runs)
+        .map(|(t, r)| (t.as_slice(), r.settings))
+        .collect();
+    let mut worlds = sagittal_sim::constraint::plan_batches(&plan, rayon::current_num_threads());
+    // The costliest worlds first, one task each, so that the threads end together.
+    let cost = |w: &Vec<usize>| -> usize { w.iter().map(|&i| times[i].len()).sum() };
+    worlds.sort_by_key(|w| std::cmp::Reverse(cost(w)));
+    let done = worlds
+        .par_iter()
+        .with_max_len(1)
+        .map(|world| -> anyhow::Result<Vec<(usize, ProbeOutcome)>> {
+            let trajectories = world
+                .iter()
+                .map(|&i| runs[i].spec.trajectory(&inputs[i].0))
+                .collect::<Result<Vec<_>, _>>()?;
+            let jobs: Vec<ConstraintBodyJob> = world
+                .iter()
+                .zip(&trajectories)
+                .map(|(&i, trajectory)| ConstraintBodyJob {
+                    body: &inputs[i].0,
+                    load: runs[i].spec.load,
+                    motion: &inputs[i].1,
+                    trajectory: trajectory.as_deref(),
+                    settings: runs[i].settings,
+                })
+                .collect();
+            let reports = probe_constraint_together(&jobs)?;
+            Ok(world
+                .iter()
+                .zip(reports)
+                .map(|(&i, report)| (i, outcome(report)))
+                .collect())
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let mut out: Vec<Option<ProbeOutcome>> = vec![None; runs.len()];
+    for (i, o) in done.into_iter().flatten() {
+        out[i] = Some(o);
+    }
+    Ok(out
+        .into_iter()
+        .map(|o| o.expect("every run in a world"))
+        .collect())
 }
 
 /// One case, the model (with `options`) against a probe.
@@ -236,10 +313,40 @@ pub fn refine(spec: &CaseSpec, base_step: f64, r: usize) -> (CaseSpec, f64) {
                 },
                 ..spec.clone()
             };
-            (refined, duration / (r * intervals) as f64)
+            // A duration that is a whole number of base steps (to round-off) gets the base
+            // step's own fraction as its dt, the same number for every such motion, so that
+            // their runs step alike and can share a rapier world (the probe takes each
+            // interval's step as this dt: `sagittal_sim::constraint::SNAP`).
+            let on_grid = (duration - intervals as f64 * base_step).abs()
+                <= sagittal_sim::constraint::SNAP * duration;
+            let dt = if on_grid {
+                base_step / r as f64
+            } else {
+                duration / (r * intervals) as f64
+            };
+            (refined, dt)
         }
         crate::crosscheck::strategies::Shape::Static(_) => (spec.clone(), base_step / r as f64),
     }
+}
+
+/// The engine runs a [`dt_sweep`] of `spec` makes, in the order of `refinements`.
+pub fn sweep_runs(
+    spec: &CaseSpec,
+    base_step: f64,
+    refinements: &[usize],
+    iterations: usize,
+) -> Vec<EngineRun> {
+    refinements
+        .iter()
+        .map(|&r| {
+            let (refined, dt) = refine(spec, base_step, r);
+            EngineRun {
+                spec: refined,
+                settings: ProbeSettings::fixed(dt, iterations),
+            }
+        })
+        .collect()
 }
 
 /// A dt sweep of an integrating probe on a motion: for each refinement r the motion is
@@ -248,7 +355,9 @@ pub fn refine(spec: &CaseSpec, base_step: f64, r: usize) -> (CaseSpec, f64) {
 /// case's trajectory anyway, never interpolated); each run is then compared at the coarsest run's
 /// instants only, which all runs share. A static case is run once per refinement at
 /// `base_step / r`. The model runs under `model_options` (the case's, or with a fault).
-/// Returns (dt, series) per refinement, in the order given.
+/// Returns (dt, series) per refinement, in the order given. `engine`: the probe's outcomes
+/// already run ([`constraint_outcomes`] on [`sweep_runs`], one per refinement in order), or
+/// `None` to run the probe here.
 pub fn dt_sweep(
     spec: &CaseSpec,
     model_options: &Options,
@@ -256,6 +365,7 @@ pub fn dt_sweep(
     base_step: f64,
     refinements: &[usize],
     iterations: usize,
+    engine: Option<&[ProbeOutcome]>,
 ) -> anyhow::Result<Vec<(f64, Result<CaseSeries, Health>)>> {
     let body = spec.body()?;
     // The refinements run in parallel: the finest costs as much as the others together, so a
@@ -263,20 +373,26 @@ pub fn dt_sweep(
     // not depend on scheduling.
     refinements
         .par_iter()
-        .map(|&r| {
+        .enumerate()
+        .map(|(n, &r)| {
             let (refined, dt) = refine(spec, base_step, r);
             let states = refined.states(&body)?;
             let settings = ProbeSettings::fixed(dt, iterations);
             let model = model_values(&body, &states, spec.load, model_options)?;
-            let trajectory = refined.trajectory(&body)?;
-            let probe = probe_values(
-                kind,
-                &body,
-                &states,
-                trajectory.as_deref(),
-                spec.load,
-                &settings,
-            )?;
+            let probe = match engine {
+                Some(outcomes) => outcomes[n].clone(),
+                None => {
+                    let trajectory = refined.trajectory(&body)?;
+                    probe_values(
+                        kind,
+                        &body,
+                        &states,
+                        trajectory.as_deref(),
+                        spec.load,
+                        &settings,
+                    )?
+                }
+            };
             let series = match probe.values {
                 None => Err(probe.health),
                 Some(engine) => {

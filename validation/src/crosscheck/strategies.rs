@@ -379,14 +379,14 @@ pub fn replay_motions(step: f64) -> impl Strategy<Value = CaseSpec> {
     })
 }
 
-/// `n` values drawn from `strategy` by a generator seeded with `seed`: the same seed, the same
-/// values, on every machine (ChaCha).
 /// Short motions (0.5–0.75 s) sampled every 4 ms: fast enough that the constraint probe's dt
 /// term dominates its solver floor, short enough to afford that probe at three dt (its cost
 /// is about 10 s of CPU per second of motion at 16000 iterations, so eight of them fit
 /// `validate`'s 30 s on two cores). Not shorter: at 0.25–0.5 s, 3 of 30 random motions with
 /// heavy loads (up to 477 N) came apart in the constraint probe (joint separation past its
-/// limit), a failure of the probe, not of the model.
+/// limit), a failure of the probe, not of the model. The duration is a whole number of 4 ms
+/// steps, so that every such motion's sweep runs at dt = 1, 2 and 4 ms exactly and their
+/// constraint runs can share a rapier world (`compare::constraint_outcomes`).
 pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
     (
         bodies(),
@@ -403,11 +403,14 @@ pub fn short_motions() -> impl Strategy<Value = CaseSpec> {
                 trunk_split,
                 limit,
                 load,
-                shape: Shape::Motion {
-                    from,
-                    to,
-                    duration,
-                    samples: (duration / 0.004).round() as usize + 1,
+                shape: {
+                    let intervals = (duration / 0.004).round() as usize;
+                    Shape::Motion {
+                        from,
+                        to,
+                        duration: intervals as f64 * 0.004,
+                        samples: intervals + 1,
+                    }
                 },
             },
         )
@@ -425,6 +428,8 @@ pub fn smooth_short_motions() -> impl Strategy<Value = CaseSpec> {
     })
 }
 
+/// `n` values drawn from `strategy` by a generator seeded with `seed`: the same seed, the same
+/// values, on every machine (ChaCha).
 pub fn sample<S: Strategy>(strategy: S, n: usize, seed: u64) -> Vec<S::Value> {
     let mut bytes = [0u8; 32];
     bytes[..8].copy_from_slice(&seed.to_le_bytes());

@@ -22,7 +22,9 @@
 //! it (one that changes none, in the compression rule, cannot show in a replay).
 //!
 //! Cases run in parallel (rayon) and are reduced in case order, so the figures do not depend
-//! on scheduling. The report is written to a temporary directory beside `--out` and renamed
+//! on scheduling. A constraint section's probe runs go first, all together: those that step
+//! alike share rapier worlds (`compare::constraint_outcomes`), which gives each run's loads
+//! bit for bit as alone, in about half the time once a world holds 24 chains. The report is written to a temporary directory beside `--out` and renamed
 //! into place, so an interrupted run leaves the earlier report intact.
 
 use std::time::Instant;
@@ -41,7 +43,9 @@ use sagittal_model::{
 use sagittal_sim::{ProbeKind, ProbeSettings};
 use serde::{Deserialize, Serialize};
 
-use crate::crosscheck::compare::{dt_sweep, model_values, probe_values};
+use crate::crosscheck::compare::{
+    constraint_outcomes, dt_sweep, model_values, probe_values, sweep_runs, EngineRun, ProbeOutcome,
+};
 use crate::crosscheck::metrics::{
     channel_stats, convergence, CaseSeries, Channel, ChannelStats, Convergence,
 };
@@ -514,7 +518,35 @@ fn run_replay_case(case: &CaseSpec, faulty: &Options) -> Result<CaseResult> {
     })
 }
 
-fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<CaseResult> {
+/// The constraint probe's runs for a case of `plan`: the sweep's three refinements (4, 2, 1
+/// times the 4 ms sampling), or the case once at the section's settings.
+fn engine_runs(plan: &Plan, case: &CaseSpec) -> Vec<EngineRun> {
+    if plan.sweep {
+        sweep_runs(
+            case,
+            tolerances::SWEEP[2],
+            &SWEEP_REFINEMENTS,
+            plan.settings.iterations,
+        )
+    } else {
+        vec![EngineRun {
+            spec: case.clone(),
+            settings: plan.settings,
+        }]
+    }
+}
+
+/// The sweep's refinements of the 4 ms sampling: dt = 1, 2, 4 ms.
+const SWEEP_REFINEMENTS: [usize; 3] = [4, 2, 1];
+
+/// Runs a case of `plan`; `engine`: the constraint probe's outcomes for it, already run
+/// ([`engine_runs`], in order), or `None` to run the probe here.
+fn run_case(
+    plan: &Plan,
+    case: &CaseSpec,
+    model_options: &Options,
+    engine: Option<&[ProbeOutcome]>,
+) -> Result<CaseResult> {
     let body = case.body()?;
     let options = case.options();
     // The model's options: the case's, with the injected fault if any.
@@ -533,8 +565,9 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
             &faulty,
             plan.kind,
             tolerances::SWEEP[2],
-            &[4, 2, 1],
+            &SWEEP_REFINEMENTS,
             plan.settings.iterations,
+            engine,
         )?;
         let mut series = Vec::new();
         for (_, r) in runs {
@@ -572,14 +605,17 @@ fn run_case(plan: &Plan, case: &CaseSpec, model_options: &Options) -> Result<Cas
     let states = case.states(&body)?;
     let trajectory = case.trajectory(&body)?;
     let model = model_values(&body, &states, case.load, &faulty)?;
-    let probe = probe_values(
-        plan.kind,
-        &body,
-        &states,
-        trajectory.as_deref(),
-        case.load,
-        &plan.settings,
-    )?;
+    let probe = match engine {
+        Some(outcomes) => outcomes[0].clone(),
+        None => probe_values(
+            plan.kind,
+            &body,
+            &states,
+            trajectory.as_deref(),
+            case.load,
+            &plan.settings,
+        )?,
+    };
     let Some(engine) = probe.values else {
         return Ok(failed(probe.health.describe()));
     };
@@ -857,10 +893,30 @@ pub fn run_cases(
         bar.set_message(plan.name);
         let started = Instant::now();
         let here: Vec<usize> = mine.iter().filter(|m| m.0 == p).map(|m| m.1).collect();
+        // The constraint probe's runs of the section first, all together, so that those
+        // that step alike share a rapier world (see `constraint_outcomes`).
+        let engine: Option<Vec<Vec<ProbeOutcome>>> = if plan.kind == ProbeKind::Constraint {
+            let per_case: Vec<Vec<EngineRun>> = here
+                .iter()
+                .map(|&c| engine_runs(plan, &plan.cases[c].spec))
+                .collect();
+            let flat: Vec<EngineRun> = per_case.iter().flatten().cloned().collect();
+            let mut outcomes = constraint_outcomes(&flat)?.into_iter();
+            Some(
+                per_case
+                    .iter()
+                    .map(|runs| outcomes.by_ref().take(runs.len()).collect())
+                    .collect(),
+            )
+        } else {
+            None
+        };
         let results: Vec<CaseResult> = here
             .par_iter()
-            .map(|&c| {
-                let r = run_case(plan, &plan.cases[c].spec, &config.model);
+            .enumerate()
+            .map(|(n, &c)| {
+                let pre = engine.as_ref().map(|e| e[n].as_slice());
+                let r = run_case(plan, &plan.cases[c].spec, &config.model, pre);
                 bar.inc(1);
                 r
             })
