@@ -23,7 +23,7 @@
 //!   near 0 as the discrepancy stalls at the model's error.
 //!
 //! Case counts keep the file well under a minute in `cargo test --release` on two cores (the
-//! constraint probe at 16000 iterations costs about 3 ms per rapier step); `PROPTEST_CASES`
+//! constraint probe at 16000 iterations costs about 4 ms per rapier step alone); `PROPTEST_CASES`
 //! runs more of every property.
 
 use proptest::prelude::*;
@@ -182,7 +182,7 @@ fn shared_worlds_give_every_motion_its_engine_values_alone() {
         .collect();
     let worlds = sagittal_sim::constraint::plan_batches(&plan, 2);
     assert_eq!(worlds, vec![(0..runs.len()).collect::<Vec<_>>()]);
-    let shared = constraint_outcomes(&runs).unwrap();
+    let shared = constraint_outcomes(&runs, &|_, _| ()).unwrap();
     for (run, together) in runs.iter().zip(&shared) {
         let body = run.spec.body().unwrap();
         let states = run.spec.states(&body).unwrap();

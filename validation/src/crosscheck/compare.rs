@@ -87,8 +87,12 @@ pub struct EngineRun {
 /// the runs that step alike share a rapier world (`sagittal_sim::constraint::plan_batches`,
 /// as many worlds per group as rayon has threads), where rapier solves them in SIMD lanes,
 /// and the worlds run in parallel. Each outcome is that of its run alone, bit for bit
-/// (`sim/tests/batch.rs`), so batching changes no figure, only the time.
-pub fn constraint_outcomes(runs: &[EngineRun]) -> anyhow::Result<Vec<ProbeOutcome>> {
+/// (`sim/tests/batch.rs`), so batching changes no figure, only the time. `progress` hears
+/// (worlds done, worlds) as each world ends.
+pub fn constraint_outcomes(
+    runs: &[EngineRun],
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> anyhow::Result<Vec<ProbeOutcome>> {
     let inputs = runs
         .iter()
         .map(|r| {
@@ -110,6 +114,7 @@ pub fn constraint_outcomes(runs: &[EngineRun]) -> anyhow::Result<Vec<ProbeOutcom
     // The costliest worlds first, one task each, so that the threads end together.
     let cost = |w: &Vec<usize>| -> usize { w.iter().map(|&i| times[i].len()).sum() };
     worlds.sort_by_key(|w| std::cmp::Reverse(cost(w)));
+    let ended = std::sync::atomic::AtomicUsize::new(0);
     let done = worlds
         .par_iter()
         .with_max_len(1)
@@ -130,6 +135,8 @@ pub fn constraint_outcomes(runs: &[EngineRun]) -> anyhow::Result<Vec<ProbeOutcom
                 })
                 .collect();
             let reports = probe_constraint_together(&jobs)?;
+            let n = ended.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(n, worlds.len());
             Ok(world
                 .iter()
                 .zip(reports)

@@ -901,7 +901,11 @@ pub fn run_cases(
                 .map(|&c| engine_runs(plan, &plan.cases[c].spec))
                 .collect();
             let flat: Vec<EngineRun> = per_case.iter().flatten().cloned().collect();
-            let mut outcomes = constraint_outcomes(&flat)?.into_iter();
+            let progress = |done: usize, worlds: usize| {
+                bar.set_message(format!("{} (rapier worlds {done}/{worlds})", plan.name));
+            };
+            let mut outcomes = constraint_outcomes(&flat, &progress)?.into_iter();
+            bar.set_message(plan.name);
             Some(
                 per_case
                     .iter()
