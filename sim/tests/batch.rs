@@ -8,7 +8,7 @@ use common::{cycloidal_state, male50, STOOP_FROM, STOOP_TO};
 use sagittal_sim::constraint::{
     plan_batches, probe_along, probe_together, step_schedule, ConstraintJob, SIMD_BATCH,
 };
-use sagittal_sim::{Between, Chain, ChainSample, ProbeKind, ProbeSettings, SimError};
+use sagittal_sim::{Between, Chain, ChainSample, Health, ProbeKind, ProbeSettings, SimError};
 
 /// Iterations for the identity test: few enough that the loads are far from converged, so
 /// that one iteration more or less, or the joints solved in another order, moves their last
@@ -185,4 +185,41 @@ fn runs_that_cannot_step_alike_are_refused_by_name() {
     assert_eq!(field(e.unwrap_err()), "convergence");
     // An empty batch is no runs, not an error.
     assert!(probe_together(&[]).unwrap().is_empty());
+}
+
+/// A run that comes apart leaves the world mid-run (a 300 N lift of three times the stoop's
+/// reach in 60 ms, which pulls a joint past the probe's 1 mm limit at t = 25 ms): its report
+/// is its failure alone, and the runs left in the world go on as they would alone.
+#[test]
+fn a_run_that_comes_apart_leaves_the_others_as_they_were() {
+    let mut cases = cases();
+    let (motion, state) = stoop(0.06, 3.0, 16);
+    cases[4] = (
+        Chain::from_body(&male50(), 300.0).unwrap(),
+        motion,
+        Box::new(state),
+    );
+    let settings = ProbeSettings::fixed(DT, ITERATIONS);
+    let jobs: Vec<ConstraintJob> = cases
+        .iter()
+        .map(|(chain, motion, state)| ConstraintJob {
+            chain,
+            motion,
+            between: Between::Exact(state.as_ref()),
+            settings,
+        })
+        .collect();
+    let together = probe_together(&jobs).unwrap();
+    for (i, (job, shared)) in jobs.iter().zip(&together).enumerate() {
+        let alone = probe_along(job.chain, job.motion, job.between, &settings).unwrap();
+        if i == 4 {
+            assert!(
+                matches!(alone.health, Health::Diverged { .. }),
+                "{:?}",
+                alone.health
+            );
+        }
+        assert_eq!(alone.health, shared.health, "run {i}");
+        assert!(alone.output == shared.output, "run {i}");
+    }
 }
