@@ -559,6 +559,21 @@ struct Planned {
     t_end: f64,
 }
 
+/// The state `tau` seconds past an end sample `s` of the job's motion (before the first, after
+/// the last): the motion's continuation by reflection through `s` while the mirrored instant
+/// lies within the motion, else (a single sample, a motion shorter than the pre-roll) the
+/// Taylor expansion. See [`reflect`] for why the end samples need the jerk carried through.
+fn beyond(job: &ConstraintJob<'_>, s: &ChainSample, tau: f64) -> (Vec<f64>, Vec<f64>) {
+    let motion = job.motion;
+    let (first, last) = (&motion[0], &motion[motion.len() - 1]);
+    let mirrored = s.t - tau;
+    if motion.len() > 1 && (first.t..=last.t).contains(&mirrored) {
+        reflect(s, -tau, &state_within(motion, job.between, mirrored))
+    } else {
+        extrapolate(s, tau)
+    }
+}
+
 /// A run of the probe in progress.
 struct Run<'j> {
     job: &'j ConstraintJob<'j>,
@@ -581,14 +596,11 @@ impl<'j> Run<'j> {
         let intervals = intervals(&times, job.settings.dt);
         // The pre-roll steps at the first interval's step.
         let first_dt = intervals[0].1;
-        let mut run = Run {
+        let pre_roll = PRE_ROLL_STEPS as f64 * first_dt;
+        let (a0, w0) = beyond(job, &job.motion[0], -pre_roll);
+        Run {
             job,
-            ic: ImpulseChain {
-                base: RigidBodyHandle::invalid(),
-                links: Vec::new(),
-                joints: Vec::new(),
-                anchors: Vec::new(),
-            },
+            ic: ImpulseChain::new(world, job.chain, (&a0, &w0)),
             intervals,
             first_dt,
             cursor: Cursor::PreRoll(0),
@@ -599,30 +611,15 @@ impl<'j> Run<'j> {
             max_err: 0.0,
             loads: Vec::with_capacity(job.motion.len()),
             wall_time: None,
-        };
-        let first = &job.motion[0];
-        let (a0, w0) = run.beyond(first, -run.pre_roll());
-        run.ic = ImpulseChain::new(world, job.chain, (&a0, &w0));
-        run
+        }
     }
 
     fn pre_roll(&self) -> f64 {
         PRE_ROLL_STEPS as f64 * self.first_dt
     }
 
-    /// The state `tau` seconds past an end sample `s` (before the first, after the last): the
-    /// motion's continuation by reflection through `s` while the mirrored instant lies within
-    /// the motion, else (a single sample, a motion shorter than the pre-roll) the Taylor
-    /// expansion. See [`reflect`] for why the end samples need the jerk carried through.
     fn beyond(&self, s: &ChainSample, tau: f64) -> (Vec<f64>, Vec<f64>) {
-        let motion = self.job.motion;
-        let (first, last) = (&motion[0], &motion[motion.len() - 1]);
-        let mirrored = s.t - tau;
-        if motion.len() > 1 && (first.t..=last.t).contains(&mirrored) {
-            reflect(s, -tau, &state_within(motion, self.job.between, mirrored))
-        } else {
-            extrapolate(s, tau)
-        }
+        beyond(self.job, s, tau)
     }
 
     /// The next step this run needs, or `None` when it is over.
