@@ -58,11 +58,9 @@ fn cases() -> Vec<Case> {
         .collect()
 }
 
-#[test]
-fn a_chain_in_a_shared_world_gives_its_loads_alone_bit_for_bit() {
-    let cases = cases();
-    let settings = ProbeSettings::fixed(DT, ITERATIONS);
-    let jobs: Vec<ConstraintJob> = cases
+/// Each case as a job at `settings`.
+fn jobs(cases: &[Case], settings: ProbeSettings) -> Vec<ConstraintJob<'_>> {
+    cases
         .iter()
         .map(|(chain, motion, state)| ConstraintJob {
             chain,
@@ -70,7 +68,14 @@ fn a_chain_in_a_shared_world_gives_its_loads_alone_bit_for_bit() {
             between: Between::Exact(state.as_ref()),
             settings,
         })
-        .collect();
+        .collect()
+}
+
+#[test]
+fn a_chain_in_a_shared_world_gives_its_loads_alone_bit_for_bit() {
+    let cases = cases();
+    let settings = ProbeSettings::fixed(DT, ITERATIONS);
+    let jobs = jobs(&cases, settings);
     let times: Vec<Vec<f64>> = cases
         .iter()
         .map(|c| c.1.iter().map(|s| s.t).collect())
@@ -200,15 +205,7 @@ fn a_run_that_comes_apart_leaves_the_others_as_they_were() {
         Box::new(state),
     );
     let settings = ProbeSettings::fixed(DT, ITERATIONS);
-    let jobs: Vec<ConstraintJob> = cases
-        .iter()
-        .map(|(chain, motion, state)| ConstraintJob {
-            chain,
-            motion,
-            between: Between::Exact(state.as_ref()),
-            settings,
-        })
-        .collect();
+    let jobs = jobs(&cases, settings);
     let together = probe_together(&jobs).unwrap();
     for (i, (job, shared)) in jobs.iter().zip(&together).enumerate() {
         let alone = probe_along(job.chain, job.motion, job.between, &settings).unwrap();
