@@ -378,25 +378,24 @@ pub fn dt_sweep(
     // The refinements run in parallel: the finest costs as much as the others together, so a
     // section of few cases keeps both cores busy; collected in the order given, the figures do
     // not depend on scheduling.
-    refinements
-        .par_iter()
+    let runs = sweep_runs(spec, base_step, refinements, iterations);
+    runs.par_iter()
+        .zip(refinements)
         .enumerate()
-        .map(|(n, &r)| {
-            let (refined, dt) = refine(spec, base_step, r);
-            let states = refined.states(&body)?;
-            let settings = ProbeSettings::fixed(dt, iterations);
+        .map(|(n, (run, &r))| {
+            let states = run.spec.states(&body)?;
             let model = model_values(&body, &states, spec.load, model_options)?;
             let probe = match engine {
                 Some(outcomes) => outcomes[n].clone(),
                 None => {
-                    let trajectory = refined.trajectory(&body)?;
+                    let trajectory = run.spec.trajectory(&body)?;
                     probe_values(
                         kind,
                         &body,
                         &states,
                         trajectory.as_deref(),
                         spec.load,
-                        &settings,
+                        &run.settings,
                     )?
                 }
             };
@@ -429,7 +428,7 @@ pub fn dt_sweep(
                     })
                 }
             };
-            Ok((dt, series))
+            Ok((run.settings.dt, series))
         })
         .collect()
 }
