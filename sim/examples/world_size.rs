@@ -1,6 +1,6 @@
 //! What a constraint-probe chain-step costs as more chains share a rapier world
 //! (`constraint::probe_together`): the figures behind `constraint::SIMD_BATCH`. Each world
-//! holds n chains of the 50th-percentile male (loads 0 to 10·n N) along 20 ms of a stoop at
+//! holds n chains of the 50th-percentile male (loads 0 to 10·(n − 1) N) along 20 ms of a stoop at
 //! 1 ms (41 steps with the pre-roll) at 16000 iterations; printed: milliseconds per chain-step.
 //!
 //! `cargo run --release -p sagittal-sim --example world_size`
