@@ -15,6 +15,7 @@ use crate::names;
 
 /// The six input angles, degrees from the +x axis, counter-clockwise positive.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Posture {
     /// Lower leg (ankle → knee).
     pub theta1: f64,

@@ -36,7 +36,8 @@ mask() {
     -e 's/"wall_time": *[0-9.e+-]+/"wall_time": <wall>/g' \
     -e 's/ steps, [0-9.]+ s;/ steps, <wall>;/g' \
     -e 's/^(report: .*) \([0-9.]+ s\)$/\1 (<wall>)/' \
-    -e 's/\["([a-z-]+)",[0-9.e+-]+\]/["\1",<wall>]/g'
+    -e 's/\["([a-z-]+)",[0-9.e+-]+\]/["\1",<wall>]/g' \
+    -e 's/^[0-9a-f]{64} [0-9]+ timing\.json$/<hash and size of timing.json: wall times>/'
 }
 
 n=0

@@ -11,8 +11,8 @@ use anyhow::Result;
 use sagittal_model::critical::grid::{posture_of, BOUNDING_JOINT};
 use sagittal_model::critical::{
     merge_pruned, merge_sweeps, pruned_search_shard, sweep_shard, Band, BandExtremes, BandResult,
-    CriticalPosture, Extreme, Increments, LiftRange, PrunedResult, ReferenceHeights, SetAside,
-    Shard, SweepResult, SweepSpec,
+    CriticalPosture, Extreme, Increments, LiftRange, PrunedResult, ReferenceHeights, Shard,
+    SweepResult, SweepSpec,
 };
 use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::{evaluate_static, Body, Options};
@@ -414,10 +414,7 @@ fn from_part(p: &CriticalPart, frame: &RunFrame) -> Result<Outcome, String> {
             considered: p.considered,
             visited: p.visited.ok_or_else(|| missing("visited"))?,
             kept: p.kept.ok_or_else(|| missing("kept"))?,
-            set_aside: p
-                .set_aside
-                .map(SetAside::from)
-                .ok_or_else(|| missing("set_aside"))?,
+            set_aside: p.set_aside.ok_or_else(|| missing("set_aside"))?,
             bands: p
                 .bands
                 .iter()

@@ -6,7 +6,6 @@ use std::fmt::Write as _;
 
 use anyhow::Result;
 use plotters::prelude::*;
-use sagittal_model::critical::checks::PostureChecks;
 use sagittal_model::critical::{
     Band, Extreme, LoadChoices, PrunedResult, ReferenceHeights, SetAside, SweepResult, SweepSpec,
 };
@@ -156,63 +155,6 @@ pub fn best_status(best: Option<&Extreme>) -> &'static str {
     }
 }
 
-#[derive(Debug, Serialize)]
-pub struct PostureAngles {
-    pub theta1: f64,
-    pub theta2: f64,
-    pub theta8: f64,
-    pub theta5: f64,
-    pub theta6: f64,
-    pub theta7: f64,
-}
-
-impl From<Posture> for PostureAngles {
-    fn from(p: Posture) -> Self {
-        PostureAngles {
-            theta1: p.theta1,
-            theta2: p.theta2,
-            theta8: p.theta8,
-            theta5: p.theta5,
-            theta6: p.theta6,
-            theta7: p.theta7,
-        }
-    }
-}
-
-/// The rules of docs/model.md's "Critical postures" for one posture, as `static --json`
-/// reports them.
-#[derive(Debug, Serialize)]
-pub struct PostureChecksJson {
-    pub within_rom: bool,
-    pub balanced: bool,
-    pub links_clear: bool,
-    /// Every point of every link, the hand's distal end included, at or above the floor.
-    pub above_floor: bool,
-    /// The grip at least 1 mm forward of L5/S1: a lift.
-    pub load_in_front: bool,
-    /// dC/dW > 0 at the load: holding more load raises the compression.
-    pub load_adds_compression: bool,
-    /// The L5/S1 moment at the load is extensor.
-    pub extensor_moment: bool,
-    /// Under `--hold front`, the grip at least 25 cm ahead of the ankle (true under sides).
-    pub held_in_front: bool,
-}
-
-impl From<PostureChecks> for PostureChecksJson {
-    fn from(c: PostureChecks) -> Self {
-        PostureChecksJson {
-            within_rom: c.within_rom,
-            balanced: c.balanced,
-            links_clear: c.links_clear,
-            above_floor: c.above_floor,
-            load_in_front: c.load_in_front,
-            load_adds_compression: c.load_adds_compression,
-            extensor_moment: c.extensor_moment,
-            held_in_front: c.held_in_front,
-        }
-    }
-}
-
 /// What a failed check says in a printout's `note:` line; a range of motion names the first
 /// joint outside its range (only a posture allowed outside them reaches a report).
 pub fn check_failures(v: &PostureVerdict) -> Vec<String> {
@@ -233,11 +175,11 @@ pub struct CriticalReport {
     /// m above the floor.
     pub grip_low: f64,
     pub grip_high: f64,
-    pub reference_heights: HeightsJson,
+    pub reference_heights: ReferenceHeights,
     pub body: BodySummary,
     pub choices: CriticalChoices,
     /// Degrees, input order.
-    pub increments: PostureAngles,
+    pub increments: Posture,
     /// m
     pub band: f64,
     /// N; null when swept without a load.
@@ -263,51 +205,11 @@ pub struct CriticalReport {
     pub kept: Option<u64>,
     /// Postures in the range set aside by each load rule (exhaustive sweep).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub set_aside: Option<SetAsideJson>,
+    pub set_aside: Option<SetAside>,
     pub elapsed_seconds: f64,
     pub bands: Vec<BandJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub critical: Option<CriticalJson>,
-}
-
-/// How many grid postures each load rule set aside (the exhaustive sweep's count): in the
-/// range and passing every other rule, counted under the first load rule they fail.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
-pub struct SetAsideJson {
-    /// dC/dW ≤ 0 at the load: the compression does not grow with the load.
-    pub load_lowers_compression: u64,
-    /// The L5/S1 moment at the load not extensor.
-    pub flexor_moment: u64,
-    /// Under `--hold front`, the grip nearer than 25 cm ahead of the ankle.
-    pub grip_near_ankle: u64,
-}
-
-impl From<SetAside> for SetAsideJson {
-    fn from(s: SetAside) -> Self {
-        SetAsideJson {
-            load_lowers_compression: s.load_lowers_compression,
-            flexor_moment: s.flexor_moment,
-            grip_near_ankle: s.grip_near_ankle,
-        }
-    }
-}
-
-impl From<SetAsideJson> for SetAside {
-    fn from(s: SetAsideJson) -> Self {
-        SetAside {
-            load_lowers_compression: s.load_lowers_compression,
-            flexor_moment: s.flexor_moment,
-            grip_near_ankle: s.grip_near_ankle,
-        }
-    }
-}
-
-#[derive(Debug, Serialize)]
-pub struct HeightsJson {
-    pub floor: f64,
-    pub knuckle: f64,
-    pub shoulder: f64,
-    pub reach: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -353,7 +255,7 @@ pub struct BandJson {
 /// A posture singled out, with both of its figures.
 #[derive(Debug, Serialize)]
 pub struct ExtremeJson {
-    pub posture: PostureAngles,
+    pub posture: Posture,
     /// N, at the load.
     pub compression: f64,
     /// N, the largest safe load in this posture; null when every load is safe or none is
@@ -374,7 +276,7 @@ pub struct ExtremeJson {
 /// A critical posture.
 #[derive(Debug, Serialize)]
 pub struct CriticalPostureJson {
-    pub posture: PostureAngles,
+    pub posture: Posture,
     /// N, at the load.
     pub compression: f64,
     pub grip_height: f64,
@@ -392,7 +294,7 @@ pub struct CriticalJson {
 fn extreme_json(e: &Extreme, d: &ExtremeDetails) -> ExtremeJson {
     let (max_load, status) = load_status(e.max_load);
     ExtremeJson {
-        posture: e.posture.into(),
+        posture: e.posture,
         compression: e.compression,
         max_load,
         max_load_status: status,
@@ -443,7 +345,7 @@ pub fn to_json(
                     .critical
                     .iter()
                     .map(|c| CriticalPostureJson {
-                        posture: c.posture.into(),
+                        posture: c.posture,
                         compression: c.compression,
                         grip_height: c.grip_height,
                     })
@@ -457,12 +359,7 @@ pub fn to_json(
         range: spec.range.name(),
         grip_low,
         grip_high,
-        reference_heights: HeightsJson {
-            floor: heights.floor,
-            knuckle: heights.knuckle,
-            shoulder: heights.shoulder,
-            reach: heights.reach,
-        },
+        reference_heights: heights,
         body: BodySummary {
             sex: a.sex.name(),
             mass: a.mass,
@@ -477,7 +374,8 @@ pub fn to_json(
             safe_load_by: options.safe_load_by.name(),
             shear_limit: options.shear_limit.name(),
         },
-        increments: PostureAngles {
+        // Step sizes, not a posture: the same six angles, so the same names.
+        increments: Posture {
             theta1: inc[0],
             theta2: inc[1],
             theta8: inc[2],
@@ -498,7 +396,7 @@ pub fn to_json(
         evaluated,
         kept,
         set_aside: match r {
-            Outcome::Exhaustive(r) => Some(r.set_aside.into()),
+            Outcome::Exhaustive(r) => Some(r.set_aside),
             Outcome::Pruned(_) => None,
         },
         elapsed_seconds: elapsed,
@@ -888,7 +786,7 @@ pub struct CriticalPart {
     pub visited: Option<u64>,
     pub evaluated: Option<u64>,
     pub kept: Option<u64>,
-    pub set_aside: Option<SetAsideJson>,
+    pub set_aside: Option<SetAside>,
     pub critical_total: Option<u64>,
     pub bands: Vec<PartBand>,
     pub critical: Vec<PartCritical>,
@@ -950,7 +848,7 @@ pub fn to_part(r: &Outcome) -> CriticalPart {
             visited: Some(s.visited),
             evaluated: None,
             kept: Some(s.kept),
-            set_aside: Some(s.set_aside.into()),
+            set_aside: Some(s.set_aside),
             critical_total: Some(s.critical_total),
             bands,
             critical: s

@@ -7,7 +7,6 @@ use sagittal_model::critical::{LoadChoices, PostureChecks};
 use sagittal_model::{Options, Posture};
 use serde::Serialize;
 
-use crate::render::critical::PostureChecksJson;
 use crate::units::Units;
 
 /// The JSON schema identifier of `explain --json`.
@@ -74,7 +73,7 @@ pub struct AngleJson {
 #[derive(Debug, Serialize)]
 pub struct CrossingJson {
     pub value: f64,
-    pub posture_checks: PostureChecksJson,
+    pub posture_checks: PostureChecks,
 }
 
 #[derive(Debug, Serialize)]
@@ -105,7 +104,7 @@ impl Explanation {
                         .iter()
                         .map(|c| CrossingJson {
                             value: c.value,
-                            posture_checks: c.checks.into(),
+                            posture_checks: c.checks,
                         })
                         .collect(),
                     nearest: a

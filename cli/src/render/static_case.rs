@@ -48,7 +48,7 @@ pub struct StaticReport {
     /// m above the floor.
     pub grip_height: f64,
     /// docs/model.md's critical-posture rules for this posture (default clearance pairs).
-    pub posture_checks: crate::render::critical::PostureChecksJson,
+    pub posture_checks: sagittal_model::critical::checks::PostureChecks,
     #[serde(flatten)]
     pub max_load: Option<MaxLoadJson>,
     /// The revised NIOSH lifting equation with the hands where this posture has them, as the
@@ -59,12 +59,9 @@ pub struct StaticReport {
 
 #[derive(Debug, Serialize)]
 pub struct PostureJson {
-    pub theta1: f64,
-    pub theta2: f64,
-    pub theta8: f64,
-    pub theta5: f64,
-    pub theta6: f64,
-    pub theta7: f64,
+    /// The six input angles, degrees.
+    #[serde(flatten)]
+    pub input: Posture,
     /// Derived: pelvis and torso angles.
     pub theta3: f64,
     pub theta4: f64,
@@ -394,12 +391,7 @@ impl StaticCase<'_> {
             body: self.header.body_json(),
             choices: self.header.choices_json(),
             posture: PostureJson {
-                theta1: self.posture.theta1,
-                theta2: self.posture.theta2,
-                theta8: self.posture.theta8,
-                theta5: self.posture.theta5,
-                theta6: self.posture.theta6,
-                theta7: self.posture.theta7,
+                input: self.posture,
                 theta3: self.link_angles[Link::Pelvis.index()],
                 theta4: self.link_angles[Link::Torso.index()],
             },
@@ -408,7 +400,7 @@ impl StaticCase<'_> {
             load: load_json(e),
             l5s1: L5S1Json::of(e),
             grip_height: e.grip_height,
-            posture_checks: e.verdict.checks.into(),
+            posture_checks: e.verdict.checks,
             max_load: self
                 .max_load
                 .map(|m| MaxLoadJson::new(m, self.min_safe_load, self.max_load_limited_by)),

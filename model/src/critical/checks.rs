@@ -114,6 +114,7 @@ pub enum LiftRules {
 /// Which of the posture rules a posture passes (grip height within a range belongs to the
 /// range, not the posture).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PostureChecks {
     /// Every joint angle within its range of motion.
     pub within_rom: bool,

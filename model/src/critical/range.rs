@@ -92,6 +92,7 @@ impl LiftRange {
 
 /// The standing body's reference heights, m above the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ReferenceHeights {
     /// The floor is the origin of heights: 0.
     pub floor: f64,

@@ -86,6 +86,7 @@ pub struct SweepResult {
 /// How many grid postures each load rule set aside: postures that passed every other rule,
 /// with the grip in the range, counted under the first load rule they fail in this order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SetAside {
     /// The compression does not grow with the load (dC/dW ≤ 0 at the load).
     pub load_lowers_compression: u64,
