@@ -119,8 +119,10 @@ const PLAIN_TYPES: [&str; 1] = ["Vec2"];
 /// in `render/` fails the test until it is listed here.
 const GENERIC_NAMES: [&str; 3] = ["len", "map", "is_empty"];
 
-/// What rendering may take from the harness: how numbers are written and the SVG set-up.
-const RENDER_MAY_TAKE_FROM_VALIDATION: [&str; 2] = ["number", "svg"];
+/// What rendering may take from the harness: how numbers are written, the SVG set-up, the
+/// unit system, and the views a case report renders from (computed by the harness's `cases`,
+/// which rendering may not call).
+const RENDER_MAY_TAKE_FROM_VALIDATION: [&str; 4] = ["number", "svg", "units", "views"];
 
 /// Paths that do IO other than into a writer the caller passes: files, processes, the
 /// environment, the terminal, the crates for temporary files, signals and progress bars.
@@ -736,8 +738,11 @@ pub fn f(svg: &str, w: &mut dyn Write) -> std::io::Result<()> {
         r#"
 use crate::args::inputs::posture; // ←
 use sagittal_validation::number::without_negative_zeros;
+use sagittal_validation::views::static_case::StaticCase;
+use sagittal_validation::cases::static_case; // ←
 pub fn f() {
     let r = sagittal_validation::crosscheck::suite::run_suite(c, t, p); // ←
+    let c = sagittal_validation::cases::niosh(b, t, o, None, None, 0.0); // ←
     let x = super::super::commands::main(); // ←
 }
 "#,
@@ -790,7 +795,7 @@ pub fn run(a: &ValidateArgs) {
     // A support file that uses a layer.
     assert_flags(
         "cli/src/limits.rs",
-        "use crate::render::case::CaseHeader; // ←\nuse crate::units::Units;\n",
+        "use crate::render::case::header_lines; // ←\nuse crate::units::Units;\n",
     );
     // The model using another crate of ours; sim borrowing the model's mechanics.
     assert_flags(

@@ -19,4 +19,6 @@ pub mod finite;
 pub mod limits;
 pub mod progress;
 pub mod render;
-pub mod units;
+/// The unit system at the edges is the harness's: the JSON documents it builds and the
+/// printouts use the same conversions.
+pub use sagittal_validation::units;

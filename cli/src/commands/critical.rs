@@ -18,12 +18,12 @@ use sagittal_model::posture::RANGES_OF_MOTION;
 use sagittal_model::{evaluate_static, Body, Options};
 
 use crate::error::InputError;
+use sagittal_validation::cases;
 
 use crate::args::critical::{band, increments, CriticalArgs};
 use crate::args::fields;
 use crate::args::inputs;
 use crate::args::shard::{arguments_without_shard, shard};
-use crate::commands::case;
 use crate::files::{Files, OutputFile};
 use crate::finite::check_output;
 use crate::limits::{self, MAX_CRITICAL_LISTED, MAX_CRITICAL_POSTURES, MAX_PRUNED_POSTURES};
@@ -241,7 +241,7 @@ fn band_details(inp: &Inputs, outcome: &Outcome) -> Result<Vec<BandDetails>> {
             limited_by: evaluation
                 .safe_loads_by(inp.options.safe_load_by)
                 .limited_by,
-            niosh: case::niosh(
+            niosh: cases::niosh(
                 &inp.body,
                 &inp.choices.task,
                 &evaluation.kinematics,

@@ -20,6 +20,7 @@ use crate::finite::check_output;
 use crate::render::dynamic_case::DynamicCase;
 use crate::render::figure::motion_plot_svg;
 use crate::units::Units;
+use sagittal_validation::cases;
 
 /// What the dynamic commands read.
 pub(crate) struct DynamicInputs<'a> {
@@ -74,9 +75,9 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         (None, None, None)
     };
     let load_choices = inputs::load_choices(&args.case.choices);
-    let rows = case::motion_rows(&body, &motion.motion, &analysis, load_choices);
+    let rows = cases::motion_rows(&body, &motion.motion, &analysis, load_choices);
     let task = inputs::niosh_task(&args.case.niosh)?;
-    let niosh = case::niosh_of_motion(
+    let niosh = cases::niosh_of_motion(
         &body,
         &task,
         &motion.motion,
@@ -84,7 +85,7 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         analysis.instants[0].evaluation.load,
     )?;
     let case = DynamicCase {
-        header: case::header(
+        header: cases::header(
             command,
             &body,
             &options,

@@ -12,11 +12,11 @@ use sagittal_model::evaluation::resolve_posture;
 
 use crate::args::inputs::{self, with_posture_hint};
 use crate::args::ExplainArgs;
-use crate::commands::case;
 use crate::error::InputError;
 use crate::finite::check_output;
 use crate::render::explain::{AngleExplanation, Crossing, Explanation};
 use crate::units::Units;
+use sagittal_validation::cases;
 
 pub(crate) fn run(args: &ExplainArgs, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.output.units.into();
@@ -46,7 +46,7 @@ pub(crate) fn run(args: &ExplainArgs, out: &mut dyn Write) -> Result<()> {
                 let link_angles = resolve_posture(&body, &p, &options)?;
                 Ok(Crossing {
                     value,
-                    checks: case::checks(&body, &e, &link_angles, p.theta8, load_choices),
+                    checks: cases::checks(&body, &e, &link_angles, p.theta8, load_choices),
                 })
             })
             .collect::<Result<Vec<_>>>()?;

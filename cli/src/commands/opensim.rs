@@ -9,8 +9,8 @@ use sagittal_model::Options;
 
 use crate::args::OpenSimOutputArgs;
 use crate::files::{Files, OutputFile};
-use crate::render::case::MotionRow;
 use crate::render::opensim::{number as number_text, storage_text, StorageHeader};
+use sagittal_validation::views::case::MotionRow;
 
 /// The output files, checked and created before the work.
 pub(crate) struct OpenSimOutputs {

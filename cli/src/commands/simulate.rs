@@ -27,6 +27,7 @@ use sagittal_model::{evaluate_static, Body, Kinematics, LinkMotion, Options, Vec
 
 use crate::error::InputError;
 use sagittal_sim::BodyLoads;
+use sagittal_validation::cases;
 use serde::Serialize;
 
 use crate::args::fields;
@@ -41,11 +42,12 @@ use crate::error::Finding;
 use crate::files::Files;
 use crate::finite::check_output;
 use crate::progress::{announce, Working};
-use crate::render::case::{InstantFigures, MotionRow};
 use crate::render::dynamic_case::DynamicCase;
-use crate::render::static_case::StaticCase;
+use crate::render::static_case;
 use crate::units::Units;
 use sagittal_validation::crosscheck::probe::{run_probe, run_tracking_probe, ProbeJson, ProbeRun};
+use sagittal_validation::views::case::{InstantFigures, MotionRow};
+use sagittal_validation::views::static_case::StaticCase;
 
 /// The JSON schema of a probe run that produced no loads.
 pub const FAILURE_SCHEMA: &str = "sagittal/simulate-failure/1";
@@ -138,7 +140,7 @@ fn probe_figures(
         shear_within_limit: None,
     }
     .with_shear_limit(options.shear_limit.newtons());
-    case::figures(
+    cases::figures(
         body,
         kinematics,
         load,
@@ -225,9 +227,9 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         };
         let model = evaluate_static(&body, &posture, load, &options)?;
         let posture_checks =
-            case::checks(&body, &model, &link_angles, posture.theta8, load_choices);
+            cases::checks(&body, &model, &link_angles, posture.theta8, load_choices);
         let case = StaticCase {
-            header: case::header("simulate", &body, &options, pelvis_fraction, load_choices),
+            header: cases::header("simulate", &body, &options, pelvis_fraction, load_choices),
             posture,
             link_angles,
             figures: probe_figures(
@@ -242,14 +244,14 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
             max_load: None,
             min_safe_load: None,
             max_load_limited_by: None,
-            niosh: case::niosh(&body, &task, &model.kinematics, None, None, load)?,
+            niosh: cases::niosh(&body, &task, &model.kinematics, None, None, load)?,
         };
         return write_simulated(
             out,
             args.case.output.json,
             "a static posture",
             || case.to_json(),
-            || case.to_text(units),
+            || static_case::text(&case, units),
             ProbeJson::new(&run),
         );
     }
@@ -297,7 +299,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         return report_failure(&run, args.case.output.json, out);
     };
     let instant_checks =
-        case::checks_of_states(&body, &motion.motion, &states, load, &options, load_choices);
+        cases::checks_of_states(&body, &motion.motion, &states, load, &options, load_choices);
     let rows: Vec<MotionRow> = states
         .iter()
         .zip(loads)
@@ -323,7 +325,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
     // The engine gives no safe-load interval (that is the model's exact solve), and a report
     // of its loads needs none: `simulate` is no max-load.
     let case = DynamicCase {
-        header: case::header("simulate", &body, &options, pelvis_fraction, load_choices),
+        header: cases::header("simulate", &body, &options, pelvis_fraction, load_choices),
         form: motion.form,
         fit: motion.motion.fitted_by().map(|f| f.name()),
         residual: motion.residual,
@@ -337,7 +339,7 @@ pub fn run(args: &SimulateArgs, out: &mut dyn Write) -> Result<()> {
         max_load: None,
         min_safe_load: None,
         opensim: case::opensim_source(&motion, &options, m.motion.as_deref(), &motion.times),
-        niosh: case::niosh_of_motion(&body, &task, &motion.motion, &options, load)?,
+        niosh: cases::niosh_of_motion(&body, &task, &motion.motion, &options, load)?,
     };
     write_simulated(
         out,

@@ -5,17 +5,15 @@ use std::io::Write;
 use std::path::Path;
 
 use anyhow::Result;
-use sagittal_model::evaluation::resolve_posture;
-use sagittal_model::{evaluate_static, MaxLoad};
 
 use crate::args::inputs::{self, with_posture_hint};
 use crate::args::{CaseArgs, FormulationArg};
-use crate::commands::case;
 use crate::files::Files;
 use crate::finite::check_output;
 use crate::render::figure::stick_figure_svg;
-use crate::render::static_case::StaticCase;
+use crate::render::static_case;
 use crate::units::Units;
+use sagittal_validation::cases::{self, StaticCommand, StaticRequest};
 
 /// What the static commands read, from whichever subcommand's arguments.
 pub(crate) struct StaticInputs<'a> {
@@ -36,60 +34,21 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
         options.formulation = inputs::formulation(f);
     }
     let posture = inputs::posture(args.posture)?;
-    let link_angles = resolve_posture(&body, &posture, &options).map_err(with_posture_hint)?;
-    let given_load = inputs::load(args.case.load.as_deref(), units)?;
-
-    // max-load reports the joint loads with the largest safe load in the hands.
-    let unloaded = evaluate_static(&body, &posture, given_load, &options)?;
-    let (evaluation, max_load, min_safe_load, limited_by) = if command == "max-load" {
-        let by = unloaded.safe_loads_by(options.safe_load_by);
-        let safe = by.interval;
-        let max = safe.max_load();
-        let at = match max {
-            MaxLoad::Largest(w) => w,
-            _ => safe.smallest_above_zero().unwrap_or(0.0),
-        };
-        (
-            evaluate_static(&body, &posture, at, &options)?,
-            Some(max),
-            safe.smallest_above_zero(),
-            by.limited_by,
-        )
-    } else {
-        (unloaded, None, None, None)
-    };
-    let task = inputs::niosh_task(&args.case.niosh)?;
-    let niosh = case::niosh(
-        &body,
-        &task,
-        &evaluation.kinematics,
-        None,
-        None,
-        evaluation.load,
-    )?;
-    let load_choices = inputs::load_choices(&args.case.choices);
-    let case = StaticCase {
-        header: case::header(
-            command,
-            &body,
-            &options,
-            inputs::pelvis_fraction(&args.case.choices)?,
-            load_choices,
-        ),
+    let request = StaticRequest {
+        command: if command == "max-load" {
+            StaticCommand::MaxLoad
+        } else {
+            StaticCommand::Static
+        },
+        body: &body,
+        options: &options,
         posture,
-        link_angles,
-        figures: case::evaluated(
-            &body,
-            &evaluation,
-            &link_angles,
-            posture.theta8,
-            load_choices,
-        ),
-        max_load,
-        min_safe_load,
-        max_load_limited_by: limited_by,
-        niosh,
+        load: inputs::load(args.case.load.as_deref(), units)?,
+        pelvis_fraction: inputs::pelvis_fraction(&args.case.choices)?,
+        load_choices: inputs::load_choices(&args.case.choices),
+        task: inputs::niosh_task(&args.case.niosh)?,
     };
+    let case = cases::static_case(&request).map_err(with_posture_hint)?;
 
     let document = case.to_json();
     check_output(&document)?;
@@ -109,7 +68,7 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
         serde_json::to_writer_pretty(&mut *out, &document)?;
         writeln!(out)?;
     } else {
-        write!(out, "{}", case.to_text(units))?;
+        write!(out, "{}", static_case::text(&case, units))?;
     }
     Ok(())
 }

@@ -1,179 +1,62 @@
-//! The view types the case reports (`static_case`, `dynamic_case`) render from, built by the
-//! commands from either the model's results or a probe's: the header every report opens with
-//! (the command, the body and the choices), and one instant's figures (the posture's geometry,
-//! the joint loads, the L5/S1 stress, the grip's height and the posture checks). A probe has
-//! no split of the L5/S1 load by source and no safe-load interval — it need not pretend to:
-//! these types hold only what a report shows, every figure computed before rendering.
+//! The lines every case printout opens with (the body and the choices) and the verdicts a
+//! printout writes in words: the shear limit, what bounds the safe load, the compression's
+//! and the shear's.
 
 use std::fmt::Write as _;
 
 use sagittal_model::anthropometry::Source;
-use sagittal_model::critical::checks::PostureChecks;
-use sagittal_model::critical::LoadChoices;
-use sagittal_model::posture::JointRange;
-use sagittal_model::{
-    Body, JointLoads, Kinematics, Limiter, LinkMotion, Options, ShearLimit, L5S1,
-};
-use serde::Serialize;
+use sagittal_model::{Limiter, ShearLimit, L5S1};
+use sagittal_validation::views::case::{CaseHeader, InstantFigures};
 
 use crate::units::Units;
 
-/// The command, the body and the choices: the opening of every case report.
-#[derive(Debug, Clone, Copy)]
-pub struct CaseHeader<'a> {
-    pub command: &'static str,
-    pub body: &'a Body,
-    pub options: &'a Options,
-    /// The pelvis length, a fraction of stature.
-    pub pelvis_fraction: f64,
-    /// kg: the eight links together.
-    pub segment_mass: f64,
-    /// How the load is held and what it must add (the posture checks' load rules).
-    pub load_choices: LoadChoices,
-    /// The shear limit in force, N (`None`: not judged).
-    pub shear_limit: Option<f64>,
-}
-
-#[derive(Debug, Serialize)]
-pub struct BodyJson {
-    pub sex: &'static str,
-    /// kg
-    pub mass: f64,
-    /// m
-    pub stature: f64,
-    /// `preset` or `weight-and-stature`.
-    pub source: &'static str,
-    pub percentile: Option<u8>,
-    pub lengths_measured: bool,
-    /// m
-    pub foot_length: f64,
-    /// m
-    pub ankle_height: f64,
-    /// kg: the eight links together.
-    pub segment_mass: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct ChoicesJson {
-    pub anthropometry: &'static str,
-    pub trunk_split: &'static str,
-    pub mass_residual: &'static str,
-    pub trunk_mass_split: String,
-    pub gyration: &'static str,
-    /// Fraction of stature, hip to L5/S1 (used where lengths come from stature).
-    pub pelvis_length: f64,
-    pub formulation: &'static str,
-    pub limit: String,
-    /// `occasional`, `frequent`, `none` or newtons.
-    pub shear_limit: String,
-    /// `compression` or `compression-and-shear`.
-    pub safe_load_by: &'static str,
-    /// `front` or `sides`.
-    pub hold: &'static str,
-    /// `adds` or `carries`.
-    pub load_rule: &'static str,
-}
-
-impl CaseHeader<'_> {
-    pub fn body_json(&self) -> BodyJson {
-        let body = self.body;
-        let a = &body.anthropometry;
-        let (source, percentile) = match a.source {
-            Source::Preset { percentile, .. } => ("preset", Some(percentile.value())),
-            Source::WeightAndStature => ("weight-and-stature", None),
-        };
-        BodyJson {
-            sex: a.sex.name(),
-            mass: a.mass,
-            stature: a.stature,
-            source,
-            percentile,
-            lengths_measured: a.measured_lengths,
-            foot_length: a.foot_length,
-            ankle_height: a.ankle_height,
-            segment_mass: self.segment_mass,
+/// The body and choices lines shared by every printout; `limit` is the compression limit in
+/// force (N).
+pub fn header_lines(h: &CaseHeader, units: Units, limit: f64) -> String {
+    let body = h.body;
+    let a = &body.anthropometry;
+    let (len, mass, force) = (units.length(), units.mass(), units.force());
+    let mut s = String::new();
+    let source = match a.source {
+        Source::Preset { percentile, set } => {
+            format!("{} {}th-percentile preset", set.name(), percentile.value())
         }
-    }
-
-    pub fn choices_json(&self) -> ChoicesJson {
-        let body = self.body;
-        let set = match body.anthropometry.source {
-            Source::Preset { set, .. } => set,
-            Source::WeightAndStature => Default::default(),
-        };
-        ChoicesJson {
-            anthropometry: set.name(),
-            trunk_split: self.options.trunk_split.name(),
-            mass_residual: body.choices.mass_residual.name(),
-            trunk_mass_split: body.choices.trunk_mass_split.name(),
-            gyration: body.choices.gyration.name(),
-            pelvis_length: self.pelvis_fraction,
-            formulation: self.options.formulation.name(),
-            limit: self.options.limit.name(),
-            shear_limit: self.options.shear_limit.name(),
-            safe_load_by: self.options.safe_load_by.name(),
-            hold: self.load_choices.hold.name(),
-            load_rule: self.load_choices.load_rule.name(),
+        Source::WeightAndStature => "given weight and stature".into(),
+    };
+    let _ = writeln!(
+        s,
+        "Body: {}, {:.1} {}, stature {:.3} {} ({source}); lengths {}",
+        a.sex.name(),
+        mass.to_user(a.mass),
+        mass.symbol,
+        len.to_user(a.stature),
+        len.symbol,
+        if a.measured_lengths {
+            "as given"
+        } else {
+            "from stature (Drillis & Contini)"
         }
-    }
-
-    /// The body and choices lines shared by every printout; `limit` is the compression limit
-    /// in force (N).
-    pub fn lines(&self, units: Units, limit: f64) -> String {
-        let body = self.body;
-        let a = &body.anthropometry;
-        let (len, mass, force) = (units.length(), units.mass(), units.force());
-        let mut s = String::new();
-        let source = match a.source {
-            Source::Preset { percentile, set } => {
-                format!("{} {}th-percentile preset", set.name(), percentile.value())
-            }
-            Source::WeightAndStature => "given weight and stature".into(),
-        };
-        let _ = writeln!(
-            s,
-            "Body: {}, {:.1} {}, stature {:.3} {} ({source}); lengths {}",
-            a.sex.name(),
-            mass.to_user(a.mass),
-            mass.symbol,
-            len.to_user(a.stature),
-            len.symbol,
-            if a.measured_lengths {
-                "as given"
-            } else {
-                "from stature (Drillis & Contini)"
-            }
-        );
-        let _ = writeln!(
-            s,
-            "Choices: trunk split {}, mass residual {}, trunk mass split {}, gyration {}, \
-             pelvis length {} H, formulation {}, limit {} ({:.0} {}), shear limit {}, safe load \
-             by {}, hold {}, load rule {}",
-            self.options.trunk_split.name(),
-            body.choices.mass_residual.name(),
-            body.choices.trunk_mass_split.name(),
-            body.choices.gyration.name(),
-            self.pelvis_fraction,
-            self.options.formulation.name(),
-            self.options.limit.name(),
-            force.to_user(limit),
-            force.symbol,
-            shear_limit_text(self.options.shear_limit, self.shear_limit, units),
-            self.options.safe_load_by.name(),
-            self.load_choices.hold.name(),
-            self.load_choices.load_rule.name(),
-        );
-        s
-    }
-}
-
-/// docs/model.md's critical-posture rules for one posture (or one instant of a motion, taken
-/// as a posture) under the default clearance pairs, as the command judged them.
-#[derive(Debug, Clone, Copy)]
-pub struct PostureVerdict {
-    pub checks: PostureChecks,
-    /// The first joint outside its range of motion and its angle (degrees), where one is.
-    pub outside_range: Option<(JointRange, f64)>,
+    );
+    let _ = writeln!(
+        s,
+        "Choices: trunk split {}, mass residual {}, trunk mass split {}, gyration {}, \
+         pelvis length {} H, formulation {}, limit {} ({:.0} {}), shear limit {}, safe load \
+         by {}, hold {}, load rule {}",
+        h.options.trunk_split.name(),
+        body.choices.mass_residual.name(),
+        body.choices.trunk_mass_split.name(),
+        body.choices.gyration.name(),
+        h.pelvis_fraction,
+        h.options.formulation.name(),
+        h.options.limit.name(),
+        force.to_user(limit),
+        force.symbol,
+        shear_limit_text(h.options.shear_limit, h.shear_limit, units),
+        h.options.safe_load_by.name(),
+        h.load_choices.hold.name(),
+        h.load_choices.load_rule.name(),
+    );
+    s
 }
 
 /// The shear limit as a printout names it: its name and force (`newtons`, the command's), or
@@ -202,41 +85,21 @@ pub fn limited_by_text(limited_by: Option<Limiter>) -> String {
     }
 }
 
-/// One instant as a report shows it: the model's geometry of the posture, the load in the
-/// hands, the joint loads and the L5/S1 figures — all the model's, or (in `simulate`) the
-/// loads and L5/S1 figures a probe measured — with the grip's height and the posture's checks.
-#[derive(Debug, Clone, Copy)]
-pub struct InstantFigures {
-    pub kinematics: Kinematics,
-    /// The load in the hands, N.
-    pub load: f64,
-    pub loads: JointLoads,
-    pub l5s1: L5S1,
-    /// m above the floor.
-    pub grip_height: f64,
-    pub verdict: PostureVerdict,
-    /// Where the model stops describing the body at this instant.
-    pub outside: OutsideTheModel,
+/// The verdict on the compression of an instant for a printout: within or over the limit, and
+/// said with the note where the disc is in tension.
+pub fn compression_verdict(e: &InstantFigures) -> &'static str {
+    match (e.l5s1.within_limit, e.outside.disc_in_tension) {
+        (_, true) => "below the limit, but the disc is in tension (see the note)",
+        (true, false) => "within the limit",
+        (false, false) => "OVER THE LIMIT",
+    }
 }
 
-/// Where the model's rules stop describing the body at an instant (docs/model.md, "What a
-/// result must say"), as the command found it from the instant's figures (the model's, or a
-/// probe's in `simulate`).
-#[derive(Debug, Clone, Copy)]
-pub struct OutsideTheModel {
-    /// The compression is below zero: the disc would be in tension.
-    pub disc_in_tension: bool,
-    /// The vertical force at the ankle is below zero: the body would leave the floor.
-    pub feet_pulled_down: bool,
-    /// That force, N.
-    pub ankle_vertical_force: f64,
-}
-
-/// One printed instant of a motion: its time, the link states, and its figures.
-#[derive(Debug, Clone, Copy)]
-pub struct MotionRow {
-    /// s
-    pub t: f64,
-    pub motion: LinkMotion,
-    pub figures: InstantFigures,
+/// The verdict on the shear for a printout.
+pub fn shear_verdict(l: &L5S1) -> &'static str {
+    match l.shear_within_limit {
+        Some(true) => "within the shear limit",
+        Some(false) => "OVER THE SHEAR LIMIT",
+        None => "not judged",
+    }
 }

@@ -13,12 +13,12 @@ use sagittal_model::niosh::Task;
 use sagittal_model::{Body, Kinematics, Limiter, Options, Posture};
 use serde::{Deserialize, Serialize};
 
-use crate::render::case::{shear_limit_text, PostureVerdict};
-use crate::render::niosh::{NioshFigures, NioshJson};
+use crate::render::case::shear_limit_text;
 use crate::render::stick;
 use crate::units::Units;
 use sagittal_validation::number::extended;
 use sagittal_validation::svg;
+use sagittal_validation::views::niosh::{NioshFigures, NioshJson};
 
 /// The JSON schema identifier of `critical --json`.
 pub const SCHEMA: &str = "sagittal/critical/2";
@@ -153,19 +153,6 @@ pub fn best_status(best: Option<&Extreme>) -> &'static str {
         Some(w) if w == f64::NEG_INFINITY => "none",
         Some(_) => "limited",
     }
-}
-
-/// What a failed check says in a printout's `note:` line; a range of motion names the first
-/// joint outside its range (only a posture allowed outside them reaches a report).
-pub fn check_failures(v: &PostureVerdict) -> Vec<String> {
-    let mut out: Vec<String> = v.checks.failures().into_iter().map(String::from).collect();
-    if let (false, Some((r, a))) = (v.checks.within_rom, v.outside_range) {
-        out[0] = format!(
-            "outside a range of motion: {} angle {} = {a:.2}° (range {}° to {}°)",
-            r.joint, r.definition, r.min, r.max
-        );
-    }
-    out
 }
 
 #[derive(Debug, Serialize)]

@@ -11,14 +11,15 @@ use sagittal_model::motion_analysis::continuous::{ContinuousSummary, Extremum, S
 use sagittal_model::{Joint, Link, MaxLoad, Posture};
 use serde::Serialize;
 
-use crate::render::case::{limited_by_text, BodyJson, CaseHeader, ChoicesJson, MotionRow};
-use crate::render::niosh::{NioshFigures, NioshJson};
-use crate::render::static_case::{
-    compression_verdict, joints_json, links_json, load_json, shear_verdict, JointJson, L5S1Json,
-    LimitNote, LinkJson, LoadJson, MaxLoadJson,
-};
+use crate::render::case::{compression_verdict, header_lines, limited_by_text, shear_verdict};
+use crate::render::niosh;
 use crate::units::Units;
 use sagittal_validation::number::{csv_number, kind_scales};
+use sagittal_validation::views::case::{BodyJson, CaseHeader, ChoicesJson, LimitNote, MotionRow};
+use sagittal_validation::views::niosh::{NioshFigures, NioshJson};
+use sagittal_validation::views::static_case::{
+    joints_json, links_json, load_json, JointJson, L5S1Json, LinkJson, LoadJson, MaxLoadJson,
+};
 
 /// The kind of quantity of each CSV column, in `write_csv`'s order, for rounding each against
 /// its kind's scale: time, link angles, ω, α, joint positions, forces, moments; L5/S1's four
@@ -644,7 +645,7 @@ impl DynamicCase<'_> {
         };
         let _ = writeln!(s, "sagittal — Khalil & Ramadan (1988), {title}");
         let first = &self.instants()[0];
-        s.push_str(&self.header.lines(units, first.figures.l5s1.limit));
+        s.push_str(&header_lines(&self.header, units, first.figures.l5s1.limit));
         let _ = writeln!(
             s,
             "Motion: {} over {:.3} s from t = {:.3} s{}; {} instants",
@@ -794,7 +795,7 @@ impl DynamicCase<'_> {
                 self.header.options.safe_load_by.name()
             );
         }
-        s.push_str(&self.niosh.lines(units));
+        s.push_str(&niosh::lines(&self.niosh, units));
         if let Some(search) = &self.search {
             let _ = writeln!(
                 s,
