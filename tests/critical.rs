@@ -963,3 +963,59 @@ fn table3_and_case_study_1_postures_are_inside_the_ranges_of_motion() {
         &sagittal_model::posture::RANGES_OF_MOTION[sagittal_model::posture::range_index::KNEE];
     assert_eq!(TABLE3[2].posture[1] - TABLE3[2].posture[0], knee.max);
 }
+
+/// Held beside the legs with no `--load-rule` given, the search takes `carries`
+/// (`LoadRule::default_for`): under `adds` every floor-level band's most favourable posture was
+/// the blind spot's edge, 205–217 kN in the hands (issue 24). Now no band's largest safe load
+/// passes the compression limit, and the document says which rule it ran under.
+#[test]
+fn held_beside_the_legs_by_default_no_band_names_the_blind_spots_edge() {
+    let doc = json(&[
+        "critical",
+        "--range",
+        "floor-knuckle",
+        "--load",
+        "200",
+        "--hold",
+        "sides",
+        "--json",
+    ]);
+    assert_eq!(doc["choices"]["load_rule"], "carries");
+    let limit = doc["limit"].as_f64().unwrap();
+    let bands = doc["bands"].as_array().unwrap();
+    let named: Vec<f64> = bands
+        .iter()
+        .filter_map(|b| b["best"]["max_load"].as_f64())
+        .collect();
+    assert!(!named.is_empty(), "no band names a most favourable posture");
+    for b in bands {
+        assert_ne!(b["best"]["max_load_status"], "unlimited", "{b}");
+        if let Some(w) = b["best"]["max_load"].as_f64() {
+            assert!(
+                w <= limit,
+                "most favourable {w} N above the limit {limit} N: {b}"
+            );
+        }
+    }
+    // Asked for, docs/model.md's rule is still there, edge and all.
+    let adds = json(&[
+        "critical",
+        "--range",
+        "floor-knuckle",
+        "--load",
+        "200",
+        "--hold",
+        "sides",
+        "--load-rule",
+        "adds",
+        "--json",
+    ]);
+    assert_eq!(adds["choices"]["load_rule"], "adds");
+    assert!(adds["bands"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|b| b["best"]["max_load"]
+            .as_f64()
+            .is_some_and(|w| w > 10.0 * limit)));
+}

@@ -202,14 +202,16 @@ fn shear_limit(text: &str, units: Units) -> Result<ShearLimit, InputError> {
 
 /// How the load is held (`--hold`) and what it must add (`--load-rule`).
 pub fn load_choices(args: &ChoiceArgs) -> LoadChoices {
+    let hold = match args.hold {
+        HoldArg::Front => Hold::Front,
+        HoldArg::Sides => Hold::Sides,
+    };
     LoadChoices {
-        hold: match args.hold {
-            HoldArg::Front => Hold::Front,
-            HoldArg::Sides => Hold::Sides,
-        },
+        hold,
         load_rule: match args.load_rule {
-            LoadRuleArg::Adds => LoadRule::Adds,
-            LoadRuleArg::Carries => LoadRule::Carries,
+            Some(LoadRuleArg::Adds) => LoadRule::Adds,
+            Some(LoadRuleArg::Carries) => LoadRule::Carries,
+            None => LoadRule::default_for(hold),
         },
     }
 }

@@ -469,9 +469,9 @@ pub struct ChoiceArgs {
     /// How much compression the load must add for a posture to be a lift (a posture check,
     /// and a rule of the critical search): adds (dC/dW > 0, docs/model.md's rule) or carries
     /// (dC/dW ≥ 1: no part of the load's weight escapes the compression as shear or as
-    /// tension along the torso).
-    #[arg(long, value_enum, default_value_t = LoadRuleArg::Adds)]
-    pub load_rule: LoadRuleArg,
+    /// tension along the torso). Default: adds under --hold front, carries under --hold sides.
+    #[arg(long, value_enum)]
+    pub load_rule: Option<LoadRuleArg>,
 
     /// A seeded fault switched on in the model (a name from `validate --faults`' list), so
     /// that the reproduce lines of a `validate --inject-fault` run reproduce it.

@@ -64,6 +64,18 @@ impl LoadRule {
         }
     }
 
+    /// The rule a way of holding the load takes when none is asked for: `adds` held in front,
+    /// where the 25 cm rule keeps the grip away from the blind spot; `carries` held beside
+    /// the legs, where nothing else does and `adds` names the blind spot's edge (safe loads of
+    /// 100–220 kN) as the most favourable posture of every floor-level band (docs/model.md,
+    /// "Critical postures", rule 6).
+    pub const fn default_for(hold: Hold) -> LoadRule {
+        match hold {
+            Hold::Front => LoadRule::Adds,
+            Hold::Sides => LoadRule::Carries,
+        }
+    }
+
     /// The least dC/dW a kept posture has, N per N.
     pub const fn least_slope(self) -> f64 {
         match self {
@@ -81,6 +93,16 @@ pub enum Hold {
     Front,
     /// Beside the legs (handles, a trap bar): no rule on the grip's distance from the ankle.
     Sides,
+}
+
+impl LoadChoices {
+    /// The load held this way under its default load rule ([`LoadRule::default_for`]).
+    pub const fn held(hold: Hold) -> LoadChoices {
+        LoadChoices {
+            hold,
+            load_rule: LoadRule::default_for(hold),
+        }
+    }
 }
 
 impl Hold {
