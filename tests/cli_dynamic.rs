@@ -159,6 +159,61 @@ fn motion_files_in_csv_and_json_are_fitted_with_a_residual() {
     assert!(r.is_finite() && r < 5.0, "spline residual {r}°");
 }
 
+/// One rule for CSV and JSON motions (docs/usage.md): a leading byte-order mark is skipped (the
+/// same document as without it), and a column or key beyond the seven, or one repeated, is
+/// refused by name. Before, a BOM made CSV's first column `\u{feff}t` ("a column named t"),
+/// JSON's first byte a syntax error, and an extra CSV column was silently ignored.
+#[test]
+fn motion_files_follow_one_rule_for_a_bom_and_extra_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let header = "t,theta1,theta2,theta8,theta5,theta6,theta7";
+    let rows = "0,90,90,0,-90,-90,-90\n1,90,90,40,-90,-90,-90\n2,90,90,80,-90,-90,-90\n";
+    let json_rows = (0..3)
+        .map(|k| {
+            format!(
+                r#"{{"t":{k},"theta1":90,"theta2":90,"theta8":{},"theta5":-90,"theta6":-90,"theta7":-90}}"#,
+                40 * k
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(",");
+    let run = |path: &str| json(&["dynamic", "--motion", path, "--json"]);
+    let csv = file(&dir, "m.csv", &format!("{header}\n{rows}"));
+    let csv_bom = file(&dir, "bom.csv", &format!("\u{feff}{header}\n{rows}"));
+    let js = file(&dir, "m.json", &format!("[{json_rows}]"));
+    let js_bom = file(&dir, "bom.json", &format!("\u{feff}[{json_rows}]"));
+    assert_eq!(run(&csv)["samples"], run(&csv_bom)["samples"]);
+    assert_eq!(run(&js)["samples"], run(&js_bom)["samples"]);
+    assert_eq!(run(&csv)["samples"], run(&js)["samples"]);
+    for (name, text, needle) in [
+        (
+            "extra.csv",
+            format!("{header},frame\n0,90,90,0,-90,-90,-90,1\n1,90,90,40,-90,-90,-90,2\n"),
+            "column 'frame'",
+        ),
+        (
+            "twice.csv",
+            format!("{header},theta8\n0,90,90,0,-90,-90,-90,0\n1,90,90,40,-90,-90,-90,40\n"),
+            "repeats",
+        ),
+        (
+            "extra.json",
+            json_rows.replacen(r#""t":0,"#, r#""t":0,"frame":1,"#, 1),
+            "frame",
+        ),
+    ] {
+        let text = if name.ends_with(".json") {
+            format!("[{text}]")
+        } else {
+            text
+        };
+        let path = file(&dir, name, &text);
+        let err = rejected(&["dynamic", "--motion", &path, "--json"]);
+        assert!(err.contains("--motion"), "{name}: {err}");
+        assert!(err.contains(needle), "{name}: {err}");
+    }
+}
+
 #[test]
 fn reproduce_fig5_gives_a_table_json_and_a_plot() {
     let dir = tempfile::tempdir().unwrap();

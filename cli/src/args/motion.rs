@@ -325,16 +325,18 @@ pub fn read_motion(
     let bytes = crate::files::read_regular("--motion", path, MAX_MOTION_BYTES)?;
     let text = String::from_utf8(bytes)
         .map_err(|e| InputError::new("--motion", &name, format!("a UTF-8 text file ({e})")))?;
+    // One rule for every motion file: a leading byte-order mark is not part of the text.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let extension = |x: &str| path.extension().is_some_and(|e| e.eq_ignore_ascii_case(x));
     let is_json = extension("json");
-    if !is_json && (extension("mot") || extension("sto") || opensim::has_header(&text)) {
+    if !is_json && (extension("mot") || extension("sto") || opensim::has_header(text)) {
         let source = format!("--motion {name}");
-        let storage = opensim::parse(&text, &source, opensim::used_column)?;
+        let storage = opensim::parse(text, &source, opensim::used_column)?;
         let motion = opensim::motion(&storage, &source, reading, ratio)?;
         check_order(&motion.samples, &motion.places, &name, "time")?;
         return Ok((motion.samples.clone(), Some(motion)));
     }
-    Ok((read_samples(&text, &name, is_json)?, None))
+    Ok((read_samples(text, &name, is_json)?, None))
 }
 
 /// Sampled postures from the text of a CSV or JSON file named `name`.
@@ -382,6 +384,22 @@ fn read_csv(text: &str, name: &str) -> Result<Located, InputError> {
         .headers()
         .map_err(|e| InputError::new(format!("--motion {name} line 1"), e, "a CSV header"))?
         .clone();
+    // sagittal's own formats name exactly their seven columns (JSON: keys), in any order; any
+    // other is refused rather than ignored, as a misspelt one would be (docs/usage.md).
+    for (i, h) in headers.iter().enumerate() {
+        let what = if !COLUMNS.contains(&h) {
+            "is not one of"
+        } else if headers.iter().take(i).any(|g| g == h) {
+            "repeats one of"
+        } else {
+            continue;
+        };
+        return Err(InputError::new(
+            format!("--motion {name} line 1"),
+            format!("column '{}'", h.chars().take(40).collect::<String>()),
+            format!("a header of exactly t,theta1,theta2,theta8,theta5,theta6,theta7 in any order (it {what} them)"),
+        ));
+    }
     let columns: Vec<usize> = COLUMNS
         .iter()
         .map(|c| {
