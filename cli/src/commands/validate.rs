@@ -13,8 +13,9 @@ use crate::args::validate::{suite_config, ValidateArgs};
 use crate::error::Finding;
 use crate::files::{Files, ReportDir};
 use crate::limits::{self, MAX_CASES};
-use crate::progress::progress_bar;
+use crate::progress::{announce, progress_bar};
 use crate::render::part::{Part, ShardJson, SCHEMA, VERSION};
+use sagittal_validation::crosscheck::estimate::estimate;
 use sagittal_validation::crosscheck::suite::{
     assemble, run_cases, run_suite, Progress, ShardCase, SuiteConfig,
 };
@@ -43,8 +44,19 @@ fn config(args: &ValidateArgs) -> Result<SuiteConfig> {
 /// `sagittal validate`.
 pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
     let config = config(args)?;
+    let planned = estimate(&config);
     if let Some(text) = &args.shard {
         let s = shard(text)?;
+        // Round robin: each shard runs about its share of every section.
+        let share = planned.seconds() / s.count as f64;
+        let work = format!(
+            "shard {}/{} of {} cases in {} sections",
+            s.index,
+            s.count,
+            planned.cases(),
+            planned.sections.len()
+        );
+        announce("validate", &work, share);
         let started = Instant::now();
         let mut timing = Vec::new();
         let cases = with_bar(|progress| run_cases(&config, s, &mut timing, progress))?;
@@ -69,6 +81,17 @@ pub fn run(args: &ValidateArgs, out: &mut dyn Write) -> Result<()> {
     }
     // Refused before the run: an --out that holds anything but an earlier report.
     let report_dir = Files::new().report_dir("--out", &args.out)?;
+    let work = format!(
+        "{} cases in {} sections{}",
+        planned.cases(),
+        planned.sections.len(),
+        if config.faults {
+            " and the seeded faults"
+        } else {
+            ""
+        }
+    );
+    announce("validate", &work, planned.seconds());
     let started = Instant::now();
     let mut timing = Vec::new();
     let (report, plots) = with_bar(|progress| run_suite(&config, &mut timing, progress))?;

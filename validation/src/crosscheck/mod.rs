@@ -4,6 +4,7 @@
 //! the options and writes what this layer returns.
 
 pub mod compare;
+pub mod estimate;
 pub mod metrics;
 pub mod probe;
 pub mod strategies;

@@ -268,17 +268,17 @@ fn random(prefix: &str, specs: Vec<CaseSpec>) -> Vec<Labelled> {
 }
 
 /// A section's plan: which probe on which cases.
-struct Plan {
-    name: &'static str,
+pub(crate) struct Plan {
+    pub(crate) name: &'static str,
     kind: ProbeKind,
     settings: ProbeSettings,
     rule: &'static str,
-    cases: Vec<Labelled>,
+    pub(crate) cases: Vec<Labelled>,
     /// Run the dt sweep of [`tolerances::SWEEP`] and derive the tolerance from it.
     sweep: bool,
 }
 
-fn plans(config: &SuiteConfig) -> Vec<Plan> {
+pub(crate) fn plans(config: &SuiteConfig) -> Vec<Plan> {
     let inverse = ProbeSettings::default_for(ProbeKind::Inverse);
     let constraint = ProbeSettings::fixed(tolerances::SWEEP[0], tolerances::CONSTRAINT_ITERATIONS);
     let seed = config.seed;
