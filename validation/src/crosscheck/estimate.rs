@@ -107,7 +107,7 @@ pub fn estimate(config: &SuiteConfig) -> Estimate {
         .map(|s| s.cases)
         .sum();
     Estimate {
-        faults_seconds: config.faults.then(|| rerun as f64 * FAULTS_PER_CASE),
+        faults_seconds: config.faults.then_some(rerun as f64 * FAULTS_PER_CASE),
         sections,
     }
 }
