@@ -646,3 +646,61 @@ fn an_output_hard_linked_to_an_input_is_refused() {
         );
     }
 }
+
+/// `merge --out` treats an existing file as `golden --update` treats a golden file (found by
+/// tests/file_surfaces.rs): it replaces an earlier output of `critical`, and refuses a foreign
+/// file and a symbolic link leading out of its directory, which it used to overwrite.
+#[test]
+fn merge_replaces_only_an_earlier_critical_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let w = dir.path().join("w");
+    std::fs::create_dir(&w).unwrap();
+    let mut parts = Vec::new();
+    for k in 0..2 {
+        let out = sagittal()
+            .args(["critical", "--range", "floor-knuckle", "--step", "30"])
+            .args(["--shard", &format!("{k}/2")])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let path = w.join(format!("c{k}.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        parts.push(path);
+    }
+    let merge = |out: &Path| {
+        let mut c = sagittal();
+        c.arg("merge").args(&parts).arg("--out").arg(out);
+        c
+    };
+    let foreign = "notes\n";
+    std::fs::write(dir.path().join("beside.txt"), foreign).unwrap();
+    std::fs::write(w.join("notes.txt"), foreign).unwrap();
+    std::os::unix::fs::symlink(dir.path().join("beside.txt"), w.join("link.txt")).unwrap();
+    for (name, needle) in [
+        ("notes.txt", "not an earlier output"),
+        ("link.txt", "leading out"),
+    ] {
+        let out = merge(&w.join(name)).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert!(
+            err.contains("--out") && err.contains(needle),
+            "{name}: {err}"
+        );
+    }
+    assert_eq!(
+        std::fs::read_to_string(w.join("notes.txt")).unwrap(),
+        foreign
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("beside.txt")).unwrap(),
+        foreign
+    );
+    let merged = w.join("merged.txt");
+    for _ in 0..2 {
+        assert!(merge(&merged).output().unwrap().status.success());
+    }
+    assert!(std::fs::read_to_string(&merged)
+        .unwrap()
+        .starts_with("sagittal — Khalil & Ramadan (1988), critical postures"));
+}

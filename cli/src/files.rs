@@ -296,6 +296,8 @@ impl Files {
         ours: impl Fn(&[u8]) -> Result<(), String>,
     ) -> Result<(OutputFile, Option<Vec<u8>>), InputError> {
         let refuse = |expected: String| InputError::new(option, path.display(), expected);
+        // An input named again as this output is said as such, before what the file holds.
+        self.register(option, path, Role::Output)?;
         let link = fs::symlink_metadata(path)
             .map(|m| m.file_type().is_symlink())
             .unwrap_or(false);
@@ -324,7 +326,7 @@ impl Files {
                 Some(bytes)
             }
         };
-        let output = self.output(option, path)?;
+        let output = OutputFile::create(option, path)?;
         Ok((output, earlier))
     }
 }

@@ -25,7 +25,22 @@ pub struct Bounded {
 /// time. Its stdout is kept when `keep_stdout`, else discarded (a 10^5-instant JSON is
 /// hundreds of MB).
 pub fn run_bounded(args: &[&str], memory: u64, limit: Duration, keep_stdout: bool) -> Bounded {
+    run_bounded_in(None, args, memory, limit, keep_stdout)
+}
+
+/// [`run_bounded`] in the working directory `dir` (the caller's where `None`), so that a
+/// path may be spelt relative to it.
+pub fn run_bounded_in(
+    dir: Option<&std::path::Path>,
+    args: &[&str],
+    memory: u64,
+    limit: Duration,
+    keep_stdout: bool,
+) -> Bounded {
     let mut command = Command::new(env!("CARGO_BIN_EXE_sagittal-under-test"));
+    if let Some(dir) = dir {
+        command.current_dir(dir);
+    }
     command
         .args(args)
         .stdin(Stdio::null())

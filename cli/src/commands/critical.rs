@@ -26,11 +26,13 @@ use crate::args::inputs;
 use crate::args::shard::{arguments_without_shard, shard};
 use crate::files::{Files, OutputFile};
 use crate::finite::check_output;
-use crate::limits::{self, MAX_CRITICAL_LISTED, MAX_CRITICAL_POSTURES, MAX_PRUNED_POSTURES};
+use crate::limits::{
+    self, MAX_CRITICAL_LISTED, MAX_CRITICAL_POSTURES, MAX_PART_BYTES, MAX_PRUNED_POSTURES,
+};
 use crate::progress::{announce, progress_bar};
 use crate::render::critical::{
     plot_svg, to_json, to_part, to_text, worst_overall, BandDetails, CriticalPart, ExtremeDetails,
-    Outcome, PartBand, PartExtreme, ReportChoices,
+    Outcome, PartBand, PartExtreme, ReportChoices, SCHEMA as CRITICAL_SCHEMA, TITLE,
 };
 use crate::render::part::{Part, ShardJson, SCHEMA, VERSION};
 use crate::units::Units;
@@ -272,7 +274,13 @@ pub fn merge(
     files: &mut Files,
     out: &Path,
 ) -> Result<()> {
-    let out = files.output("--out", out)?;
+    // Like golden files: replaced only where nothing is or an earlier critical output is, and
+    // never through a link leading out of its directory, a FIFO or a device.
+    let dir = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let (out, _) = files.replaceable("--out", dir, out, MAX_PART_BYTES, is_critical_output)?;
     let inp = inputs(args)?;
     let frame = RunFrame {
         spec: inp.spec,
@@ -461,5 +469,20 @@ fn from_part(p: &CriticalPart, frame: &RunFrame) -> Result<Outcome, String> {
                 .collect(),
         })),
         other => Err(format!("search '{other}', not exhaustive or pruned")),
+    }
+}
+
+/// An earlier output of `critical` (its printout's title, or its JSON's schema in the first
+/// lines): the one kind of existing file `merge --out` replaces.
+fn is_critical_output(bytes: &[u8]) -> Result<(), String> {
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(512)]);
+    let schema = CRITICAL_SCHEMA.trim_end_matches(|c: char| c.is_ascii_digit());
+    let json = head.trim_start().starts_with('{')
+        && (head.contains(&format!("\"schema\": \"{schema}"))
+            || head.contains(&format!("\"schema\":\"{schema}")));
+    if head.starts_with(TITLE) || json {
+        Ok(())
+    } else {
+        Err("it is not an earlier output of critical".into())
     }
 }

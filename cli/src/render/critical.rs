@@ -20,6 +20,10 @@ use sagittal_validation::number::extended;
 use sagittal_validation::svg;
 use sagittal_validation::views::niosh::{NioshFigures, NioshJson};
 
+/// The printout's first line.
+pub const TITLE: &str =
+    "sagittal — Khalil & Ramadan (1988), critical postures of a lift (menu option 5)";
+
 /// The JSON schema identifier of `critical --json`.
 pub const SCHEMA: &str = "sagittal/critical/2";
 
@@ -442,10 +446,7 @@ pub fn to_text(
     let limit = outcome.limit();
     let (len, force) = (units.length(), units.force());
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "sagittal — Khalil & Ramadan (1988), critical postures of a lift (menu option 5)"
-    );
+    let _ = writeln!(s, "{TITLE}");
     let a = &body.anthropometry;
     let _ = writeln!(
         s,
