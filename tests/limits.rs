@@ -255,9 +255,13 @@ fn merge_parts_are_regular_files_read_within_a_limit() {
 }
 
 /// The address space every allowed input runs in (docs/limits.md). The largest measured
-/// is 270 MB resident (`max-load --dynamic` over a 10^5-row motion); the rest of the gigabyte
+/// is 337 MB resident (`dynamic` over a 10^5-row CSV motion fitted by the spline, 2026-12-22); the rest of the gigabyte
 /// is the headroom of virtual over resident memory (thread stacks, the allocator's arenas).
 const MEMORY_BOUND: u64 = 1 << 30;
+
+/// docs/limits.md's largest resident memory of these runs, bytes, with a tenth for the
+/// allocator's variation between runs: a run past it makes the page's figure untrue.
+const STATED_LARGEST_RESIDENT: u64 = 337_000_000 + 34_000_000;
 
 /// The wall time each worst allowed input is given: they took 3–14 s on the shared two-core
 /// machine under a load average of 5–7, so 60 s holds under four times that load, and a run
@@ -266,7 +270,7 @@ const MEMORY_BOUND: u64 = 1 << 30;
 const TIME_BOUND: Duration = Duration::from_secs(60);
 
 /// Runs `args` under the bounds: exit 0, 1 or 2, in time, no panic, and within the memory.
-fn within_bounds(args: &[&str]) {
+fn within_bounds(args: &[&str]) -> bounded::Bounded {
     let run = run_bounded(args, MEMORY_BOUND, TIME_BOUND, false);
     assert!(
         !run.timed_out,
@@ -281,6 +285,18 @@ fn within_bounds(args: &[&str]) {
         run.stderr
     );
     assert!(!run.stderr.contains("panicked"), "{args:?}: {}", run.stderr);
+    eprintln!(
+        "{:.0} MB resident, {:.1} s: {}",
+        run.peak_resident as f64 / 1e6,
+        run.elapsed.as_secs_f64(),
+        args.join(" ").chars().take(120).collect::<String>()
+    );
+    assert!(
+        run.peak_resident <= STATED_LARGEST_RESIDENT,
+        "{args:?}: {} bytes resident, more than docs/limits.md's largest",
+        run.peak_resident
+    );
+    run
 }
 
 #[test]
@@ -296,8 +312,10 @@ fn the_most_instants_allowed_run_within_the_bounds() {
 }
 
 /// A motion file at both limits at once: 10^5 rows (the row limit) of seven 20-digit numbers,
-/// 15 MB (the byte limit is 16 MiB), as CSV and as JSON, fitted by the spline (its worst
-/// fit) and by the Slote–Stone law.
+/// 15 MB (the byte limit is 16 MiB), as CSV fitted by the spline (its worst fit); and as JSON,
+/// whose keys make the same rows too long for the byte limit, its first rows up to 15 MB by
+/// the Slote–Stone law. Each run must be read and run (exit 0): a file refused by its size
+/// measures nothing, as the JSON of all 10^5 rows once did here.
 #[test]
 fn the_largest_motion_file_allowed_runs_within_the_bounds() {
     let dir = tempfile::tempdir().unwrap();
@@ -307,6 +325,7 @@ fn the_largest_motion_file_allowed_runs_within_the_bounds() {
     let mut j = std::io::BufWriter::new(std::fs::File::create(&json).unwrap());
     writeln!(c, "t,theta1,theta2,theta8,theta5,theta6,theta7").unwrap();
     write!(j, "[").unwrap();
+    let mut json_bytes = 0;
     for i in 0..100_000 {
         let t = i as f64 * 1e-3;
         let a = |k: f64| format!("{:.17}", 90.0 + 10.0 * (t * k).sin());
@@ -320,38 +339,53 @@ fn the_largest_motion_file_allowed_runs_within_the_bounds() {
         ];
         writeln!(c, "{t:.17},{}", row.join(",")).unwrap();
         let sep = if i == 0 { "" } else { "," };
-        write!(
-            j,
+        let object = format!(
             "{sep}{{\"t\":{t:.17},\"theta1\":{},\"theta2\":{},\"theta8\":{},\"theta5\":{},\
              \"theta6\":{},\"theta7\":{}}}",
             row[0], row[1], row[2], row[3], row[4], row[5]
-        )
-        .unwrap();
+        );
+        if json_bytes + object.len() < 15_500_000 {
+            json_bytes += object.len();
+            j.write_all(object.as_bytes()).unwrap();
+        }
     }
     write!(j, "]").unwrap();
     drop((c, j));
-    let bytes = std::fs::metadata(&csv).unwrap().len();
-    assert!(bytes > 14_000_000 && bytes <= 16 << 20, "{bytes} bytes");
+    for path in [&csv, &json] {
+        let bytes = std::fs::metadata(path).unwrap().len();
+        assert!(
+            bytes > 14_000_000 && bytes <= 16 << 20,
+            "{path:?}: {bytes} bytes"
+        );
+    }
     let csv = csv.to_str().unwrap();
     let json = json.to_str().unwrap();
-    within_bounds(&[
-        "dynamic",
-        "--motion",
-        csv,
-        "--motion-fit",
-        "spline",
-        "--json",
-    ]);
-    within_bounds(&[
-        "max-load",
-        "--dynamic",
-        "--motion",
-        csv,
-        "--motion-fit",
-        "spline",
-        "--json",
-    ]);
-    within_bounds(&["dynamic", "--motion", json, "--json"]);
+    // Synthetic angles: the elbow at exactly 0° at t = 0 is outside its range by round-off.
+    for args in [
+        &[
+            "dynamic",
+            "--motion",
+            csv,
+            "--motion-fit",
+            "spline",
+            "--allow-any-posture",
+            "--json",
+        ][..],
+        &[
+            "max-load",
+            "--dynamic",
+            "--motion",
+            csv,
+            "--motion-fit",
+            "spline",
+            "--allow-any-posture",
+            "--json",
+        ],
+        &["dynamic", "--motion", json, "--allow-any-posture", "--json"],
+    ] {
+        let run = within_bounds(args);
+        assert_eq!(run.code, Some(0), "{args:?}: {}", run.stderr);
+    }
 }
 
 /// An OpenSim motion at the same limits: 10^5 rows of the eight coordinates, padded as
@@ -433,15 +467,16 @@ fn a_fine_critical_search_runs_within_the_bounds() {
     ]);
 }
 
-/// `diff` at just under its byte limit on both sides: two 60 MB documents of 3.3 × 10^6
-/// numbers each.
+/// `diff` at just under its byte limit, both sides together (32 MiB): two 16 MB documents of
+/// 8.8 × 10^5 numbers each, compared (the same numbers: exit 0). Two 60 MB documents, as this
+/// test once wrote, are refused by their size and measured nothing.
 #[test]
 fn the_largest_diff_allowed_runs_within_the_bounds() {
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (dir.path().join("a.json"), dir.path().join("b.json"));
     let mut f = std::io::BufWriter::new(std::fs::File::create(&a).unwrap());
     write!(f, "{{\"x\": [").unwrap();
-    for i in 0..3_300_000u32 {
+    for i in 0..880_000u32 {
         let sep = if i == 0 { "" } else { "," };
         write!(f, "{sep}{:.15}", f64::from(i) * 1e-7).unwrap();
     }
@@ -449,8 +484,9 @@ fn the_largest_diff_allowed_runs_within_the_bounds() {
     drop(f);
     std::fs::copy(&a, &b).unwrap();
     let bytes = std::fs::metadata(&a).unwrap().len();
-    assert!(bytes > 55_000_000 && bytes <= 64 << 20, "{bytes} bytes");
-    within_bounds(&["diff", a.to_str().unwrap(), b.to_str().unwrap()]);
+    assert!(bytes > 15_000_000 && 2 * bytes <= 32 << 20, "{bytes} bytes");
+    let run = within_bounds(&["diff", a.to_str().unwrap(), b.to_str().unwrap()]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
 }
 
 /// The memory bound is a real one: the same largest motion file's dynamic run in an eighth of

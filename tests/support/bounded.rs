@@ -19,6 +19,8 @@ pub struct Bounded {
     pub stderr: String,
     pub elapsed: Duration,
     pub timed_out: bool,
+    /// The child's peak resident memory, bytes (`ru_maxrss` of its `wait4`).
+    pub peak_resident: u64,
 }
 
 /// Runs the binary with `args` and at most `memory` bytes of address space for `limit` of wall
@@ -65,6 +67,8 @@ pub fn run_bounded_in(
         });
     }
     let started = Instant::now();
+    // Reaped by wait4 below (for its resource usage), not by `Child::wait`.
+    #[allow(clippy::zombie_processes)]
     let mut child = command.spawn().expect("the binary starts");
     // Both pipes drained on threads, so a large output cannot stall the child.
     let mut out = child.stdout.take();
@@ -82,20 +86,30 @@ pub fn run_bounded_in(
         text
     });
     let mut timed_out = false;
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            break status;
+    let pid = child.id() as libc::pid_t;
+    // Reaped with wait4, not `Child::wait`, for the child's own resource usage (its peak
+    // resident memory); `child` is then only dropped, which waits for nothing.
+    let mut status: libc::c_int = 0;
+    // SAFETY: `rusage` is plain data that wait4 fills.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    loop {
+        // SAFETY: a pid of our own child and pointers to locals that outlive the call.
+        let r = unsafe { libc::wait4(pid, &mut status, libc::WNOHANG, &mut usage) };
+        if r == pid {
+            break;
         }
-        if started.elapsed() > limit {
+        assert!(r == 0, "wait4: {}", std::io::Error::last_os_error());
+        if started.elapsed() > limit && !timed_out {
             timed_out = true;
             let _ = child.kill();
-            break child.wait().expect("wait");
         }
         std::thread::sleep(Duration::from_millis(20));
-    };
+    }
     let elapsed = started.elapsed();
+    let code = libc::WIFEXITED(status).then(|| libc::WEXITSTATUS(status));
     Bounded {
-        code: status.code(),
+        code,
+        peak_resident: usage.ru_maxrss as u64 * 1024,
         stdout: out_reader.join().expect("stdout reader"),
         stderr: err_reader.join().expect("stderr reader"),
         elapsed,
