@@ -163,12 +163,12 @@ fn check_reported(b: &Body, r: &PrunedResult, spec: &SweepSpec, what: &str) -> f
     largest
 }
 
-fn all_ranges(step: f64, holds: &[Hold], rules: &[LoadRule]) {
+fn all_ranges(step: f64, choices: &[(Hold, LoadRule)]) {
     let b = body();
     let options = Options::default();
     let limit = options.limit.newtons(Sex::Male);
-    for &hold in holds {
-        for &rule in rules {
+    for &(hold, rule) in choices {
+        {
             for range in LiftRange::ALL {
                 let s = spec(range, step, hold, rule);
                 let r = pruned_search(&b, &options, &s, &|_, _| {}).unwrap();
@@ -194,14 +194,22 @@ fn all_ranges(step: f64, holds: &[Hold], rules: &[LoadRule]) {
 /// stricter one, at 5°.
 #[test]
 fn no_band_of_any_range_names_an_unbounded_or_refused_posture_at_5_degrees() {
-    all_ranges(5.0, &Hold::ALL, &[LoadRule::Adds, LoadRule::Carries]);
+    let every: Vec<(Hold, LoadRule)> = Hold::ALL
+        .iter()
+        .flat_map(|&h| LoadRule::ALL.map(|r| (h, r)))
+        .collect();
+    all_ranges(5.0, &every);
 }
 
-/// The same at 2°, under docs/model.md's rule (about 2½ minutes on two cores, most of it the
-/// ranges held beside the legs, BENCHMARKS.md).
+/// The same at 2°, each way of holding the load under its default rule (`adds` in front,
+/// `carries` beside the legs, `LoadRule::default_for`): what `critical` names by default.
 #[test]
 fn no_band_of_any_range_names_an_unbounded_or_refused_posture_at_2_degrees() {
-    all_ranges(2.0, &Hold::ALL, &[LoadRule::Adds]);
+    let defaults: Vec<(Hold, LoadRule)> = Hold::ALL
+        .iter()
+        .map(|&h| (h, LoadRule::default_for(h)))
+        .collect();
+    all_ranges(2.0, &defaults);
 }
 
 /// What `--load-rule carries` is for. Held beside the legs under docs/model.md's rule
