@@ -8,6 +8,7 @@
 mod support;
 
 use sagittal_cli::render::stick::{self, Box2, Layout, Pose, SCALE_BAR};
+use sagittal_cli::units::Units;
 use sagittal_model::{evaluate_static, Body, Options, Posture};
 use sagittal_validation::svg::TEXT_PX;
 use support::{male50, sagittal};
@@ -103,7 +104,7 @@ fn every_labelled_figure_is_cropped_scaled_floored_and_its_labels_miss_the_links
                 bottom: 510.0,
             },
         ] {
-            let l = stick::layout(&[pose], area, true);
+            let l = stick::layout(&[pose], area, true, Units::Si);
             assert_labels_clear(&l, &what);
             assert_eq!(l.frames[0].joint_labels.len(), 7, "{what}");
             let f = &l.frames[0];
@@ -181,7 +182,7 @@ fn a_strobe_puts_its_frames_side_by_side_each_over_its_time() {
         right: 1100.0,
         bottom: 376.0,
     };
-    let l = stick::layout(&poses, area, false);
+    let l = stick::layout(&poses, area, false, Units::Si);
     assert_labels_clear(&l, "strobe");
     let column = 1100.0 / 8.0;
     for (n, f) in l.frames.iter().enumerate() {
@@ -462,4 +463,233 @@ fn the_binary_writes_figures_and_a_strobe_that_read_at_a_glance() {
             "time labels at the text size"
         );
     }
+}
+
+// ---- the motion plots: drawn from the whole motion ----
+
+/// A dynamic plot's marks read back from its SVG: the curve (the one polyline of at least 500
+/// points), the circles with their radii (the printed instants r = 4, the peak r = 6), the
+/// limit line (the long horizontal polyline of the chart, red) and the texts.
+struct MotionSvg {
+    curve: Vec<(f64, f64)>,
+    circles: Vec<(f64, f64, f64)>,
+    limit_y: Option<f64>,
+    texts: Vec<String>,
+}
+
+fn read_motion_svg(path: &std::path::Path) -> MotionSvg {
+    let s = std::fs::read_to_string(path).unwrap();
+    let mut curve = Vec::new();
+    let mut circles = Vec::new();
+    let mut limit_y = None;
+    let mut texts = Vec::new();
+    for part in s.split('<').skip(1) {
+        if part.starts_with("polyline ") {
+            let start = part.find("points=\"").unwrap() + 8;
+            let end = part[start..].find('"').unwrap() + start;
+            let points: Vec<(f64, f64)> = part[start..end]
+                .split_whitespace()
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect();
+            if points.len() >= 500 {
+                assert!(curve.is_empty(), "two curves");
+                curve = points;
+            } else if part.contains("stroke=\"#C82828\"")
+                && points.len() == 2
+                && points[0].1 == points[1].1
+            {
+                // The chart's; the legend's sample of it comes after.
+                limit_y = limit_y.or(Some(points[0].1));
+            }
+        } else if part.starts_with("circle ") {
+            circles.push((
+                attr(part, "cx").unwrap(),
+                attr(part, "cy").unwrap(),
+                attr(part, "r").unwrap(),
+            ));
+        } else if part.starts_with("text ") {
+            let (_, content) = part.split_once('>').unwrap();
+            texts.push(content.trim().to_string());
+        }
+    }
+    MotionSvg {
+        curve,
+        circles,
+        limit_y,
+        texts,
+    }
+}
+
+/// Runs `args` with `--json` and the plot written to `option`'s file; the JSON and the plot.
+fn motion_plot(args: &[&str], option: &str) -> (serde_json::Value, MotionSvg) {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("plot.svg");
+    let out = sagittal()
+        .args(args)
+        .args(["--json", option])
+        .arg(&plot)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    (
+        serde_json::from_slice(&out).unwrap(),
+        read_motion_svg(&plot),
+    )
+}
+
+/// The peak a motion plot draws is the peak the JSON states, read three ways from the SVG:
+/// the peak's label (to its printed digits), the peak marker's pixel mapped back through the
+/// printed instants' markers (whose values the JSON states; within a pixel and a half, the
+/// rounding of plotters' integer coordinates on each of three points), and the curve's
+/// highest vertex, which is the marker's (the curve holds the peak's instant). The curve has
+/// at least 500 points, and the printed instants are marked on it. Before issue 25 the plot
+/// joined the five printed instants and drew its dot at the highest of them.
+fn assert_peak_drawn(json: &serde_json::Value, svg: &MotionSvg, what: &str) {
+    assert!(svg.curve.len() >= 500, "{what}: {} points", svg.curve.len());
+    let (peak_t, peak_c) = (
+        json["peak"]["t"].as_f64().unwrap(),
+        json["peak"]["compression"].as_f64().unwrap(),
+    );
+    let label = svg
+        .texts
+        .iter()
+        .find_map(|t| t.strip_prefix("peak "))
+        .unwrap_or_else(|| panic!("{what}: no peak label in {:?}", svg.texts));
+    let words: Vec<&str> = label.split(' ').collect();
+    // `peak 3835.0 N at t = 0.3579 s`
+    let (c, t): (f64, f64) = (words[0].parse().unwrap(), words[5].parse().unwrap());
+    assert!(
+        (c - peak_c).abs() <= 0.05 + 1e-9,
+        "{what}: label {label}, JSON {peak_c}"
+    );
+    assert!(
+        (t - peak_t).abs() <= 5e-5 + 1e-12,
+        "{what}: label {label}, JSON {peak_t}"
+    );
+
+    // The chart's marks (the legend under it draws one of each kind).
+    let bottom = svg.curve.iter().map(|p| p.1).fold(0.0, f64::max);
+    let marks: Vec<_> = svg.circles.iter().filter(|c| c.1 <= bottom + 0.5).collect();
+    let peaks: Vec<_> = marks.iter().filter(|c| c.2 == 6.0).collect();
+    assert_eq!(peaks.len(), 1, "{what}: one peak marker");
+    let (px, py) = (peaks[0].0, peaks[0].1);
+    let printed: Vec<_> = marks.iter().filter(|c| c.2 == 4.0).collect();
+    let samples = json["samples"].as_array().unwrap();
+    assert_eq!(
+        printed.len(),
+        samples.len(),
+        "{what}: a marker per printed instant"
+    );
+    // The time and compression scales from the printed instants farthest apart.
+    let value = |k: usize| {
+        (
+            samples[k]["t"].as_f64().unwrap(),
+            samples[k]["l5s1"]["compression"].as_f64().unwrap(),
+        )
+    };
+    let n = samples.len() - 1;
+    let (lo, hi) = (0..=n).fold((0, 0), |(lo, hi), k| {
+        (
+            if value(k).1 < value(lo).1 { k } else { lo },
+            if value(k).1 > value(hi).1 { k } else { hi },
+        )
+    });
+    let per_s = (printed[n].0 - printed[0].0) / (value(n).0 - value(0).0);
+    let per_n = (printed[hi].1 - printed[lo].1) / (value(hi).1 - value(lo).1);
+    let t_drawn = value(0).0 + (px - printed[0].0) / per_s;
+    let c_drawn = value(lo).1 + (py - printed[lo].1) / per_n;
+    assert!(
+        (t_drawn - peak_t).abs() * per_s.abs() <= 1.5,
+        "{what}: the peak drawn at t = {t_drawn}, the JSON's at {peak_t}"
+    );
+    assert!(
+        (c_drawn - peak_c).abs() * per_n.abs() <= 1.5,
+        "{what}: the peak drawn at {c_drawn}, the JSON's {peak_c}"
+    );
+    let top = svg.curve.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    assert!(
+        (top - py).abs() <= 0.5,
+        "{what}: the curve's top at y = {top}, the peak marker at {py}"
+    );
+    for m in &printed {
+        assert!(
+            svg.curve
+                .iter()
+                .any(|p| (p.0 - m.0).abs() <= 0.5 && (p.1 - m.1).abs() <= 0.5),
+            "{what}: the printed instant at {m:?} is off the curve"
+        );
+    }
+}
+
+const ISSUE_MOTION: [&str; 6] = [
+    "--from",
+    "90,90,10,-90,-90,-90",
+    "--to",
+    "90,90,80,-90,-90,-90",
+    "--duration",
+    "2",
+];
+
+#[test]
+fn the_dynamic_plot_draws_the_whole_motion_and_its_peak_is_the_printouts() {
+    let mut args = vec!["dynamic"];
+    args.extend(ISSUE_MOTION);
+    args.extend(["--load", "200"]);
+    let (json, svg) = motion_plot(&args, "--plot");
+    assert_peak_drawn(&json, &svg, "dynamic --plot");
+    // Within the limit: no crossing to label.
+    assert!(!svg.texts.iter().any(|t| t.starts_with("crosses the limit")));
+}
+
+/// Over the limit, each crossing labelled with its time: the curve is above the limit line
+/// between them, below outside.
+#[test]
+fn a_motion_over_the_limit_labels_where_it_crosses_it() {
+    let mut args = vec!["dynamic"];
+    args.extend(ISSUE_MOTION);
+    args.extend(["--load", "450"]);
+    let (json, svg) = motion_plot(&args, "--plot");
+    assert_peak_drawn(&json, &svg, "dynamic --plot over the limit");
+    let crossings: Vec<f64> = svg
+        .texts
+        .iter()
+        .filter_map(|t| t.strip_prefix("crosses the limit at t = "))
+        .map(|t| t.trim_end_matches(" s").parse().unwrap())
+        .collect();
+    assert!(!crossings.is_empty(), "{:?}", svg.texts);
+    let limit_y = svg.limit_y.expect("a limit line");
+    let samples = json["samples"].as_array().unwrap();
+    for s in samples {
+        let t = s["t"].as_f64().unwrap();
+        let over = !s["l5s1"]["within_limit"].as_bool().unwrap();
+        // An odd number of crossings before t: over the limit at t.
+        let before = crossings.iter().filter(|&&c| c < t).count();
+        let starts_over = svg.curve[0].1 < limit_y;
+        assert_eq!(
+            over,
+            starts_over ^ (before % 2 == 1),
+            "t = {t}: {crossings:?}"
+        );
+    }
+}
+
+/// max-load --dynamic draws the motion at its largest safe load: its peak reaches the limit
+/// line (before issue 25 the curve of the printed instants stayed under it).
+#[test]
+fn the_max_load_plot_reaches_the_limit_where_the_printout_says() {
+    let mut args = vec!["max-load", "--dynamic"];
+    args.extend(ISSUE_MOTION);
+    let (json, svg) = motion_plot(&args, "--plot");
+    assert_peak_drawn(&json, &svg, "max-load --dynamic --plot");
+    let top = svg.curve.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let limit_y = svg.limit_y.expect("a limit line");
+    assert!(
+        (top - limit_y).abs() <= 1.0,
+        "the curve's top {top}, the limit {limit_y}"
+    );
 }

@@ -248,7 +248,7 @@ fn outputs_are_replaced_whole_through_links_and_leave_no_temporary() {
 }
 
 /// The commands that write a picture, each with the option naming it: `static` and
-/// `max-load` (`--figure`), `dynamic` and `critical` (`--plot`).
+/// `max-load` (`--figure`), `dynamic`, `max-load --dynamic` and `critical` (`--plot`).
 fn picture_commands(path: &str) -> Vec<(Vec<&str>, &'static str)> {
     let posture = ["--posture", "90,90,90,-90,-90,-90"];
     let lift = [
@@ -270,6 +270,10 @@ fn picture_commands(path: &str) -> Vec<(Vec<&str>, &'static str)> {
         ),
         (
             [&["dynamic"], &lift[..], &["--plot", path]].concat(),
+            "--plot",
+        ),
+        (
+            [&["max-load", "--dynamic"], &lift[..], &["--plot", path]].concat(),
             "--plot",
         ),
         (
@@ -629,8 +633,8 @@ fn an_output_hard_linked_to_an_input_is_refused() {
         (vec!["dynamic", "--motion", m, "--csv", h], "--csv"),
         (vec!["dynamic", "--motion", m, "--plot", h], "--plot"),
         (
-            vec!["max-load", "--dynamic", "--motion", m, "--figure", h],
-            "--figure",
+            vec!["max-load", "--dynamic", "--motion", m, "--plot", h],
+            "--plot",
         ),
     ] {
         let stderr = rejected(&args);

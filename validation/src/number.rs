@@ -2,6 +2,24 @@
 //! zero has no sign worth printing) and no digits below the model's round-off in a CSV column.
 //! Rendering rules only; the values themselves are the model's.
 
+/// `value` rounded to `decimals` places and written in the fewest digits that read back as
+/// that rounded value (`1.7590000000000001` → `1.759`, `5.000000000000001` → `5`): for a
+/// value that carries the rounding of arithmetic on what the user typed (a unit conversion,
+/// a product with 100), the figure the user would have typed. No negative zero.
+pub fn trimmed(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
+    if text == "-0" {
+        "0".into()
+    } else {
+        text
+    }
+}
+
 /// `text` with every negative zero (`-0`, `-0.00`, `-0.0e0`) written without its sign. A
 /// column padded on the left keeps its width: the `-` becomes a space; elsewhere it is
 /// dropped. This is applied to a whole printout, after formatting, so that every number in
@@ -164,6 +182,16 @@ pub mod extended {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn trimmed_writes_the_rounded_value_in_its_fewest_digits() {
+        assert_eq!(trimmed(1.7590000000000001, 6), "1.759");
+        assert_eq!(trimmed(0.05 * 100.0, 6), "5");
+        assert_eq!(trimmed(2.500000000000002e-4, 9), "0.00025");
+        assert_eq!(trimmed(-0.0000001, 3), "0");
+        assert_eq!(trimmed(120.0, 0), "120");
+        assert_eq!(trimmed(-2.50, 2), "-2.5");
+    }
 
     #[test]
     fn negative_zeros_lose_their_sign_and_nothing_else_does() {

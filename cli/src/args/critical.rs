@@ -40,14 +40,10 @@ pub struct CriticalArgs {
     )]
     pub step: String,
 
-    /// Width of a band of grip height, m (in with --units us).
-    #[arg(
-        long,
-        value_name = "HEIGHT",
-        default_value = "0.05",
-        allow_hyphen_values = true
-    )]
-    pub band: String,
+    /// Width of a band of grip height, m (in with --units us); default 0.05 m, or 2 in with
+    /// --units us.
+    #[arg(long, value_name = "HEIGHT", allow_hyphen_values = true)]
+    pub band: Option<String>,
 
     /// Which link pairs must be clear of one another.
     #[arg(long, value_enum, default_value_t = ClearanceArg::LateralArms)]
@@ -111,8 +107,19 @@ pub fn increments(text: &str) -> Result<Increments, InputError> {
     })
 }
 
-/// The band width from `--band`, m.
-pub fn band(text: &str, units: Units) -> Result<f64, InputError> {
+/// The default band width in each system of units: 5 cm, or 2 in (5.08 cm) — a round width
+/// in the user's own units, so that the bands' edges print as round numbers.
+pub const DEFAULT_BAND_M: f64 = 0.05;
+pub const DEFAULT_BAND_IN: f64 = 2.0;
+
+/// The band width from `--band` (the default of `units` where not given), m.
+pub fn band(text: Option<&str>, units: Units) -> Result<f64, InputError> {
+    let Some(text) = text else {
+        return Ok(match units {
+            Units::Si => DEFAULT_BAND_M,
+            Units::Us => units.length().from_user(DEFAULT_BAND_IN),
+        });
+    };
     let v = parse_number("--band", text)?;
     if v <= 0.0 {
         return Err(InputError::new(

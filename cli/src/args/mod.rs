@@ -159,10 +159,16 @@ pub struct MaxLoadArgs {
     #[command(flatten)]
     pub dynamics: DynamicChoiceArgs,
 
-    /// Write an SVG stick figure of the posture with the load (static), or of the motion
-    /// with its compression over time (--dynamic).
-    #[arg(long, value_name = "FILE")]
+    /// Write an SVG stick figure of the posture with the load (the paper's Fig. 4B); not with
+    /// --dynamic, whose picture is --plot.
+    #[arg(long, value_name = "FILE", conflicts_with = "dynamic")]
     pub figure: Option<PathBuf>,
+
+    /// With --dynamic: write an SVG of the compression over the motion at the largest safe
+    /// load, with the limit, and the stick figure at the printed instants (as `dynamic
+    /// --plot`).
+    #[arg(long, value_name = "FILE", requires = "dynamic")]
+    pub plot: Option<PathBuf>,
 }
 
 /// Options of `dynamic`.

@@ -71,7 +71,7 @@ fn inputs(args: &CriticalArgs) -> Result<Inputs> {
         args.critical_cap as f64,
         MAX_CRITICAL_LISTED,
     )?;
-    let band = band(&args.band, units)?;
+    let band = band(args.band.as_deref(), units)?;
     let load = match &args.case.load {
         Some(text) => Some(inputs::load(Some(text), units)?),
         None => None,
@@ -200,7 +200,7 @@ fn render(
         let worst = worst_overall(outcome)
             .map(|w| evaluate_static(&inp.body, &w.posture, outcome.load(), &inp.options))
             .transpose()?;
-        let svg = plot_svg(outcome, worst.as_ref().map(|e| &e.kinematics))?;
+        let svg = plot_svg(outcome, worst.as_ref().map(|e| &e.kinematics), inp.units)?;
         plot.write_bytes(svg.as_bytes())?;
     }
     let mut bytes = Vec::new();

@@ -7,7 +7,9 @@ use std::path::Path;
 
 use anyhow::Result;
 use sagittal_model::motion_analysis::analyse;
-use sagittal_model::motion_analysis::continuous::summarise_continuous;
+use sagittal_model::motion_analysis::continuous::{
+    compression_at, limit_crossings, summarise_continuous,
+};
 use sagittal_model::MaxLoad;
 
 use crate::args::inputs::{self, with_posture_hint};
@@ -18,9 +20,14 @@ use crate::commands::opensim::OpenSimOutputs;
 use crate::files::Files;
 use crate::finite::check_output;
 use crate::render::dynamic_case::DynamicCase;
-use crate::render::figure::motion_plot_svg;
+use crate::render::figure::{motion_plot_svg, MotionPlot};
 use crate::units::Units;
 use sagittal_validation::cases;
+
+/// The equal steps of a plot's curve over the motion: 1001 points, more than the chart's
+/// ~900 px of time axis, so that the line drawn between them is the motion's at the
+/// picture's resolution (the issue asked for at least 500).
+const CURVE_INTERVALS: usize = 1000;
 
 /// What the dynamic commands read.
 pub(crate) struct DynamicInputs<'a> {
@@ -37,18 +44,12 @@ pub(crate) struct DynamicInputs<'a> {
 
 pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Write) -> Result<()> {
     let units: Units = args.case.output.units.into();
-    // max-load --dynamic calls its plot --figure.
-    let plot_option = if command == "max-load" {
-        "--figure"
-    } else {
-        "--plot"
-    };
     let mut files = Files::new();
     if let Some(motion) = args.motion.motion.as_deref() {
         files.input("--motion", motion)?;
     }
     let csv = files.output_if("--csv", args.csv)?;
-    let plot = files.output_if(plot_option, args.plot)?;
+    let plot = files.output_if("--plot", args.plot)?;
     let opensim_files = OpenSimOutputs::create(&mut files, args.opensim_out)?;
     let body = inputs::body(&args.case.body, &args.case.choices, units)?;
     let mut options = inputs::options(&args.case.choices, units, args.allow_any_posture)?;
@@ -117,7 +118,40 @@ pub(crate) fn run(args: &DynamicInputs, command: &'static str, out: &mut dyn Wri
         csv.write_with(|temp| Ok(case.write_csv(std::fs::File::create(temp)?)?))?;
     }
     if let Some(plot) = plot {
-        plot.write_bytes(motion_plot_svg(&analysis)?.as_bytes())?;
+        // The curve of the whole motion, computed here (rendering draws, it does not
+        // evaluate): a grid finer than the plot's pixels, with the printed instants, the
+        // searched peak and the limit's crossings among its points, so that the curve's
+        // highest point is the peak the printout states.
+        let (start, duration) = (motion.motion.start_time(), motion.motion.duration());
+        let limit = analysis.instants[0].evaluation.l5s1.limit;
+        let load = analysis.instants[0].evaluation.load;
+        // A peak at the limit (max-load's largest safe load) touches it: no crossing to
+        // show, only the peak there; above it by more than round-off, where it crosses.
+        let crossings = if search.peak.value > limit * (1.0 + 1e-9) {
+            limit_crossings(&body, &motion.motion, load, &options, limit)?
+        } else {
+            Vec::new()
+        };
+        let mut times: Vec<f64> = (0..=CURVE_INTERVALS)
+            .map(|k| start + duration * k as f64 / CURVE_INTERVALS as f64)
+            .chain(analysis.instants.iter().map(|i| i.t))
+            .chain([search.peak.t])
+            .chain(crossings.iter().copied())
+            .filter(|t| (start..=start + duration).contains(t))
+            .collect();
+        times.sort_by(f64::total_cmp);
+        times.dedup();
+        let values = compression_at(&body, &motion.motion, &times, load, &options)?;
+        let curve: Vec<(f64, f64)> = times.into_iter().zip(values).collect();
+        let svg = motion_plot_svg(&MotionPlot {
+            curve: &curve,
+            peak: search.peak,
+            limit,
+            crossings: &crossings,
+            analysis: &analysis,
+            units,
+        })?;
+        plot.write_bytes(svg.as_bytes())?;
     }
     opensim_files.write(&rows, command, &options, motion.opensim_model)?;
     if args.case.output.json {

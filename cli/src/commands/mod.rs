@@ -62,7 +62,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<()> {
                         motion: &args.motion,
                         allow_any_posture: args.allow_any_posture,
                         csv: None,
-                        plot: args.figure.as_deref(),
+                        plot: args.plot.as_deref(),
                         opensim_out: &args.opensim_out,
                     },
                     "max-load",

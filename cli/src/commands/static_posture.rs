@@ -54,13 +54,15 @@ pub(crate) fn run(args: &StaticInputs, command: &'static str, out: &mut dyn Writ
     check_output(&document)?;
     if let Some(figure) = figure {
         let l = &case.figures.l5s1;
+        let f = units.force();
         let caption = format!(
-            "L5/S1 compression {:.0} N, limit {:.0} N ({})",
-            l.compression,
-            l.limit,
-            if l.within_limit { "within" } else { "over" }
+            "L5/S1 compression {:.0} {s}, limit {:.0} {s} ({})",
+            f.to_user(l.compression),
+            f.to_user(l.limit),
+            if l.within_limit { "within" } else { "over" },
+            s = f.symbol
         );
-        let svg = stick_figure_svg(&case.figures.kinematics, case.figures.load, &caption)?;
+        let svg = stick_figure_svg(&case.figures.kinematics, case.figures.load, &caption, units)?;
         figure.write_bytes(svg.as_bytes())?;
     }
 

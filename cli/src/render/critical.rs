@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use crate::render::case::shear_limit_text;
 use crate::render::stick;
 use crate::units::Units;
-use sagittal_validation::number::extended;
+use sagittal_validation::number::{extended, trimmed};
 use sagittal_validation::svg;
 use sagittal_validation::views::niosh::{NioshFigures, NioshJson};
 
@@ -682,34 +682,48 @@ pub fn worst_overall(r: &Outcome) -> Option<Extreme> {
 /// The SVG: per band, the worst posture's compression (the upper envelope) against grip
 /// height with the limit, and beside it the overall worst posture ([`worst_overall`]) as a
 /// stick figure from its `worst_kinematics`.
-pub fn plot_svg(r: &Outcome, worst_kinematics: Option<&Kinematics>) -> Result<String> {
+pub fn plot_svg(
+    r: &Outcome,
+    worst_kinematics: Option<&Kinematics>,
+    units: Units,
+) -> Result<String> {
     let bands = r.bands();
+    let (length, force) = (units.length(), units.force());
     let (grip_low, grip_high) = r.grip();
-    let (limit, load, spec) = (r.limit(), r.load(), r.spec());
+    let (grip_low, grip_high) = (length.to_user(grip_low), length.to_user(grip_high));
+    let (limit, load, spec) = (force.to_user(r.limit()), r.load(), r.spec());
     let points: Vec<(f64, f64)> = bands
         .iter()
         .filter_map(|b| {
-            b.worst
-                .map(|w| (0.5 * (b.band.low + b.band.high), w.compression))
+            b.worst.map(|w| {
+                (
+                    length.to_user(0.5 * (b.band.low + b.band.high)),
+                    force.to_user(w.compression),
+                )
+            })
         })
         .collect();
     let worst = worst_overall(r).zip(worst_kinematics);
     let y_max = points.iter().map(|p| p.1).fold(limit, f64::max).max(1.0) * 1.1;
     let y_min = points.iter().map(|p| p.1).fold(0.0, f64::min);
+    let band = match units {
+        Units::Si => format!("{} cm", trimmed(spec.band * 100.0, 6)),
+        Units::Us => format!("{} in", trimmed(length.to_user(spec.band), 6)),
+    };
 
-    svg::render((1120, 560), |root| {
+    // 1000 px: inside a 1024 px page; the chart on the left, the worst posture on the right.
+    svg::render((1000, 560), |root| {
         root.fill(&WHITE)?;
-        let (left, right) = root.split_horizontally(640);
+        let (left, right) = root.split_horizontally(580);
         let title = format!(
-            "{}: worst L5/S1 compression per {:.0} cm band",
+            "{}: worst L5/S1 compression per {band} band",
             spec.range.name(),
-            spec.band * 100.0
         );
         let mut chart = svg::builder(&left, Some(&title), svg::Y_LABEL_AREA)
             .build_cartesian_2d(grip_low..grip_high.max(grip_low + 1e-3), y_min..y_max)?;
         svg::axes(&mut chart.configure_mesh())
-            .x_desc("grip height above the floor (m)")
-            .y_desc("compression (N)")
+            .x_desc(format!("grip height above the floor ({})", length.symbol))
+            .y_desc(format!("compression ({})", force.symbol))
             .y_label_formatter(&|v| format!("{v:.0}"))
             .draw()?;
         chart
@@ -725,10 +739,13 @@ pub fn plot_svg(r: &Outcome, worst_kinematics: Option<&Kinematics>) -> Result<St
                 [(grip_low, limit), (grip_high, limit)],
                 RED.stroke_width(2),
             ))?
-            .label(format!("limit {:.0} N", limit))
+            .label(format!("limit {:.0} {}", limit, force.symbol))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+        // Inside the plot area, low on the right: under the envelope and the limit, which
+        // sit high (the limit at 1/1.1 of the axis).
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
             .label_font(("sans-serif", svg::TEXT_FONT))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
@@ -738,8 +755,12 @@ pub fn plot_svg(r: &Outcome, worst_kinematics: Option<&Kinematics>) -> Result<St
             let font = ("sans-serif", svg::TEXT_FONT).into_font();
             right.draw(&Text::new(
                 format!(
-                    "worst: {:.0} N at grip {:.2} m",
-                    w.compression, w.grip_height
+                    "worst: {:.0} {} at grip {:.*} {}",
+                    force.to_user(w.compression),
+                    force.symbol,
+                    if units == Units::Si { 2 } else { 1 },
+                    length.to_user(w.grip_height),
+                    length.symbol
                 ),
                 (8, 8),
                 font.clone(),
@@ -758,6 +779,7 @@ pub fn plot_svg(r: &Outcome, worst_kinematics: Option<&Kinematics>) -> Result<St
                     time: None,
                 }],
                 true,
+                units,
             )?;
         }
         Ok(())

@@ -10,10 +10,26 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use sagittal_model::{Joint, Kinematics, Link, Vec2};
 
+use sagittal_model::units::M_PER_IN;
 use sagittal_validation::svg::{drawing, TEXT_FONT, TEXT_PX};
+
+use crate::units::Units;
 
 /// The scale bar's length in metres.
 pub const SCALE_BAR: f64 = 0.5;
+/// The scale bar under `--units us`: 1.5 ft (0.4572 m), the round length nearest 0.5 m.
+pub const SCALE_BAR_US_FT: f64 = 1.5;
+
+/// The scale bar's length (m) and its text in `units`.
+pub fn scale_bar(units: Units) -> (f64, String) {
+    match units {
+        Units::Si => (SCALE_BAR, format!("{SCALE_BAR} m")),
+        Units::Us => (
+            SCALE_BAR_US_FT * 12.0 * M_PER_IN,
+            format!("{SCALE_BAR_US_FT} ft"),
+        ),
+    }
+}
 /// A pixel around every label kept free of lines, so that a glyph never touches a link.
 const LABEL_PAD: f64 = 2.0;
 /// Room on the left and right of a labelled figure for the joints' labels (px).
@@ -207,7 +223,11 @@ fn world_points(pose: &Pose) -> Vec<Vec2> {
         .copied()
         .collect();
     if pose.load > 0.0 {
-        let bottom = k.grip.y - LOAD_STRING - LOAD_BOX.1;
+        // Never under the floor: a load that would hang below it stands on it (`frame_layout`).
+        let floor = k.proximal[Link::Foot.index()].y;
+        let bottom = (k.grip.y - LOAD_STRING - LOAD_BOX.1).max(floor);
+        let top = bottom + LOAD_BOX.1;
+        points.push(Vec2::new(k.grip.x - 0.5 * LOAD_BOX.0, top));
         points.push(Vec2::new(k.grip.x - 0.5 * LOAD_BOX.0, bottom));
         points.push(Vec2::new(k.grip.x + 0.5 * LOAD_BOX.0, bottom));
     }
@@ -238,7 +258,7 @@ pub fn single_size(pose: &Pose, height: u32, min_width: u32) -> (u32, u32) {
 /// Lays out `poses` in `area`: one pose centred with its joints labelled, or a strobe of
 /// several side by side in equal columns, each with its time, all at one scale over one
 /// floor, filling the width.
-pub fn layout(poses: &[Pose], area: Box2, labelled: bool) -> Layout {
+pub fn layout(poses: &[Pose], area: Box2, labelled: bool, units: Units) -> Layout {
     let n = poses.len().max(1) as f64;
     let column = (area.right - area.left) / n;
     let side = if labelled { LABEL_ROOM } else { 6.0 };
@@ -270,14 +290,20 @@ pub fn layout(poses: &[Pose], area: Box2, labelled: bool) -> Layout {
         let centre = area.left + (c as f64 + 0.5) * column;
         let x0 = centre - 0.5 * (hi.x - lo.x) * scale;
         let px = |p: Vec2| (x0 + (p.x - lo.x) * scale, y_of(p.y));
-        frames.push(frame_layout(pose, &px, labelled, (centre, floor_px)));
+        frames.push(frame_layout(
+            pose,
+            &px,
+            labelled,
+            (centre, floor_px),
+            (floor_y, units),
+        ));
     }
     let floor = ((area.left + 4.0, floor_px), (area.right - 4.0, floor_px));
     // The scale bar under the floor, at the right, its text beside it on the left.
     let bar_y = floor_px + TEXT_PX + 14.0;
     let bar_right = area.right - 8.0;
-    let scale_bar = ((bar_right - SCALE_BAR * scale, bar_y), (bar_right, bar_y));
-    let text = format!("{SCALE_BAR} m");
+    let (bar, text) = scale_bar(units);
+    let scale_bar = ((bar_right - bar * scale, bar_y), (bar_right, bar_y));
     let scale_label = Label {
         at: label_box(
             &text,
@@ -307,6 +333,7 @@ fn frame_layout(
     px: &dyn Fn(Vec2) -> Px,
     labelled: bool,
     (centre, floor_px): Px,
+    (floor_y, units): (f64, Units),
 ) -> FrameLayout {
     let k = pose.kinematics;
     let distal = k.distal();
@@ -315,12 +342,20 @@ fn frame_layout(
         .map(|l| (px(k.proximal[l.index()]), px(distal[l.index()])))
         .collect();
     let load = (pose.load > 0.0).then(|| {
+        // Hung from the grip on its string, or, where that would put it under the floor (a
+        // grip near floor level), standing on the floor under the grip.
         let top = k.grip - Vec2::new(0.0, LOAD_STRING);
+        let top = Vec2::new(top.x, top.y.max(floor_y + LOAD_BOX.1));
+        let top_px = if top.y > k.grip.y {
+            px(k.grip)
+        } else {
+            px(top)
+        };
         let corner = top + Vec2::new(-0.5 * LOAD_BOX.0, 0.0);
         let far = top + Vec2::new(0.5 * LOAD_BOX.0, -LOAD_BOX.1);
         let (a, b) = (px(corner), px(far));
         (
-            (px(k.grip), px(top)),
+            (px(k.grip), top_px),
             Box2 {
                 left: a.0,
                 top: a.1,
@@ -331,7 +366,11 @@ fn frame_layout(
     });
     // Placed with the joints' labels, off the links (`place_labels`).
     let load_label = load.filter(|_| labelled).map(|(_, b)| Label {
-        text: format!("{:.0} N", pose.load),
+        text: format!(
+            "{:.0} {}",
+            units.force().to_user(pose.load),
+            units.force().symbol
+        ),
         at: b,
     });
     let time_label = pose.time.map(|t| {
@@ -507,6 +546,20 @@ where
         } else {
             (170.0 * (1.0 - (n as f64 + 1.0) / layout.frames.len() as f64)) as u8
         };
+        // The load first, so that a hand reaching into a load standing on the floor shows.
+        if let Some((string, b)) = frame.load {
+            let orange = RGBColor(200, 120, 0);
+            area.draw(&PathElement::new(
+                vec![ipx(string.0), ipx(string.1)],
+                orange.stroke_width(2),
+            ))
+            .map_err(drawing)?;
+            area.draw(&Rectangle::new(
+                [ipx((b.left, b.top)), ipx((b.right, b.bottom))],
+                orange.filled(),
+            ))
+            .map_err(drawing)?;
+        }
         for (l, &(a, b)) in Link::ALL.iter().zip(&frame.links) {
             let colour = match (single, l) {
                 (true, Link::Pelvis | Link::Torso) => RGBColor(180, 40, 40),
@@ -540,19 +593,6 @@ where
                 ))
                 .map_err(drawing)?;
             }
-        }
-        if let Some((string, b)) = frame.load {
-            let orange = RGBColor(200, 120, 0);
-            area.draw(&PathElement::new(
-                vec![ipx(string.0), ipx(string.1)],
-                orange.stroke_width(2),
-            ))
-            .map_err(drawing)?;
-            area.draw(&Rectangle::new(
-                [ipx((b.left, b.top)), ipx((b.right, b.bottom))],
-                orange.filled(),
-            ))
-            .map_err(drawing)?;
         }
         for label in frame
             .joint_labels
@@ -588,6 +628,7 @@ pub fn draw_in<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     poses: &[Pose],
     labelled: bool,
+    units: Units,
 ) -> Result<Layout>
 where
     DB::ErrorType: 'static,
@@ -602,6 +643,7 @@ where
             bottom: h as f64,
         },
         labelled,
+        units,
     );
     draw(area, &l)?;
     Ok(l)

@@ -272,6 +272,74 @@ pub fn summarise_continuous(
     })
 }
 
+/// The compression at `load` at each of `times` along `motion`, evaluated as the search
+/// evaluates it (the same link states, the same options): what a plot of the motion draws, so
+/// that a curve through these values and the search's peak instant reaches the peak the
+/// printout states. Postures are not checked against the ranges of motion (as in the search).
+pub fn compression_at(
+    body: &Body,
+    motion: &Motion,
+    times: &[f64],
+    load: f64,
+    options: &Options,
+) -> Result<Vec<f64>, ModelError> {
+    let load = check_load(load)?;
+    motion.check_trunk_split(options.trunk_split)?;
+    let l = &body.anthropometry.lengths;
+    let mut e = Evaluation::ZERO;
+    Ok(times
+        .iter()
+        .map(|&t| {
+            let m = motion.link_motion(t, options.trunk_split, l.pelvis, l.torso);
+            evaluate_into(&mut e, body, &m, load, options, Vec2::zeros());
+            e.l5s1.compression
+        })
+        .collect())
+}
+
+/// The instants at which the compression at `load` crosses `level` (the limit) over the
+/// whole of `motion`, in time order: each sign change of compression − level between two of
+/// [`DENSE_INTERVALS`] equal steps, bisected until its bracket is narrower than
+/// [`LOCATION_TOLERANCE`] of the duration. A crossing inside one step and back (two within
+/// 1/4096 of the duration) is not seen, as in the search for the peak.
+pub fn limit_crossings(
+    body: &Body,
+    motion: &Motion,
+    load: f64,
+    options: &Options,
+    level: f64,
+) -> Result<Vec<f64>, ModelError> {
+    let (start, duration) = (motion.start_time(), motion.duration());
+    let times: Vec<f64> = (0..=DENSE_INTERVALS)
+        .map(|k| start + duration * k as f64 / DENSE_INTERVALS as f64)
+        .collect();
+    let values = compression_at(body, motion, &times, load, options)?;
+    let tolerance = LOCATION_TOLERANCE * duration;
+    let mut out = Vec::new();
+    for k in 1..times.len() {
+        let (below_a, below_b) = (values[k - 1] <= level, values[k] <= level);
+        if below_a == below_b {
+            continue;
+        }
+        let (mut a, mut b) = (times[k - 1], times[k]);
+        // 60 halvings take any step of a finite duration below the tolerance.
+        for _ in 0..60 {
+            if b - a <= tolerance {
+                break;
+            }
+            let m = 0.5 * (a + b);
+            let below = compression_at(body, motion, &[m], load, options)?[0] <= level;
+            if below == below_a {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        out.push(0.5 * (a + b));
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
