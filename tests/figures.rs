@@ -693,3 +693,49 @@ fn the_max_load_plot_reaches_the_limit_where_the_printout_says() {
         "the curve's top {top}, the limit {limit_y}"
     );
 }
+
+/// The issue-25 posture, the grip at floor level: the load stands on the floor (its box not
+/// under the floor line), and its label, the joints' and the scale bar's miss every line and
+/// one another (before, the box hung under the floor and "200 N" sat on the scale bar).
+#[test]
+fn a_load_at_floor_level_stands_on_the_floor_and_its_label_is_clear() {
+    let body = male50();
+    let p = Posture::from_array([50.0, 125.0, -20.0, -130.0, -110.0, -155.0]).unwrap();
+    let e = evaluate_static(&body, &p, 200.0, &Options::default()).unwrap();
+    let pose = Pose {
+        kinematics: &e.kinematics,
+        load: 200.0,
+        time: None,
+    };
+    for units in [Units::Si, Units::Us] {
+        let (w, h) = stick::single_size(&pose, 664, 500);
+        let area = Box2 {
+            left: 0.0,
+            top: 0.0,
+            right: w as f64,
+            bottom: h as f64,
+        };
+        let l = stick::layout(&[pose], area, true, units);
+        let what = format!("floor-level grip, {units:?}");
+        assert_labels_clear(&l, &what);
+        let (_, b) = l.frames[0].load.expect("a load");
+        assert!(
+            b.bottom <= l.floor.0 .1 + 1e-9,
+            "{what}: box {b:?} under the floor {:?}",
+            l.floor
+        );
+        let expected = match units {
+            Units::Si => "200 N",
+            Units::Us => "45 lbf",
+        };
+        assert_eq!(l.frames[0].load_label.as_ref().unwrap().text, expected);
+        assert_eq!(
+            l.scale_label.text,
+            if units == Units::Si {
+                "0.5 m"
+            } else {
+                "1.5 ft"
+            }
+        );
+    }
+}

@@ -577,3 +577,186 @@ fn a_failed_screenshot_leaves_the_earlier_screen_as_it_was() {
         assert_eq!(left.len(), 1, "{name}: a temporary left");
     }
 }
+
+/// Measures every SVG of the page after it loads: its box, and each text's box as the browser
+/// draws it (transforms included: the y axis's turned description), reported per figure with
+/// the texts that run past the figure's right or left edge or past the page, and the pairs of
+/// texts that overlap by more than a pixel each way.
+const FIGURE_PROBE: &str = r#"<script>
+addEventListener('load', () => {
+  const out = [];
+  for (const div of document.querySelectorAll('div.fig')) {
+    const s = div.querySelector('svg');
+    const r = s.getBoundingClientRect();
+    const texts = [...s.querySelectorAll('text')].map(t => ({b: t.getBoundingClientRect(), s: t.textContent.trim()})).filter(t => t.s && t.b.width > 0);
+    const cut = texts.filter(t => t.b.right > Math.min(r.right, innerWidth) + 0.5 || t.b.left < r.left - 0.5 || t.b.top < r.top - 0.5 || t.b.bottom > r.bottom + 0.5).map(t => t.s);
+    const overlaps = [];
+    for (let i = 0; i < texts.length; i++) for (let j = i + 1; j < texts.length; j++) {
+      const a = texts[i].b, b = texts[j].b;
+      const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+      const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+      if (w > 1 && h > 1) overlaps.push(texts[i].s + ' / ' + texts[j].s);
+    }
+    out.push({name: div.dataset.name, width: r.width, right: r.right, height: r.height, texts: texts.length, cut, overlaps});
+  }
+  const p = document.createElement('pre');
+  p.id = 'probe';
+  p.textContent = JSON.stringify(out);
+  document.body.appendChild(p);
+});
+</script>"#;
+
+/// Every kind of figure the binary writes — `static --figure`, `max-load --figure`, `dynamic
+/// --plot`, `max-load --dynamic --plot`, `critical --plot` (SI and US), `reproduce fig5
+/// --plot` and each plot of the report — opened in Chromium at 1024 px as a reader opens
+/// it: no wider than the page, no text past its edges, no two texts over each other; a
+/// screenshot of each is written for a person to look at (the path is printed).
+#[test]
+fn every_figure_fits_1024_px_with_no_text_cut_or_over_another() {
+    let browser = chromium();
+    if !support::tool_present(
+        "chromium",
+        browser.is_some(),
+        "apt-get install chromium, or SAGITTAL_CHROMIUM=PATH",
+    ) {
+        return;
+    }
+    let browser = browser.expect("present");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("figure-screens");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let lift = [
+        "--from",
+        "90,90,10,-90,-90,-90",
+        "--to",
+        "90,90,80,-90,-90,-90",
+        "--duration",
+        "2",
+    ];
+    let floor_grip = ["--posture", "50,125,-20,-130,-110,-155"];
+    let runs: Vec<(&str, Vec<&str>)> = vec![
+        (
+            "static",
+            [&floor_grip[..], &["--load", "200", "--figure"]].concat(),
+        ),
+        (
+            "static-us",
+            [
+                &floor_grip[..],
+                &["--load", "45", "--units", "us", "--figure"],
+            ]
+            .concat(),
+        ),
+        (
+            "max-load",
+            vec!["--posture", "80,145,55,-100,-60,-60", "--figure"],
+        ),
+        (
+            "dynamic",
+            [&lift[..], &["--load", "450", "--plot"]].concat(),
+        ),
+        (
+            "dynamic-us",
+            [&lift[..], &["--load", "45", "--units", "us", "--plot"]].concat(),
+        ),
+        (
+            "max-load-dynamic",
+            [&["--dynamic"], &lift[..], &["--plot"]].concat(),
+        ),
+        (
+            "critical",
+            vec!["--range", "floor-knuckle", "--load", "100", "--plot"],
+        ),
+        (
+            "critical-us",
+            vec![
+                "--range",
+                "floor-knuckle",
+                "--load",
+                "20",
+                "--units",
+                "us",
+                "--plot",
+            ],
+        ),
+        ("fig5", vec!["fig5", "--plot"]),
+    ];
+    let mut figures: Vec<(String, String)> = Vec::new();
+    for (name, args) in &runs {
+        let command = match *name {
+            "fig5" => "reproduce",
+            n if n.starts_with("max-load") => "max-load",
+            n => n.trim_end_matches("-us"),
+        };
+        let file = dir.join(format!("{name}.svg"));
+        let run = sagittal()
+            .arg(command)
+            .args(args)
+            .arg(&file)
+            .output()
+            .unwrap();
+        assert_eq!(
+            run.status.code(),
+            Some(0),
+            "{name}: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        figures.push((name.to_string(), std::fs::read_to_string(&file).unwrap()));
+    }
+    let html = std::fs::read_to_string(report().join("index.html")).unwrap();
+    for (i, f) in plot_figures(&html).iter().enumerate() {
+        let start = f.find("<svg").expect("an inline SVG");
+        let end = f.rfind("</svg>").expect("closed SVG") + 6;
+        figures.push((format!("report-plot-{}", i + 1), f[start..end].to_string()));
+    }
+
+    let page = |body: &str, probe: &str| {
+        format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\">{probe}<style>body{{margin:0}}div.fig{{margin:0 0 8px 0}}</style></head><body>{body}</body></html>")
+    };
+    let body: String = figures
+        .iter()
+        .map(|(name, svg)| format!("<div class=\"fig\" data-name=\"{name}\">{svg}</div>"))
+        .collect();
+    let probed = dir.join("probe.html");
+    std::fs::write(&probed, page(&body, FIGURE_PROBE)).unwrap();
+    let dom = browse(
+        &browser,
+        &format!("file://{}", probed.display()),
+        2000,
+        &["--dump-dom".into()],
+    );
+    std::fs::remove_file(&probed).unwrap();
+    let start = dom.find("<pre id=\"probe\">").expect("the probe ran") + 16;
+    let end = dom[start..].find("</pre>").unwrap() + start;
+    let measured: serde_json::Value = serde_json::from_str(&unescape(&dom[start..end])).unwrap();
+    let measured = measured.as_array().unwrap();
+    assert_eq!(measured.len(), figures.len());
+    let mut faults = Vec::new();
+    for m in measured {
+        let name = m["name"].as_str().unwrap();
+        if m["right"].as_f64().unwrap() > f64::from(WIDTH) + 0.5 {
+            faults.push(format!("{name}: {} px wide", m["width"]));
+        }
+        if m["texts"].as_u64().unwrap() < 3 {
+            faults.push(format!("{name}: {} texts", m["texts"]));
+        }
+        for c in m["cut"].as_array().unwrap() {
+            faults.push(format!("{name}: text past the edge: {c}"));
+        }
+        for o in m["overlaps"].as_array().unwrap() {
+            faults.push(format!("{name}: texts over each other: {o}"));
+        }
+    }
+    // Screenshots, one figure a page, before any assertion: a failure is looked at too.
+    for ((name, svg), m) in figures.iter().zip(measured) {
+        let one = dir.join(format!("{name}.html"));
+        std::fs::write(&one, page(&format!("<div class=\"fig\">{svg}</div>"), "")).unwrap();
+        let h = m["height"].as_f64().unwrap().ceil() as u32 + 16;
+        let shot = dir.join(format!("{name}.png"));
+        let size = screenshot(&browser, &format!("file://{}", one.display()), h, &shot);
+        std::fs::remove_file(&one).unwrap();
+        assert_eq!(size, Ok((WIDTH, h)), "{}", shot.display());
+    }
+    eprintln!("screenshots of every figure in {}", dir.display());
+    assert!(faults.is_empty(), "{}", faults.join("\n"));
+}

@@ -9,6 +9,7 @@ use std::fmt::Write as _;
 
 use anyhow::Result;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::crosscheck::metrics::{CaseSeries, Channel};
 use crate::crosscheck::suite::{ConvergenceJson, SectionJson, ValidationReport};
@@ -319,16 +320,35 @@ fn posture_plot(s: &CaseSeries) -> Result<String> {
             .get(i)
             .filter(|n| marker_of(n) != Marker::Fy && marker_of(n) != Marker::Moment)
             .map(|n| match marker_of(n) {
-                // The joint under its Fx; another quantity (compression) by its own name.
-                Marker::Other => n
-                    .split_once('.')
-                    .map_or(n.as_str(), |x| x.1)
-                    .chars()
-                    .take(6)
-                    .collect(),
+                // The joint under its Fx; the other quantities (compression, shear) are
+                // named by `other_labels`, each in full on a row of its own.
+                Marker::Other => String::new(),
                 _ => n.split('.').next().unwrap_or("").to_string(),
             })
             .unwrap_or_default()
+    };
+    // The other quantities' names in full under their ticks, one row each, so that two
+    // neighbours' names (compression, shear: wider than a channel's column) never meet.
+    let others: Vec<(usize, &str)> = names
+        .iter()
+        .enumerate()
+        .filter(|(_, n)| marker_of(n) == Marker::Other)
+        .map(|(i, n)| (i, n.split_once('.').map_or(n.as_str(), |x| x.1)))
+        .collect();
+    let other_labels = |at: &dyn Fn(f64) -> (i32, i32),
+                        root: &DrawingArea<SVGBackend, plotters::coord::Shift>|
+     -> Result<()> {
+        for (row, &(i, name)) in others.iter().enumerate() {
+            let (x, y) = at(i as f64);
+            root.draw(&Text::new(
+                name.to_string(),
+                (x, y + 8 + row as i32 * (svg::TICK_FONT as i32 + 2)),
+                TextStyle::from(("sans-serif", svg::TICK_FONT).into_font())
+                    .pos(Pos::new(HPos::Center, VPos::Top)),
+            ))
+            .map_err(err)?;
+        }
+        Ok(())
     };
     svg((960, 520), |root| {
         let (top, bottom) = root.split_vertically(280);
@@ -342,6 +362,7 @@ fn posture_plot(s: &CaseSeries) -> Result<String> {
             .y_desc("value (N; N·m for M)")
             .draw()
             .map_err(err)?;
+        other_labels(&|x| chart.backend_coord(&(x, lo)), root)?;
         for (i, n) in names.iter().enumerate() {
             draw_marker(&mut chart, (i as f64, m[i]), marker_of(n), COLOURS[0])?;
             chart
@@ -363,6 +384,7 @@ fn posture_plot(s: &CaseSeries) -> Result<String> {
             .y_label_formatter(&|v| tick(*v, dhi - dlo))
             .draw()
             .map_err(err)?;
+        other_labels(&|x| chart.backend_coord(&(x, dlo)), root)?;
         for (i, n) in names.iter().enumerate() {
             draw_marker(&mut chart, (i as f64, diff[i]), marker_of(n), COLOURS[2])?;
         }
