@@ -145,7 +145,7 @@ fn static_and_max_load_say_a_disc_in_tension() {
     ];
     let out = text(&args);
     assert!(
-        out.contains("Limit 5670 N: below the limit, but the disc is in tension"),
+        out.contains("Limit 5670.0 N: below the limit, but the disc is in tension"),
         "{out}"
     );
     assert!(out.contains("note: the L5/S1 compression is -"), "{out}");

@@ -739,3 +739,118 @@ fn a_load_at_floor_level_stands_on_the_floor_and_its_label_is_clear() {
         );
     }
 }
+
+/// `--units us` reaches the figures: the stick figure's load, caption and scale bar, the
+/// motion plot's axis, peak and limit, the critical plot's axes, band and worst posture — no
+/// "N" or "m" left — and critical's default band is 2 in (before issue 25 it read 0.05 as
+/// inches: 598 bands of floor-knuckle's 29.9 in).
+#[test]
+fn units_us_reach_every_figure_and_the_default_band() {
+    let dir = tempfile::tempdir().unwrap();
+    let si_words = |texts: &[String]| -> Vec<String> {
+        texts
+            .iter()
+            .filter(|t| {
+                t.split([' ', '(', ')', ','])
+                    .any(|w| w == "N" || w == "m" || w == "cm")
+            })
+            .cloned()
+            .collect()
+    };
+    let run = |name: &str, args: &[&str]| -> (Vec<String>, serde_json::Value) {
+        let file = dir.path().join(name);
+        let out = sagittal()
+            .arg(args[0])
+            .args(["--units", "us"])
+            .args(&args[1..])
+            .arg(&file)
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        let texts = read_motion_svg(&file).texts;
+        let json = serde_json::from_slice(&out).unwrap_or(serde_json::Value::Null);
+        (texts, json)
+    };
+    let (texts, _) = run(
+        "static.svg",
+        &[
+            "static",
+            "--posture",
+            "50,125,-20,-130,-110,-155",
+            "--load",
+            "45",
+            "--figure",
+        ],
+    );
+    assert_eq!(si_words(&texts), Vec::<String>::new(), "static: {texts:?}");
+    for t in ["45 lbf", "1.5 ft"] {
+        assert!(
+            texts.iter().any(|x| x == t),
+            "static: no {t:?} in {texts:?}"
+        );
+    }
+    assert!(
+        texts.iter().any(|x| x.contains("lbf, limit 1275 lbf")),
+        "{texts:?}"
+    );
+
+    let mut args = vec!["dynamic"];
+    args.extend(ISSUE_MOTION);
+    args.extend(["--load", "45", "--plot"]);
+    let (texts, _) = run("dynamic.svg", &args);
+    assert_eq!(si_words(&texts), Vec::<String>::new(), "dynamic: {texts:?}");
+    for t in ["compression (lbf)", "limit 1274.7 lbf", "1.5 ft"] {
+        assert!(
+            texts.iter().any(|x| x == t),
+            "dynamic: no {t:?} in {texts:?}"
+        );
+    }
+    assert!(texts
+        .iter()
+        .any(|x| x.starts_with("peak ") && x.contains(" lbf at t = ")));
+
+    let file = dir.path().join("critical.svg");
+    let out = sagittal()
+        .args([
+            "critical",
+            "--range",
+            "floor-knuckle",
+            "--units",
+            "us",
+            "--json",
+            "--plot",
+        ])
+        .arg(&file)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let json: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let texts = read_motion_svg(&file).texts;
+    assert_eq!(
+        si_words(&texts),
+        Vec::<String>::new(),
+        "critical: {texts:?}"
+    );
+    for t in [
+        "floor-knuckle: worst L5/S1 compression per 2 in band",
+        "grip height above the floor (in)",
+        "compression (lbf)",
+        "1.5 ft",
+    ] {
+        assert!(
+            texts.iter().any(|x| x == t),
+            "critical: no {t:?} in {texts:?}"
+        );
+    }
+    // 2 in = 0.0508 m, in the JSON's SI; floor-knuckle's 29.9 in in 15 bands.
+    assert!(
+        (json["band"].as_f64().unwrap() - 0.0508).abs() < 1e-12,
+        "{}",
+        json["band"]
+    );
+    assert_eq!(json["bands"].as_array().unwrap().len(), 15);
+}

@@ -201,3 +201,49 @@ fn a_closed_pipe_ends_the_program_quietly() {
     read_one_line_and_close(&motion);
     read_one_line_and_close(&[&motion[..], &["--json"]].concat());
 }
+
+/// The limit is printed with the compression's precision: at the largest safe load the two
+/// read as one figure ("compression 1274.7 lbf", "Limit 1274.7 lbf"), in both systems, as
+/// do the dynamic peak and its limit (issue 25: "1274.7 lbf" beside "Limit 1275 lbf").
+#[test]
+fn the_limit_prints_at_the_compressions_precision() {
+    for (units, unit) in [("si", "N"), ("us", "lbf")] {
+        let out = text(&[
+            "max-load",
+            "--posture",
+            "90,90,90,-45,60,60",
+            "--units",
+            units,
+        ]);
+        let compression = out
+            .split(", compression ")
+            .nth(1)
+            .and_then(|r| r.split(&format!(" {unit},")).next())
+            .unwrap_or_else(|| panic!("{out}"));
+        assert!(
+            out.contains(&format!("\nLimit {compression} {unit}: ")),
+            "{units}: compression {compression} {unit}, but\n{out}"
+        );
+        let out = text(&[
+            "max-load",
+            "--dynamic",
+            "--from",
+            "90,90,10,-90,-90,-90",
+            "--to",
+            "90,90,80,-90,-90,-90",
+            "--duration",
+            "2",
+            "--units",
+            units,
+        ]);
+        let peak = out
+            .split("Peak compression ")
+            .nth(1)
+            .and_then(|r| r.split(&format!(" {unit} ")).next())
+            .unwrap_or_else(|| panic!("{out}"));
+        assert!(
+            out.contains(&format!("(limit {peak} {unit})")),
+            "{units}: peak {peak} {unit}, but\n{out}"
+        );
+    }
+}

@@ -765,7 +765,7 @@ impl DynamicCase<'_> {
         let peak = self.peak();
         let _ = writeln!(
             s,
-            "\nPeak compression {:.1} {} at t = {:.4} s {} (limit {:.0} {})",
+            "\nPeak compression {:.1} {} at t = {:.4} s {} (limit {:.1} {})",
             force.to_user(peak.value),
             force.symbol,
             peak.t,

@@ -223,7 +223,7 @@ pub fn motion_plot_svg(plot: &MotionPlot) -> Result<String> {
                     ))?;
                     Ok(())
                 },
-                format!("limit {limit:.0} {}", force.symbol),
+                format!("limit {limit:.1} {}", force.symbol),
             ),
         ];
         for (mark, text) in entries {

@@ -125,7 +125,9 @@ pub fn text(case: &StaticCase, units: Units) -> String {
     );
     let _ = writeln!(
         s,
-        "Limit {:.0} {}: {}",
+        // At the compression's precision: "compression 1274.7 lbf" and "Limit 1274.7 lbf"
+        // read as one figure, not as 1274.7 beside 1275.
+        "Limit {:.1} {}: {}",
         force.to_user(l.limit),
         force.symbol,
         compression_verdict(e)
