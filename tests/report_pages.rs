@@ -406,6 +406,18 @@ addEventListener('load', () => {
     out.plots.push({width: r.width, height: r.height, marks: s ? s.querySelectorAll('circle,polyline,path,line,polygon,rect').length : 0});
   }
   for (const h of document.querySelectorAll('h1, h2, h3')) out.headings.push(h.textContent.trim());
+  // A number broken over two lines of its cell (issue 25: "1.91e-" over "3").
+  out.broken = [];
+  for (const td of document.querySelectorAll('td')) {
+    const range = document.createRange();
+    for (const word of td.textContent.split(/\s+/).filter(w => /[0-9]/.test(w) && /[-.,]/.test(w))) {
+      const n = [...td.querySelectorAll('span.n')].find(s => s.textContent === word);
+      if (!n) { out.broken.push('not kept whole: ' + word); continue; }
+      range.selectNodeContents(n);
+      const lines = new Set([...range.getClientRects()].map(r => Math.round(r.top)));
+      if (lines.size > 1) out.broken.push(word);
+    }
+  }
   const p = document.createElement('pre');
   p.id = 'probe';
   p.textContent = JSON.stringify(out);
@@ -482,6 +494,11 @@ fn index_html_reads_in_a_real_browser_at_1024_px() {
         page["width"]
     );
     assert_eq!(page["wide"], serde_json::json!([]), "wider than {WIDTH} px");
+    assert_eq!(
+        page["broken"],
+        serde_json::json!([]),
+        "numbers broken over lines"
+    );
     let figures = plot_figures(&html);
     let boxes = page["plots"].as_array().unwrap();
     // The per-channel errors, the convergence, Fig. 5 and a worst case per section.
@@ -759,4 +776,81 @@ fn every_figure_fits_1024_px_with_no_text_cut_or_over_another() {
     }
     eprintln!("screenshots of every figure in {}", dir.display());
     assert!(faults.is_empty(), "{}", faults.join("\n"));
+}
+
+/// One numbering of the cases: every "at (case, t s)" cell of report.md's Channels tables
+/// names its case by the label the section's cases carry (report.json's `case_errors`), the
+/// very case report.json's `worst.case` index points at — not an index counted from 0 beside
+/// labels counted from 1 (issue 25: "case 4" was "random motion 3").
+#[test]
+fn the_channels_tables_name_each_case_as_the_rest_of_the_report_does() {
+    let md = std::fs::read_to_string(report().join("report.md")).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report().join("report.json")).unwrap())
+            .unwrap();
+    let mut checked = 0;
+    for sec in json["sections"].as_array().unwrap() {
+        let name = sec["name"].as_str().unwrap();
+        let labels: Vec<&str> = sec["case_errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["label"].as_str().unwrap())
+            .collect();
+        let heading = format!("### {name}\n");
+        let start = md.find(&heading).unwrap_or_else(|| panic!("no {heading}")) + heading.len();
+        let table: Vec<&str> = md[start..]
+            .lines()
+            .skip_while(|l| !l.starts_with('|'))
+            .take_while(|l| l.starts_with('|'))
+            .skip(2)
+            .collect();
+        let channels = sec["channels"].as_array().unwrap();
+        assert_eq!(table.len(), channels.len(), "{name}");
+        for (row, ch) in table.iter().zip(channels) {
+            let at = &cells(row)[2];
+            let (label, t) = at.rsplit_once(", ").unwrap_or_else(|| panic!("{at}"));
+            let index = ch["worst"]["case"].as_u64().unwrap() as usize;
+            assert_eq!(label, labels[index], "{name}, {row}");
+            let t: f64 = t.parse().unwrap();
+            assert!(
+                (t - ch["worst"]["t"].as_f64().unwrap()).abs() <= 5e-4,
+                "{row}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(
+        checked >= 99,
+        "{checked} rows: 23 channels in four sections, 7 in the replay"
+    );
+}
+
+/// Each section's worst case says which rule picked it, and every worst case has its plot in
+/// index.html — the replay's (moments only) included.
+#[test]
+fn every_worst_case_says_how_it_was_picked_and_has_its_plot() {
+    let md = std::fs::read_to_string(report().join("report.md")).unwrap();
+    let items = worst_cases_md(&md);
+    assert_eq!(items.len(), 5, "{items:?}");
+    for item in &items {
+        assert!(
+            item.contains("Picked by the largest error relative to its case's own tolerance")
+                || item.contains("Picked as the first case whose probe failed"),
+            "no rule in {item}"
+        );
+    }
+    let html = std::fs::read_to_string(report().join("index.html")).unwrap();
+    let heading = "<h2>Worst cases</h2>";
+    let start = html.find(heading).unwrap() + heading.len();
+    let end = html[start..].find("<h2>").unwrap() + start;
+    let list: Vec<&str> = html[start..end].split("<li>").skip(1).collect();
+    assert_eq!(list.len(), 5);
+    for item in list {
+        assert!(
+            item.contains("<figure class=\"plot\">"),
+            "no plot: {}",
+            &item[..200.min(item.len())]
+        );
+    }
 }

@@ -460,7 +460,7 @@ fn a_failed_probe_is_reported_as_failed_in_every_file() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let item = format!(
         "**replay-motion**: {label} — the replay probe failed: {reason}. Reproduce with \
-         `{model_line}` and `{engine_line}`."
+         `{model_line}` and `{engine_line}`. Picked as the first case whose probe failed."
     );
     assert!(md.contains(&format!("- {item}\n")), "report.md:\n{md}");
     let html_item = item

@@ -231,7 +231,8 @@ impl CaseSeries {
 /// Where a channel's largest error occurs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Worst {
-    /// The case's index in the sample.
+    /// The case's index in its section (`case_errors[].index`): the section's one numbering,
+    /// whether or not every case before it gave loads.
     pub case: usize,
     /// s
     pub t: f64,
@@ -255,24 +256,28 @@ pub struct ChannelStats {
     pub relative_l2: Option<f64>,
     /// max over cases of the case's relative error ([`CaseSeries::relative_errors`]).
     pub max_relative_error: f64,
-    /// The case where it occurs.
+    /// The case where it occurs, by its index in the section.
     pub max_relative_case: Option<usize>,
 }
 
-/// Every channel's figures over `cases`, reduced in case order.
-pub fn channel_stats(cases: &[CaseSeries]) -> Vec<ChannelStats> {
+/// Every channel's figures over `cases` — each with its index in the section, the cases whose
+/// probe failed absent — reduced in case order.
+pub fn channel_stats(cases: &[(usize, &CaseSeries)]) -> Vec<ChannelStats> {
     let channels = Channel::all();
-    let relative: Vec<ChannelValues> = cases.iter().map(|c| c.relative_errors()).collect();
+    let relative: Vec<(usize, ChannelValues)> = cases
+        .iter()
+        .map(|(k, c)| (*k, c.relative_errors()))
+        .collect();
     // The channels every case measured (all of them but for the replay's moments-only series).
     (0..CHANNELS)
-        .filter(|&i| cases.iter().all(|c| c.measures(i)))
+        .filter(|&i| cases.iter().all(|(_, c)| c.measures(i)))
         .map(|i| {
             let mut n = 0usize;
             let (mut sum_sq, mut sum_sq_model) = (0.0f64, 0.0f64);
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
             let mut max_abs = 0.0f64;
             let mut worst = None;
-            for (k, case) in cases.iter().enumerate() {
+            for &(k, case) in cases {
                 for ((t, m), e) in case.t.iter().zip(&case.model).zip(&case.engine) {
                     let err = e[i] - m[i];
                     n += 1;
@@ -300,10 +305,10 @@ pub fn channel_stats(cases: &[CaseSeries]) -> Vec<ChannelStats> {
             };
             let range = hi - lo;
             let (mut max_rel, mut max_rel_case) = (0.0f64, None);
-            for (k, r) in relative.iter().enumerate() {
+            for (k, r) in &relative {
                 if r[i] > max_rel || max_rel_case.is_none() {
                     max_rel = max_rel.max(r[i]);
-                    max_rel_case = Some(k);
+                    max_rel_case = Some(*k);
                 }
             }
             ChannelStats {
@@ -457,13 +462,14 @@ mod tests {
             engine: vec![row(|_| 10.0)],
             only: None,
         };
-        let stats = channel_stats(&[a, b]);
+        // The cases keep their section's numbers (2 and 5: the others gave no series).
+        let stats = channel_stats(&[(2, &a), (5, &b)]);
         let s = &stats[5];
         assert_eq!(s.channel, "knee.moment");
         assert_eq!(s.instants, 4);
         assert!((s.max_abs_error - 0.2).abs() < 1e-12);
         let w = s.worst.unwrap();
-        assert_eq!((w.case, w.t), (0, 0.5));
+        assert_eq!((w.case, w.t), (2, 0.5));
         assert!((w.model - 2.0).abs() < 1e-12 && (w.engine - 1.8).abs() < 1e-12);
         let rms = ((0.01 + 0.04 + 0.01) / 4.0f64).sqrt();
         assert!((s.rms - rms).abs() < 1e-12);
@@ -473,7 +479,7 @@ mod tests {
         assert!((s.relative_l2.unwrap() - l2).abs() < 1e-12);
         // Relative to case 0's largest |model| of the class (3): 0.2 / 3.
         assert!((s.max_relative_error - 0.2 / 3.0).abs() < 1e-12);
-        assert_eq!(s.max_relative_case, Some(0));
+        assert_eq!(s.max_relative_case, Some(2));
     }
 
     #[test]
@@ -504,7 +510,7 @@ mod tests {
             engine: vec![row(|_| 0.0), row(|_| 1e-3)],
             only: None,
         };
-        let s = &channel_stats(std::slice::from_ref(&c))[0];
+        let s = &channel_stats(&[(0, &c)])[0];
         assert_eq!(s.nrms, None);
         assert_eq!(s.relative_l2, None);
         assert_eq!(c.relative_errors()[0], f64::INFINITY);

@@ -1028,7 +1028,12 @@ pub fn assemble(
     // Engine numbers of the inverse sections, for the faults.
     let mut inverse_cases: Vec<(Labelled, CaseSeries)> = Vec::new();
     for (plan, results) in plans.iter().zip(by_plan) {
-        let series: Vec<CaseSeries> = results.iter().filter_map(|r| r.series.clone()).collect();
+        // Each series with its case's index in the section: the one numbering of the cases.
+        let series: Vec<(usize, &CaseSeries)> = results
+            .iter()
+            .enumerate()
+            .filter_map(|(k, r)| r.series.as_ref().map(|s| (k, s)))
+            .collect();
         let case_errors: Vec<CaseErrorJson> = results
             .iter()
             .enumerate()
@@ -1078,12 +1083,12 @@ pub fn assemble(
                 }
             });
         if let Some(w) = &worst {
-            // The plots draw every channel: a moments-only series (the replay's) has none
-            // of the others to draw.
+            // A motion's plot draws its worst channel, which a moments-only series (the
+            // replay's) measures; a posture's draws every channel, so it needs them all.
             if let Some(s) = results[w.index]
                 .series
                 .as_ref()
-                .filter(|s| s.only.is_none())
+                .filter(|s| s.only.is_none() || s.t.len() > 1)
             {
                 worst_series.push((plan.name.to_string(), w.label.clone(), s.clone()));
             }

@@ -6,7 +6,8 @@
 
 use crate::crosscheck::metrics::{CaseSeries, Channel, Class};
 use crate::crosscheck::suite::{
-    ConvergenceJson, PlotData, ReplayFaultJson, SectionJson, ValidationReport, WorstCaseJson,
+    CaseErrorJson, ConvergenceJson, PlotData, ReplayFaultJson, SectionJson, ValidationReport,
+    WorstCaseJson,
 };
 use crate::number::without_negative_zeros;
 use crate::paper::fig5::Fig5Report;
@@ -165,6 +166,52 @@ pub fn worst_channel(s: &CaseSeries) -> usize {
         .0
 }
 
+/// The label of the section's case `index` (`case_errors[].index`).
+fn case_label(sec: &SectionJson, index: usize) -> String {
+    sec.case_errors
+        .iter()
+        .find(|c| c.index == index)
+        .map_or_else(|| format!("case {}", index + 1), |c| c.label.clone())
+}
+
+/// Which rule picked a section's worst case, and, where the case of the largest error is
+/// another (cases with tolerances of their own), that case too: both are shown.
+fn worst_case_rule(sec: &SectionJson, w: &WorstCaseJson) -> String {
+    if w.failure.is_some() {
+        return " Picked as the first case whose probe failed.".into();
+    }
+    let largest = sec
+        .case_errors
+        .iter()
+        .filter(|c| c.relative_error.is_some())
+        .max_by(|a, b| {
+            let key = |c: &&CaseErrorJson| c.relative_error.unwrap_or(0.0);
+            key(a).total_cmp(&key(b))
+        });
+    let rule = " Picked by the largest error relative to its case's own tolerance (error ÷ \
+                tolerance)";
+    match largest {
+        Some(c) if c.index != w.index => format!(
+            "{rule}: {} of its tolerance; the largest error itself is {}'s, {} against {} \
+             ({} of its tolerance).",
+            ratio(w.relative_error, w.tolerance),
+            c.label,
+            c.relative_error.map_or("—".into(), e2),
+            c.tolerance.map_or("—".into(), e2),
+            ratio(c.relative_error, c.tolerance),
+        ),
+        _ => format!("{rule}; it is also the case of the largest error."),
+    }
+}
+
+/// error ÷ tolerance, as a percentage.
+fn ratio(e: Option<f64>, t: Option<f64>) -> String {
+    match (e, t) {
+        (Some(e), Some(t)) if t > 0.0 => format!("{:.0}%", 100.0 * e / t),
+        _ => "—".into(),
+    }
+}
+
 /// A section's worst case as a list item: what it is, where it is worst (or how its probe
 /// failed), the two command lines that reproduce it, and the plot of its series.
 fn worst_case_item<'a>(
@@ -196,6 +243,7 @@ fn worst_case_item<'a>(
         text(" and "),
         Span::Code(w.engine_command.clone()),
         text("."),
+        text(worst_case_rule(sec, w)),
     ];
     // The plot of this very case: the series recorded under the section's name and the
     // worst case's label, so that the caption and the plot cannot come from two cases.
@@ -374,8 +422,10 @@ pub fn document<'a>(r: &'a ValidationReport, plots: &'a PlotData) -> Vec<Block<'
                     vec![
                         c.channel.clone(),
                         e2(c.max_abs_error),
+                        // The case by its label, as every other table, plot and worst
+                        // case names it (one numbering: the labels count from 1).
                         c.worst
-                            .map(|w| format!("{}, {:.3}", w.case, w.t))
+                            .map(|w| format!("{}, {:.3}", case_label(sec, w.case), w.t))
                             .unwrap_or_default(),
                         e2(c.rms),
                         opt_e2(c.nrms),
@@ -418,7 +468,8 @@ pub fn document<'a>(r: &'a ValidationReport, plots: &'a PlotData) -> Vec<Block<'
                 c.push(Span::Key {
                     colour: k,
                     text: format!(
-                        "{} (fitted order {})",
+                        "{} {} (fitted order {})",
+                        super::SHAPES[super::series_style(k).1],
                         conv.case,
                         conv.relative_error
                             .fitted_order

@@ -48,6 +48,44 @@ fn spans(s: &[Span]) -> String {
         .collect()
 }
 
+/// `html` (a cell's, tags and text) with every word that holds a digit kept on one line
+/// (`<span class="n">`): a browser breaks a narrow cell after a hyphen, and a number such as
+/// `1.91e-3` must not read as "1.91e-" over "3". Words are runs between spaces outside tags.
+fn unbroken_numbers(html: &str) -> String {
+    let mut out = String::with_capacity(html.len() + 32);
+    let mut word = String::new();
+    let mut in_tag = false;
+    let flush = |word: &mut String, out: &mut String| {
+        if word.chars().any(|c| c.is_ascii_digit()) && word.contains(['-', '−', '.', ',']) {
+            let _ = write!(out, "<span class=\"n\">{word}</span>");
+        } else {
+            out.push_str(word);
+        }
+        word.clear();
+    };
+    for ch in html.chars() {
+        match ch {
+            '<' => {
+                flush(&mut word, &mut out);
+                in_tag = true;
+                out.push(ch);
+            }
+            '>' if in_tag => {
+                in_tag = false;
+                out.push(ch);
+            }
+            _ if in_tag => out.push(ch),
+            ' ' => {
+                flush(&mut word, &mut out);
+                out.push(ch);
+            }
+            _ => word.push(ch),
+        }
+    }
+    flush(&mut word, &mut out);
+    out
+}
+
 fn figure(f: &Figure) -> Result<String> {
     Ok(format!(
         "<figure class=\"plot\">{}<figcaption>{}</figcaption></figure>\n",
@@ -78,7 +116,7 @@ fn block(b: &Block) -> Result<String> {
             for row in rows {
                 out.push_str("<tr>");
                 for c in row {
-                    let _ = write!(out, "<td>{}</td>", spans(c));
+                    let _ = write!(out, "<td>{}</td>", unbroken_numbers(&spans(c)));
                 }
                 out.push_str("</tr>\n");
             }
@@ -98,7 +136,7 @@ const STYLE: &str = "body{font-family:sans-serif;max-width:960px;margin:1em auto
     figure{margin:1em 0}figure svg{display:block;max-width:100%;height:auto}\
     figcaption{font-size:13px;margin-top:.3em}.fail{color:#b00;font-weight:bold}\
     .key{display:inline-block;width:14px;height:10px;margin:0 4px 0 10px}\
-    li{margin-bottom:.6em}";
+    li{margin-bottom:.6em}.n{white-space:nowrap}";
 
 /// The document as `index.html`.
 pub fn html(doc: &[Block]) -> Result<String> {

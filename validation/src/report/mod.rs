@@ -132,6 +132,37 @@ fn draw_marker(
     Ok(())
 }
 
+/// The marks that tell series apart: each of [`COLOURS`] with each of these shapes, so that
+/// up to 30 series (6 × 5) have a mark of their own; the captions name each series with its
+/// glyph and a swatch of its colour.
+pub(crate) const SHAPES: [&str; 5] = ["●", "▲", "✕", "◆", "■"];
+
+/// Series `k`'s colour and shape: the colours first, then the next shape.
+pub(crate) fn series_style(k: usize) -> (RGBColor, usize) {
+    (
+        COLOURS[k % COLOURS.len()],
+        (k / COLOURS.len()) % SHAPES.len(),
+    )
+}
+
+/// Draws shape `shape` of [`SHAPES`] at `at`.
+fn draw_shape(chart: &mut Chart<'_>, at: (f64, f64), shape: usize, colour: RGBColor) -> Result<()> {
+    match shape {
+        0 => draw_marker(chart, at, Marker::Fx, colour),
+        1 => draw_marker(chart, at, Marker::Fy, colour),
+        2 => draw_marker(chart, at, Marker::Moment, colour),
+        3 => draw_marker(chart, at, Marker::Other, colour),
+        _ => {
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at(at) + Rectangle::new([(-4, -4), (4, 4)], colour.filled()),
+                ))
+                .map_err(err)?;
+            Ok(())
+        }
+    }
+}
+
 /// The floor of the error plots' log axis: one decade under the smallest non-zero error shown
 /// (and at most 1e-17, under f64's round-off at the channels' scale), so that no error sits on
 /// it; exact zeros are drawn on it, hollow, marked "= 0" beside them.
@@ -418,10 +449,28 @@ fn convergence_plot(convergence: &[ConvergenceJson]) -> Result<String> {
         svg::axes(&mut chart.configure_mesh())
             .x_desc("dt")
             .y_desc("relative error")
-            .x_label_formatter(&|x| format!("{:.2} ms", 1e3 * 10f64.powf(*x)))
+            // The ticks are the dts the cases ran at (below), not plotters' even steps of
+            // log dt, which fell between them (no 4 ms tick).
+            .x_labels(0)
+            .disable_x_mesh()
             .y_label_formatter(&|y| format!("{:.1e}", 10f64.powf(*y)))
             .draw()
             .map_err(err)?;
+        let mut dts: Vec<f64> = all().map(|p| p.0).collect();
+        dts.sort_by(f64::total_cmp);
+        dts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        for &x in &dts {
+            let (px, py) = chart.backend_coord(&(x, ylo));
+            root.draw(&PathElement::new(vec![(px, py), (px, py + 5)], BLACK))
+                .map_err(err)?;
+            root.draw(&Text::new(
+                format!("{} ms", crate::number::trimmed(1e3 * 10f64.powf(x), 3)),
+                (px, py + 8),
+                TextStyle::from(("sans-serif", svg::TICK_FONT).into_font())
+                    .pos(Pos::new(HPos::Center, VPos::Top)),
+            ))
+            .map_err(err)?;
+        }
         // Slope 1 under the data: through the middle of the dt range, a quarter decade above
         // the plot's floor.
         {
@@ -436,10 +485,10 @@ fn convergence_plot(convergence: &[ConvergenceJson]) -> Result<String> {
                 .map_err(err)?;
         }
         for (k, (c, pts)) in convergence.iter().zip(&points).enumerate() {
-            let colour = COLOURS[k % COLOURS.len()];
-            chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))
-                .map_err(err)?;
+            let (colour, shape) = series_style(k);
+            for &p in pts {
+                draw_shape(&mut chart, p, shape, colour)?;
+            }
             // The fitted order as a line of that slope through the points' centroid (a
             // least-squares line passes through it).
             if let (Some(p), false) = (c.relative_error.fitted_order, pts.is_empty()) {
@@ -472,5 +521,25 @@ fn draw(plot: &Plot) -> Result<String> {
         Plot::Channels(sections) => channel_plot(sections),
         Plot::Convergence(c) => convergence_plot(c),
         Plot::Fig5(r) => crate::paper::fig5_plot::svg(r),
+    }
+}
+
+#[cfg(test)]
+mod style_tests {
+    use super::*;
+
+    /// Up to 30 series, each a colour and shape no other has (issue 25: motions 1 and 7 were
+    /// both blue circles).
+    #[test]
+    fn thirty_series_have_thirty_distinct_marks() {
+        let marks: Vec<((u8, u8, u8), usize)> = (0..30)
+            .map(|k| {
+                let (c, s) = series_style(k);
+                ((c.0, c.1, c.2), s)
+            })
+            .collect();
+        for (i, a) in marks.iter().enumerate() {
+            assert!(!marks[i + 1..].contains(a), "series {i} shares {a:?}");
+        }
     }
 }
