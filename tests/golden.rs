@@ -183,3 +183,27 @@ fn golden_and_diff_reject_bad_files_with_exit_code_2() {
         .unwrap()
         .contains("sagittal/golden/1"));
 }
+
+/// Outside the repository `golden` says what it needs — the golden directory, from the
+/// repository's root or by `--dir` — not that `tests/golden/fig5.json` is an invalid file.
+#[test]
+fn golden_outside_the_repository_names_what_it_needs() {
+    let elsewhere = tempfile::tempdir().unwrap();
+    for args in [&["golden"][..], &["golden", "--update"][..]] {
+        let out = sagittal()
+            .args(args)
+            .current_dir(elsewhere.path())
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("--dir")
+                && stderr.contains("tests/golden")
+                && stderr.contains("repository's root")
+                && !stderr.contains("fig5.json"),
+            "{args:?}: {stderr}"
+        );
+        assert_eq!(std::fs::read_dir(elsewhere.path()).unwrap().count(), 0);
+    }
+}

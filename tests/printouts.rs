@@ -247,3 +247,32 @@ fn the_limit_prints_at_the_compressions_precision() {
         );
     }
 }
+
+/// Singular where there is one: a posture of one value, one printed instant over the limit
+/// (its time, not "t = 0.500 s to 0.500 s") — issue 25's "(1 values)" and range of one.
+#[test]
+fn one_of_a_thing_reads_in_the_singular() {
+    let out = sagittal()
+        .args(["static", "--posture", "80"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("(1 value)"), "{stderr}");
+    let out = text(&[
+        "dynamic",
+        "--from",
+        "90,90,10,-90,-90,-90",
+        "--to",
+        "90,90,80,-90,-90,-90",
+        "--duration",
+        "2",
+        "--load",
+        "435",
+    ]);
+    assert!(
+        out.contains("over at 1 of 5 printed instants (t = 0.500 s)"),
+        "{out}"
+    );
+    assert!(!out.contains("0.500 s to 0.500 s"), "{out}");
+}

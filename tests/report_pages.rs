@@ -833,6 +833,9 @@ fn every_worst_case_says_how_it_was_picked_and_has_its_plot() {
     let md = std::fs::read_to_string(report().join("report.md")).unwrap();
     let items = worst_cases_md(&md);
     assert_eq!(items.len(), 5, "{items:?}");
+    // The preset's stature as it carries it (175.9 cm), not its f64 quotient's digits.
+    assert!(md.contains(" --stature 1.759 "), "{md}");
+    assert!(!md.contains("1.7590000000000001"));
     for item in &items {
         assert!(
             item.contains("Picked by the largest error relative to its case's own tolerance")

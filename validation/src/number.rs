@@ -20,6 +20,27 @@ pub fn trimmed(value: f64, decimals: usize) -> String {
     }
 }
 
+/// `value` as the input that made it carried it: the shortest decimal of at most 12
+/// significant digits that lies within 4 ulps of `value`, where there is one (a preset's
+/// 175.9 cm / 100 = 1.7590000000000001 m prints `1.759`; 1 ms / 4 = 2.500000000000002e-4
+/// prints `0.00025`), else the shortest round-trip of `value` itself (a random draw keeps every
+/// digit). 4 ulps is the rounding of a few operations on a short decimal; a figure that
+/// comes back 4 ulps off changes nothing a printout shows.
+pub fn carried(value: f64) -> String {
+    if value.is_finite() && value != 0.0 {
+        let ulp = f64::EPSILON * value.abs();
+        for digits in 1..=12usize {
+            let short = format!("{value:.*e}", digits - 1);
+            if let Ok(back) = short.parse::<f64>() {
+                if (back - value).abs() <= 4.0 * ulp {
+                    return format!("{back}");
+                }
+            }
+        }
+    }
+    format!("{value}")
+}
+
 /// `text` with every negative zero (`-0`, `-0.00`, `-0.0e0`) written without its sign. A
 /// column padded on the left keeps its width: the `-` becomes a space; elsewhere it is
 /// dropped. This is applied to a whole printout, after formatting, so that every number in
@@ -182,6 +203,20 @@ pub mod extended {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn carried_drops_the_rounding_of_arithmetic_not_a_random_draws_digits() {
+        assert_eq!(carried(175.9 / 100.0), "1.759");
+        assert_eq!(carried(1e-3 / 4.0), "0.00025");
+        assert_eq!(carried(2.500000000000002e-4), "0.00025");
+        assert_eq!(carried(78.9), "78.9");
+        assert_eq!(carried(0.05), "0.05");
+        assert_eq!(carried(-90.0), "-90");
+        assert_eq!(carried(1.607700864058583), "1.607700864058583");
+        assert_eq!(carried(65.19081237828085), "65.19081237828085");
+        assert_eq!(carried(0.0), "0");
+        assert_eq!(carried(1e-9), "0.000000001");
+    }
 
     #[test]
     fn trimmed_writes_the_rounded_value_in_its_fewest_digits() {

@@ -54,7 +54,11 @@ pub fn parse_list<const N: usize>(
     if parts.len() != N {
         return Err(InputError::new(
             field,
-            format!("'{text}' ({} values)", parts.len()),
+            format!(
+                "'{text}' ({} value{})",
+                parts.len(),
+                if parts.len() == 1 { "" } else { "s" }
+            ),
             format!("{N} comma-separated values: {}", names.join(",")),
         ));
     }

@@ -7,11 +7,10 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::error::InputError;
 use anyhow::{Context, Result};
 
 use crate::args::GoldenArgs;
-use crate::error::Finding;
+use crate::error::{Finding, InputError};
 use crate::files::{read_regular, write_all, Files};
 use crate::limits::MAX_DIFF_BYTES;
 use sagittal_validation::regression::golden::{
@@ -42,6 +41,17 @@ pub(crate) fn print_changes(out: &mut dyn Write, what: &str, changes: &Compariso
 }
 
 pub fn run(args: &GoldenArgs, out: &mut dyn Write) -> Result<()> {
+    // The default, tests/golden, is the repository's: run anywhere else, say what is needed
+    // rather than that its first file is unreadable.
+    if !args.dir.is_dir() {
+        return Err(InputError::new(
+            "--dir",
+            args.dir.display(),
+            "the directory of golden files: run from the repository's root (its tests/golden) \
+             or name the directory with --dir",
+        )
+        .into());
+    }
     if args.update {
         for (name, changes) in update(&args.dir)? {
             match changes {

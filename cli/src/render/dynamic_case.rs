@@ -393,6 +393,12 @@ impl DynamicCase<'_> {
         let limit = self.instants()[0].figures.l5s1.limit;
         if peak.value > limit {
             let printed = match (over.first(), over.last()) {
+                // One instant over: its time, not a range from it to itself.
+                (Some(first), Some(last)) if over.len() == 1 => format!(
+                    "over at 1 of {} printed instants (t = {:.3} s)",
+                    self.instants().len(),
+                    first.t.max(last.t)
+                ),
                 (Some(first), Some(last)) => format!(
                     "over at {} of {} printed instants (t = {:.3} s to {:.3} s)",
                     over.len(),

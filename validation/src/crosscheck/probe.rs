@@ -19,6 +19,8 @@ use sagittal_sim::{
 };
 use serde::Serialize;
 
+use crate::number::carried;
+
 /// Where a `simulate` document's numbers come from.
 pub const SOURCES: &str =
     "joint loads: the probe (rapier2d); l5s1: the probe's L5/S1 loads along the probe's own \
@@ -369,13 +371,13 @@ impl ProbeJson {
         let mut s = String::new();
         let _ = writeln!(
             s,
-            "Probe: {} (rapier2d {} {}), dt {:e} s (requested {:e} s), {} iteration(s), {} \
+            "Probe: {} (rapier2d {} {}), dt {} s (requested {} s), {} iteration(s), {} \
              steps, {:.3} s; health: {}",
             m.probe,
             m.rapier_version,
             m.precision,
-            m.dt,
-            m.requested_dt,
+            carried(m.dt),
+            carried(m.requested_dt),
             m.iterations,
             m.steps,
             m.wall_time,
@@ -396,14 +398,16 @@ impl ProbeJson {
             let _ = writeln!(
                 s,
                 "Replayed torques: the model's joint moments plus PD feedback on the motion; \
-                 joint forces from the {} probe (dt {:e} s)",
-                t.probe, t.dt
+                 joint forces from the {} probe (dt {} s)",
+                t.probe,
+                carried(t.dt)
             );
         } else if let Some(t) = &self.torques_from {
             let _ = writeln!(
                 s,
-                "Replayed torques: the {} probe's joint moments on the same motion (dt {:e} s)",
-                t.probe, t.dt
+                "Replayed torques: the {} probe's joint moments on the same motion (dt {} s)",
+                t.probe,
+                carried(t.dt)
             );
         }
         if let Some(f) = &self.followed {

@@ -22,6 +22,8 @@ use sagittal_model::{
 };
 use serde::Serialize;
 
+use crate::number::carried;
+
 /// Body weight range of the generated bodies, kg.
 pub const WEIGHT_KG: (f64, f64) = (40.0, 140.0);
 /// Stature range of the generated bodies, m.
@@ -65,15 +67,15 @@ impl BodySpec {
             "--sex {} --weight {} --stature {} --pelvis-length {} --mass-residual {} \
              --trunk-mass-split {} --gyration {}",
             self.sex.name(),
-            self.mass,
-            self.stature,
-            self.pelvis_fraction,
+            carried(self.mass),
+            carried(self.stature),
+            carried(self.pelvis_fraction),
             self.choices.mass_residual.name(),
             self.choices.trunk_mass_split.name(),
             self.choices.gyration.name()
         );
         if let Some(l) = self.lengths {
-            let l: Vec<String> = l.iter().map(|v| v.to_string()).collect();
+            let l: Vec<String> = l.iter().map(|&v| carried(v)).collect();
             s.push_str(&format!(" --lengths {}", l.join(",")));
         }
         s

@@ -166,6 +166,15 @@ pub fn worst_channel(s: &CaseSeries) -> usize {
         .0
 }
 
+/// `n` and `noun`, the noun plural unless `n` is 1 ("1 case", "2 cases").
+pub(crate) fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
 /// The label of the section's case `index` (`case_errors[].index`).
 fn case_label(sec: &SectionJson, index: usize) -> String {
     sec.case_errors
@@ -318,13 +327,13 @@ pub fn document<'a>(r: &'a ValidationReport, plots: &'a PlotData) -> Vec<Block<'
             strong: true,
         },
         text(format!(
-            " Seed {}, {} random static cases{}; checked: {} static cases and {} motions over \
-             all sections. sagittal {}, rapier2d {} ({}). Wall time is in ",
+            " Seed {}, {}{}; checked: {} and {} over all sections. sagittal {}, rapier2d {} \
+             ({}). Wall time is in ",
             m.seed,
-            m.cases,
+            plural(m.cases, "random static case"),
             if m.thorough { " (thorough: ×5)" } else { "" },
-            counted("static"),
-            counted("motion"),
+            plural(counted("static"), "static case"),
+            plural(counted("motion"), "motion"),
             m.sagittal_version,
             m.rapier_version,
             m.precision

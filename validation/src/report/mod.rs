@@ -32,10 +32,10 @@ pub fn summary(r: &ValidationReport) -> String {
     for sec in &r.sections {
         let _ = writeln!(
             s,
-            "{:<18} {:<10} {:>4} cases  max relative error {}  {}",
+            "{:<18} {:<10} {:>10}  max relative error {}  {}",
             sec.name,
             sec.probe,
-            sec.cases,
+            document::plural(sec.cases, "case"),
             sec.max_relative_error
                 .map_or("—".into(), |e| format!("{e:.2e}")),
             section_result(sec)
