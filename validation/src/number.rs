@@ -29,12 +29,20 @@ pub fn trimmed(value: f64, decimals: usize) -> String {
 pub fn carried(value: f64) -> String {
     if value.is_finite() && value != 0.0 {
         let ulp = f64::EPSILON * value.abs();
-        for digits in 1..=12usize {
-            let short = format!("{value:.*e}", digits - 1);
-            if let Ok(back) = short.parse::<f64>() {
-                if (back - value).abs() <= 4.0 * ulp {
-                    return format!("{back}");
-                }
+        let exponent = value.abs().log10().floor() as i32;
+        for digits in 1..=12i32 {
+            // `value` rounded to `digits` significant digits, as decimals after the point:
+            // the number printed is `value` written to those decimals (no text read back).
+            let decimals = digits - 1 - exponent;
+            let rounded = if decimals >= 0 {
+                let scale = 10f64.powi(decimals);
+                (value * scale).round() / scale
+            } else {
+                let scale = 10f64.powi(-decimals);
+                (value / scale).round() * scale
+            };
+            if (rounded - value).abs() <= 4.0 * ulp {
+                return trimmed(value, decimals.max(0) as usize);
             }
         }
     }
