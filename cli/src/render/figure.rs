@@ -158,18 +158,40 @@ pub fn motion_plot_svg(plot: &MotionPlot) -> Result<String> {
             }
         };
         let nudge = |t: f64| if t <= middle { 8 } else { -8 };
+        // The plot area's width in px, to tell whether a label fits on a side.
+        let plot_px = f64::from(MOTION_PLOT_WIDTH - Y_LABEL_AREA - 2 * svg::MARGIN);
         for &t in plot.crossings {
             chart.draw_series(std::iter::once(TriangleMarker::new(
                 (t, limit),
                 6,
                 red.filled(),
             )))?;
+            // Under the limit line, on the side the curve is not: a curve that falls through
+            // the limit runs down to the right, so the text goes left of the crossing (and
+            // right for a rising one), unless it would leave the plot that way.
+            let text = format!("crosses the limit at t = {t:.4} s");
+            let rising = plot
+                .curve
+                .iter()
+                .find(|p| p.0 > t)
+                .is_some_and(|p| p.1 > plot.limit);
+            let room_px = |to: f64| (to - t).abs() / (t1 - t0) * plot_px;
+            let width = stick::text_width(&text) + 12.0;
+            let left = matches!(
+                (rising, room_px(t0) >= width, room_px(t1) >= width),
+                (false, true, _) | (true, _, false)
+            );
+            let (h_pos, dx) = if left {
+                (HPos::Right, -8)
+            } else {
+                (HPos::Left, 8)
+            };
             chart.draw_series(std::iter::once(
                 EmptyElement::at((t, limit))
                     + Text::new(
-                        format!("crosses the limit at t = {t:.4} s"),
-                        (nudge(t), 20),
-                        TextStyle::from(font.clone()).pos(Pos::new(anchored(t).h_pos, VPos::Top)),
+                        text,
+                        (dx, 12),
+                        TextStyle::from(font.clone()).pos(Pos::new(h_pos, VPos::Top)),
                     ),
             ))?;
         }
