@@ -443,6 +443,33 @@ mod tests {
         }
     }
 
+    /// The limit crossings are where the compression is the limit: each within the
+    /// bisection's bracket (1e-9 of the duration, a compression change of well under 1e-3 N
+    /// at a slope of a few kN/s), the compression above the limit on one side of it and
+    /// below on the other; and the plot's values are the search's at its peak instant.
+    #[test]
+    fn the_limit_crossings_are_where_the_compression_meets_the_limit() {
+        let body = male50();
+        let options = Options::default();
+        let from = Posture::from_array([90.0, 90.0, 10.0, -90.0, -90.0, -90.0]).unwrap();
+        let to = Posture::from_array([90.0, 90.0, 80.0, -90.0, -90.0, -90.0]).unwrap();
+        let motion = Motion::slote_stone(&from, &to, 2.0).unwrap();
+        let limit = 5670.0;
+        let found = summarise_continuous(&body, &motion, 450.0, &options).unwrap();
+        let at = |t: f64| compression_at(&body, &motion, &[t], 450.0, &options).unwrap()[0];
+        assert_eq!(at(found.peak.t), found.peak.value);
+        let crossings = limit_crossings(&body, &motion, 450.0, &options, limit).unwrap();
+        assert_eq!(crossings.len(), 1, "{crossings:?}");
+        for &t in &crossings {
+            assert!((at(t) - limit).abs() < 1e-3, "{t}: {}", at(t));
+            assert!(at(t - 1e-3) > limit && at(t + 1e-3) < limit, "{t}");
+        }
+        // Within the limit throughout: none.
+        assert!(limit_crossings(&body, &motion, 100.0, &options, limit)
+            .unwrap()
+            .is_empty());
+    }
+
     /// The case that showed the need: the trunk alone from 0° to 80° in 2 s. Five printed
     /// instants miss the peak between them; the search must find a peak above every one of
     /// them and a safe load below every one of theirs.
