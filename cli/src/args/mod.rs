@@ -497,13 +497,17 @@ pub struct OutputArgs {
     pub json: bool,
 }
 
+/// The golden directory when none is named: the repository's.
+pub const DEFAULT_GOLDEN_DIR: &str = "tests/golden";
+
 #[derive(Debug, Args)]
 pub struct GoldenArgs {
-    /// Rewrite the golden files from the model as it is now.
+    /// Rewrite the golden files from the model as it is now (into a new directory too, when
+    /// --dir names one).
     #[arg(long)]
     pub update: bool,
     /// The golden directory.
-    #[arg(long, value_name = "DIR", default_value = "tests/golden")]
+    #[arg(long, value_name = "DIR", default_value = DEFAULT_GOLDEN_DIR)]
     pub dir: PathBuf,
 }
 

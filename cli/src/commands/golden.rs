@@ -9,7 +9,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 
-use crate::args::GoldenArgs;
+use crate::args::{GoldenArgs, DEFAULT_GOLDEN_DIR};
 use crate::error::{Finding, InputError};
 use crate::files::{read_regular, write_all, Files};
 use crate::limits::MAX_DIFF_BYTES;
@@ -42,8 +42,10 @@ pub(crate) fn print_changes(out: &mut dyn Write, what: &str, changes: &Compariso
 
 pub fn run(args: &GoldenArgs, out: &mut dyn Write) -> Result<()> {
     // The default, tests/golden, is the repository's: run anywhere else, say what is needed
-    // rather than that its first file is unreadable.
-    if !args.dir.is_dir() {
+    // rather than that its first file is unreadable. A directory named for --update is made
+    // (how a new golden set starts).
+    let named_for_update = args.update && args.dir != Path::new(DEFAULT_GOLDEN_DIR);
+    if !args.dir.is_dir() && !named_for_update {
         return Err(InputError::new(
             "--dir",
             args.dir.display(),
