@@ -30,7 +30,13 @@ __all__ = [
     "InputError",
     "InternalError",
     "Result",
+    "critical",
+    "dynamic",
+    "max_load_dynamic",
+    "read_motion",
+    "simulate",
     "static_many",
+    "validate",
 ]
 
 
@@ -113,3 +119,226 @@ def static_many(postures, loads=0.0, body: Body | None = None, **options) -> Res
             f"posture ({p.shape[0]}) or a single number"
         )
     return Result(_sagittal.static_many(p, w, body, **options))
+
+
+def _arrays(t, postures):
+    """``t`` and ``postures`` as the float64 arrays the native module takes (or None)."""
+    if t is not None:
+        t = np.ascontiguousarray(t, dtype=np.float64)
+        if t.ndim != 1:
+            raise InputError(
+                f"invalid t: got an array of {t.ndim} dimensions, expected one time per posture"
+            )
+    if postures is not None:
+        postures = np.ascontiguousarray(postures, dtype=np.float64)
+        if postures.ndim != 2:
+            raise InputError(
+                f"invalid postures: got an array of {postures.ndim} dimensions, expected an "
+                "array of shape (M, 6): theta1, theta2, theta8, theta5, theta6, theta7 in each row"
+            )
+    return t, postures
+
+
+def _angles(a):
+    return None if a is None else [float(x) for x in np.asarray(a, dtype=np.float64).ravel()]
+
+
+def dynamic(
+    *,
+    from_=None,
+    to=None,
+    duration: float | None = None,
+    mean_velocity: float | None = None,
+    t=None,
+    postures=None,
+    motion_fit: str = "slote-stone",
+    smoothing: float | None = None,
+    samples: int | None = None,
+    step: float | None = None,
+    load: float = 0.0,
+    body: Body | None = None,
+    **options,
+) -> Result:
+    """Menu option 1, ``sagittal dynamic``: the model along a lifting motion.
+
+    The motion is ``from_`` and ``to`` (six angles each, degrees) with ``duration`` (s) or
+    ``mean_velocity`` (deg/s of the trunk), on the Slote–Stone law; or sampled postures, ``t``
+    (M times, s) and ``postures`` (M × 6 angles), fitted by ``motion_fit`` (``slote-stone`` or
+    ``spline`` with optional ``smoothing``). The instants evaluated are ``samples`` evenly
+    spaced ones (5 by default) or every ``step`` seconds; sampled postures are evaluated at
+    their own times unless either is given. Returns a :class:`Result` with numpy arrays over
+    the instants — ``t``, ``joint_loads`` (M, 7, 3: Fx, Fy, M of each joint, ankle to wrist),
+    ``compression``, ``shear`` — and ``peak`` (t, compression, within_limit: the whole
+    motion's, searched densely and refined, as the CLI reports it) and ``motion``.
+    """
+    t, postures = _arrays(t, postures)
+    return Result(
+        _sagittal.dynamic(
+            from_=_angles(from_), to=_angles(to), duration=duration,
+            mean_velocity=mean_velocity, t=t, postures=postures, motion_fit=motion_fit,
+            smoothing=smoothing, samples=samples, step=step, load=load, body=body, **options,
+        )
+    )
+
+
+def max_load_dynamic(
+    *,
+    from_=None,
+    to=None,
+    duration: float | None = None,
+    mean_velocity: float | None = None,
+    t=None,
+    postures=None,
+    motion_fit: str = "slote-stone",
+    smoothing: float | None = None,
+    samples: int | None = None,
+    step: float | None = None,
+    body: Body | None = None,
+    **options,
+) -> Result:
+    """Menu option 2, ``sagittal max-load --dynamic``: the largest load whose compression
+    stays within the limit over the whole motion (the paper's conservative rule), and the
+    model along the motion with it in the hands. The motion as :func:`dynamic`; the result as
+    :func:`dynamic`'s with ``max_load`` (N, or None), ``max_load_status`` (``limited``,
+    ``unlimited``, ``none``), ``min_safe_load``, ``max_load_limited_by`` and
+    ``max_load_search`` (``limited_at_t``)."""
+    t, postures = _arrays(t, postures)
+    return Result(
+        _sagittal.max_load_dynamic(
+            from_=_angles(from_), to=_angles(to), duration=duration,
+            mean_velocity=mean_velocity, t=t, postures=postures, motion_fit=motion_fit,
+            smoothing=smoothing, samples=samples, step=step, body=body, **options,
+        )
+    )
+
+
+def critical(
+    range: str,
+    *,
+    step=5.0,
+    band: float = 0.05,
+    load: float | None = None,
+    clearance: str = "lateral-arms",
+    critical_cap: int | None = None,
+    exhaustive: bool = False,
+    body: Body | None = None,
+    **options,
+) -> Result:
+    """Menu option 5, ``sagittal critical``: per band of grip height over a lifting
+    ``range`` (``floor-knuckle``, ``floor-shoulder``, ``floor-reach``, ``knuckle-shoulder``,
+    ``knuckle-reach``, ``shoulder-reach``), the worst and the most favourable posture of the
+    grid whose six angles step by ``step`` degrees (one number or six), with ``load`` N in the
+    hands (the body alone without it). The bound-pruned search by default, every posture
+    with ``exhaustive=True``; both give the same bands. Returns a :class:`Result` with
+    ``bands`` (each with ``grip_low``, ``grip_high``, ``worst``, ``best``, ``safe_in_every``:
+    ``posture``, ``compression``, ``max_load`` (+inf where unlimited), ``grip_height``),
+    ``considered`` and the search's counts. Ctrl-C interrupts it between shards of the grid.
+    """
+    steps = [float(x) for x in np.atleast_1d(np.asarray(step, dtype=np.float64))]
+    return Result(
+        _sagittal.critical(
+            range, step=steps, band=band, load=load, clearance=clearance,
+            critical_cap=critical_cap, exhaustive=exhaustive, body=body, **options,
+        )
+    )
+
+
+def simulate(
+    *,
+    probe: str = "inverse",
+    posture=None,
+    from_=None,
+    to=None,
+    duration: float | None = None,
+    mean_velocity: float | None = None,
+    t=None,
+    postures=None,
+    motion_fit: str = "slote-stone",
+    smoothing: float | None = None,
+    samples: int | None = None,
+    step: float | None = None,
+    load: float = 0.0,
+    dt: float | None = None,
+    iterations: int | None = None,
+    tolerance: float | None = None,
+    body: Body | None = None,
+    **options,
+) -> Result:
+    """``sagittal simulate``: one of the rapier2d probes (``inverse``, ``replay``,
+    ``constraint``) on a ``posture`` or along a motion (given as for :func:`dynamic`), with
+    its settings ``dt``, ``iterations`` and ``tolerance``. Returns a :class:`Result` with
+    ``probe`` (its metadata and health, as ``simulate --json``'s ``probe``), ``ok``, and where
+    the probe produced loads, the engine's own figures over the instants: ``t``,
+    ``joint_loads`` (M, 7, 3), ``compression``, ``shear`` (the probe's L5/S1 load resolved
+    along its own torso)."""
+    t, postures = _arrays(t, postures)
+    return Result(
+        _sagittal.simulate(
+            probe=probe, posture=_angles(posture), from_=_angles(from_), to=_angles(to),
+            duration=duration, mean_velocity=mean_velocity, t=t, postures=postures,
+            motion_fit=motion_fit, smoothing=smoothing, samples=samples, step=step,
+            load=load, dt=dt, iterations=iterations, tolerance=tolerance, body=body,
+            **options,
+        )
+    )
+
+
+def validate(
+    *,
+    cases: int | None = None,
+    seed: int | None = None,
+    thorough: bool = False,
+    faults: bool = False,
+    inject_fault: str | None = None,
+    out=None,
+) -> dict:
+    """``sagittal validate``: the cross-validation suite (the model against the rapier2d
+    probes, the paper's cases, the seeded faults) and its discrepancy report, returned as
+    report.json's document (a dict; ``report["pass"]`` says whether it passed). With ``out``
+    (a directory), report.json, report.md and index.html are written there as the CLI writes
+    them (the directory is created; files in it of those names are replaced). Ctrl-C
+    interrupts it between shards of the suite."""
+    r = _sagittal.validate(
+        cases=cases, seed=seed, thorough=thorough, faults=faults, inject_fault=inject_fault
+    )
+    if out is not None:
+        import os
+
+        os.makedirs(out, exist_ok=True)
+        for name, text in (
+            ("report.json", r["report_json"]),
+            ("report.md", r["markdown"]),
+            ("index.html", r["html"]),
+        ):
+            tmp = os.path.join(out, f".{name}.tmp")
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(text)
+            os.replace(tmp, os.path.join(out, name))
+    return r["report"]
+
+
+def read_motion(path) -> tuple[np.ndarray, np.ndarray]:
+    """Sampled postures from a CSV (header ``t,theta1,theta2,theta8,theta5,theta6,theta7``)
+    or JSON (an array of objects with those keys) motion file, as ``(t, postures)`` arrays for
+    :func:`dynamic`'s ``t`` and ``postures``. (OpenSim ``.mot``/``.sto`` files are read by the
+    command line only: its reader lives in the CLI crate.)"""
+    import csv
+    import json
+    import os
+
+    columns = ["t", "theta1", "theta2", "theta8", "theta5", "theta6", "theta7"]
+    name = os.fspath(path)
+    with open(name, encoding="utf-8") as f:
+        if name.lower().endswith(".json"):
+            rows = [[float(r[c]) for c in columns] for r in json.load(f)]
+        else:
+            reader = csv.DictReader(f, skipinitialspace=True)
+            missing = [c for c in columns if c not in (reader.fieldnames or [])]
+            if missing:
+                raise InputError(
+                    f"invalid motion {name} line 1: got header '{','.join(reader.fieldnames or [])}', "
+                    f"expected a column named {missing[0]} (header t,theta1,theta2,theta8,theta5,theta6,theta7)"
+                )
+            rows = [[float(r[c]) for c in columns] for r in reader]
+    a = np.array(rows, dtype=np.float64).reshape(-1, 7)
+    return a[:, 0].copy(), a[:, 1:].copy()

@@ -123,9 +123,14 @@ pub fn argument(field: &Field) -> String {
 
 /// What the model refused, named by the Python argument.
 pub fn named(e: ModelError) -> Refusal {
+    // The band the sweep refused is a length: the CLI states its unit (m, SI).
+    let value = match (&e.field, e.value.parse::<f64>()) {
+        (Field::Band, Ok(v)) => format!("{v} m"),
+        _ => e.value,
+    };
     Refusal {
         argument: argument(&e.field),
-        value: e.value,
+        value,
         expected: e.expected,
     }
 }

@@ -483,3 +483,32 @@ pub fn niosh_task(frequency: f64, work_duration: &str, coupling: &str) -> Result
     )
     .map_err(named)
 }
+
+/// The CLI's `limits::check`: at most `limit` of `what`.
+pub fn check_limit(
+    argument: &str,
+    value: impl std::fmt::Display,
+    what: &str,
+    estimate: f64,
+    limit: f64,
+) -> Result<(), Refusal> {
+    if estimate <= limit {
+        return Ok(());
+    }
+    let whole = |x: f64| x.fract() == 0.0 && x < 1e7;
+    let estimate = if whole(estimate) {
+        format!("{estimate}")
+    } else {
+        format!("{estimate:.2e}")
+    };
+    let limit = if whole(limit) && limit != 10f64.powf(limit.log10().round()) {
+        format!("{limit}")
+    } else {
+        format!("{limit:.0e}")
+    };
+    Err(Refusal::new(
+        argument,
+        value,
+        format!("at most {limit} {what} (this would be {estimate})"),
+    ))
+}

@@ -7,9 +7,12 @@
 //! (`errors::guarded`); long calls release the GIL and check for Ctrl-C between chunks.
 
 mod batch;
+mod critical_search;
 mod errors;
 mod inputs;
 mod motion;
+mod probes;
+mod pyjson;
 
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -288,6 +291,114 @@ fn max_load_dynamic<'py>(
     )
 }
 
+/// Menu option 5: the critical postures of a lifting range. Wrapped by `sagittal.critical`.
+#[pyfunction]
+#[pyo3(signature = (range, *, step=vec![5.0], band=0.05, load=None, clearance="lateral-arms".to_string(),
+    critical_cap=None, exhaustive=false, body=None, **options))]
+#[allow(clippy::too_many_arguments)]
+fn critical<'py>(
+    py: Python<'py>,
+    range: String,
+    step: Vec<f64>,
+    band: f64,
+    load: Option<f64>,
+    clearance: String,
+    critical_cap: Option<usize>,
+    exhaustive: bool,
+    body: Option<PyBody>,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    guarded(|| {
+        let call = Call::parse(py, body, options, &[])?;
+        let args = critical_search::CriticalArgs {
+            range,
+            step,
+            band,
+            load,
+            clearance,
+            critical_cap,
+            exhaustive,
+        };
+        critical_search::run(py, &call, &args)
+    })
+}
+
+/// The rapier2d probes on a posture or a motion. Wrapped by `sagittal.simulate`.
+#[pyfunction]
+#[pyo3(signature = (*, probe="inverse".to_string(), posture=None, from_=None, to=None,
+    duration=None, mean_velocity=None, t=None, postures=None,
+    motion_fit="slote-stone".to_string(), smoothing=None, samples=None, step=None, load=0.0,
+    dt=None, iterations=None, tolerance=None, body=None, **options))]
+#[allow(clippy::too_many_arguments)]
+fn simulate<'py>(
+    py: Python<'py>,
+    probe: String,
+    posture: Option<Vec<f64>>,
+    from_: Option<Vec<f64>>,
+    to: Option<Vec<f64>>,
+    duration: Option<f64>,
+    mean_velocity: Option<f64>,
+    t: Option<PyReadonlyArray1<'py, f64>>,
+    postures: Option<PyReadonlyArray2<'py, f64>>,
+    motion_fit: String,
+    smoothing: Option<f64>,
+    samples: Option<usize>,
+    step: Option<f64>,
+    load: f64,
+    dt: Option<f64>,
+    iterations: Option<usize>,
+    tolerance: Option<f64>,
+    body: Option<PyBody>,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    guarded(|| {
+        let call = Call::parse(py, body, options, &[])?;
+        let motion = motion::MotionArgs {
+            from: from_,
+            to,
+            duration,
+            mean_velocity,
+            t,
+            postures,
+            motion_fit,
+            smoothing,
+            samples,
+            step,
+        };
+        let args = probes::ProbeArgs {
+            probe,
+            posture,
+            dt,
+            iterations,
+            tolerance,
+        };
+        probes::simulate(py, &call, &args, &motion, load)
+    })
+}
+
+/// The cross-validation suite and its discrepancy report. Wrapped by `sagittal.validate`.
+#[pyfunction]
+#[pyo3(signature = (*, cases=None, seed=None, thorough=false, faults=false, inject_fault=None))]
+fn validate<'py>(
+    py: Python<'py>,
+    cases: Option<usize>,
+    seed: Option<u64>,
+    thorough: bool,
+    faults: bool,
+    inject_fault: Option<String>,
+) -> PyResult<Bound<'py, PyDict>> {
+    guarded(|| {
+        let args = probes::ValidateArgs {
+            cases,
+            seed,
+            thorough,
+            faults,
+            inject_fault,
+        };
+        probes::validate(py, &args)
+    })
+}
+
 /// Raises a panic, for the test that no panic crosses into Python as one.
 #[pyfunction]
 fn _panic_for_test() -> PyResult<()> {
@@ -302,6 +413,9 @@ fn _sagittal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(static_many, m)?)?;
     m.add_function(wrap_pyfunction!(dynamic, m)?)?;
     m.add_function(wrap_pyfunction!(max_load_dynamic, m)?)?;
+    m.add_function(wrap_pyfunction!(critical, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(validate, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     Ok(())
 }

@@ -17,7 +17,7 @@ use sagittal_model::motion_analysis::continuous::{summarise_continuous, Continuo
 use sagittal_model::{Field, Limiter, MaxLoad, Posture};
 
 use crate::errors::{named, with_posture_hint, Refusal};
-use crate::inputs::{check_angle, finite, posture_of, shown};
+use crate::inputs::{check_angle, check_limit, finite, posture_of, shown};
 use crate::Call;
 
 /// The CLI's limits on a motion (cli/src/limits.rs): instants printed, samples given, the
@@ -43,35 +43,6 @@ pub struct MotionArgs<'py> {
     pub step: Option<f64>,
 }
 
-/// The CLI's `limits::check`: at most `limit` of `what`.
-fn check_limit(
-    argument: &str,
-    value: impl std::fmt::Display,
-    what: &str,
-    estimate: f64,
-    limit: f64,
-) -> Result<(), Refusal> {
-    if estimate <= limit {
-        return Ok(());
-    }
-    let whole = |x: f64| x.fract() == 0.0 && x < 1e7;
-    let estimate = if whole(estimate) {
-        format!("{estimate}")
-    } else {
-        format!("{estimate:.2e}")
-    };
-    let limit = if whole(limit) && limit != 10f64.powf(limit.log10().round()) {
-        format!("{limit}")
-    } else {
-        format!("{limit:.0e}")
-    };
-    Err(Refusal::new(
-        argument,
-        value,
-        format!("at most {limit} {what} (this would be {estimate})"),
-    ))
-}
-
 fn check_duration(
     argument: &str,
     value: impl std::fmt::Display,
@@ -89,14 +60,14 @@ fn check_duration(
 }
 
 /// The motion, its form, its fit's residual and the instants to print.
-struct Built {
-    motion: Motion,
-    form: &'static str,
-    residual: Option<sagittal_model::motion::FitResidual>,
-    times: Vec<f64>,
+pub(crate) struct Built {
+    pub motion: Motion,
+    pub form: &'static str,
+    pub residual: Option<sagittal_model::motion::FitResidual>,
+    pub times: Vec<f64>,
 }
 
-fn build(args: &MotionArgs, call: &Call) -> Result<Built, Refusal> {
+pub(crate) fn build(args: &MotionArgs) -> Result<Built, Refusal> {
     let fit_name = args.motion_fit.as_str();
     let spline = match fit_name.trim() {
         "slote-stone" => false,
@@ -227,7 +198,6 @@ fn build(args: &MotionArgs, call: &Call) -> Result<Built, Refusal> {
         Some(times) if args.samples.is_none() && args.step.is_none() => times,
         _ => motion.sample_times(sampling).map_err(named)?,
     };
-    let _ = call;
     Ok(Built {
         motion,
         form,
@@ -330,7 +300,7 @@ pub fn run<'py>(
     let options = call.choices.options;
     let body = &call.body.body;
     let given_load = crate::inputs::load(load)?;
-    let built = build(args, call)?;
+    let built = build(args)?;
     let (analysis, search, safe) = py.detach(|| -> Result<_, Refusal> {
         let mut analysis = analyse(body, &built.motion, &built.times, given_load, &options)
             .map_err(with_posture_hint)?;
