@@ -30,15 +30,17 @@ mod rust_paths;
 use rust_paths::{named, read, strongly_connected, Abs, At, Facts, Named, Resolver, Workspace};
 
 /// The workspace's library crates: folder and name.
-const CRATES: [(&str, &str); 4] = [
+const CRATES: [(&str, &str); 5] = [
     ("model", "sagittal_model"),
     ("sim", "sagittal_sim"),
     ("validation", "sagittal_validation"),
     ("cli", "sagittal_cli"),
+    // The Python package's native module: it binds the library crates, never the CLI.
+    ("python", "_sagittal"),
 ];
 
 /// Which of our crates each crate's code may name.
-const MAY_USE: [(&str, &[&str]); 4] = [
+const MAY_USE: [(&str, &[&str]); 5] = [
     ("sagittal_model", &[]),
     ("sagittal_sim", &["sagittal_model"]),
     ("sagittal_validation", &["sagittal_model", "sagittal_sim"]),
@@ -46,11 +48,16 @@ const MAY_USE: [(&str, &[&str]); 4] = [
         "sagittal_cli",
         &["sagittal_model", "sagittal_sim", "sagittal_validation"],
     ),
+    (
+        "_sagittal",
+        &["sagittal_model", "sagittal_sim", "sagittal_validation"],
+    ),
 ];
 
 /// Packages a crate's manifest may not depend on: the model is pure (no engine, none of our
-/// other crates); the harness has no command line, terminal or files.
-const MAY_NOT_DEPEND_ON: [(&str, &[&str]); 3] = [
+/// other crates); the harness has no command line, terminal or files; the Python package
+/// does not bind the CLI.
+const MAY_NOT_DEPEND_ON: [(&str, &[&str]); 4] = [
     (
         "sagittal-model",
         &[
@@ -72,6 +79,8 @@ const MAY_NOT_DEPEND_ON: [(&str, &[&str]); 3] = [
             "libc",
         ],
     ),
+    // The Python package binds the libraries; the CLI's text and parsing are not its.
+    ("sagittal-python", &["sagittal-cli", "clap"]),
 ];
 
 /// What `sim` may name at the model crate's root, as the first segment after

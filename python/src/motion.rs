@@ -360,6 +360,7 @@ pub fn run<'py>(
     peak.set_item("t", search.peak.t)?;
     peak.set_item("compression", search.peak.value)?;
     let limit = analysis.instants[0].evaluation.l5s1.limit;
+    d.set_item("limit", limit)?;
     peak.set_item("within_limit", search.peak.value <= limit)?;
     peak.set_item("found_by", found_by(py, &search)?)?;
     d.set_item("peak", peak)?;
