@@ -28,9 +28,12 @@ def interrupted_after(seconds, call):
 def test_static_many_stops_between_chunks():
     n = 2_000_000
     postures = np.tile(np.array([[80.0, 145, 55, -100, -60, -60]]), (n, 1))
-    started = time.perf_counter()
-    sagittal.static_many(postures, 100.0)
-    whole = time.perf_counter() - started
+    sagittal.static_many(postures, 100.0)  # the first call also starts the thread pool
+    whole = float("inf")
+    for _ in range(2):
+        started = time.perf_counter()
+        sagittal.static_many(postures, 100.0)
+        whole = min(whole, time.perf_counter() - started)
     stopped = interrupted_after(0.02, lambda: sagittal.static_many(postures, 100.0))
     assert stopped < 0.5 * whole, (stopped, whole)
 
