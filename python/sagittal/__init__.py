@@ -32,9 +32,11 @@ __all__ = [
     "Result",
     "critical",
     "dynamic",
+    "max_load",
     "max_load_dynamic",
     "read_motion",
     "simulate",
+    "static",
     "static_many",
     "validate",
 ]
@@ -88,6 +90,32 @@ class Result(Mapping):
         import copy
 
         return copy.deepcopy(self._d)
+
+
+def static(posture, load: float = 0.0, body: Body | None = None, **options) -> Result:
+    """Menu option 3, ``sagittal static``: the stress on L5/S1 and every joint load with
+    ``load`` newtons in the hands, in ``posture`` (the six input angles theta1, theta2,
+    theta8, theta5, theta6, theta7, degrees from the forward horizontal).
+
+    Options as the command line's, hyphens written as underscores, SI: the body (``sex``,
+    ``percentile``, ``anthropometry``, ``weight``, ``stature``, ``lengths``,
+    ``mass_residual``, ``trunk_mass_split``, ``gyration``, ``pelvis_length``, or ``body=``),
+    ``trunk_split``, ``formulation``, ``limit``, ``shear_limit``, ``safe_load_by``, ``hold``,
+    ``load_rule``, ``allow_any_posture``, ``frequency``, ``work_duration``, ``coupling``.
+    Returns a :class:`Result` of ``sagittal static --json``'s document (docs/json.md);
+    ``.to_dict()`` is that document.
+    """
+    return Result(_sagittal.static(_angles(posture), load, body, **options))
+
+
+def max_load(posture, body: Body | None = None, **options) -> Result:
+    """Menu option 4, ``sagittal max-load``: the largest load whose L5/S1 compression stays
+    within the limit in ``posture`` (solved exactly), and every joint load with it in the
+    hands. Options as :func:`static`. Returns a :class:`Result` of ``sagittal max-load
+    --json``'s document: ``max_load`` (N, or None), ``max_load_status`` (``limited``,
+    ``unlimited``, ``none``), ``min_safe_load``, ``max_load_limited_by`` beside the static
+    document's fields."""
+    return Result(_sagittal.max_load(_angles(posture), body, **options))
 
 
 def static_many(postures, loads=0.0, body: Body | None = None, **options) -> Result:

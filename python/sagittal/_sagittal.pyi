@@ -46,6 +46,17 @@ class Body:
     @property
     def segment_masses(self) -> list[float]: ...
 
+def static(
+    posture: Sequence[float],
+    load: float = 0.0,
+    body: Optional[Body] = None,
+    **options: Any,
+) -> dict[str, Any]: ...
+def max_load(
+    posture: Sequence[float],
+    body: Optional[Body] = None,
+    **options: Any,
+) -> dict[str, Any]: ...
 def static_many(
     postures: npt.NDArray[np.float64],
     loads: npt.NDArray[np.float64],

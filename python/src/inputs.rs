@@ -355,7 +355,6 @@ fn trunk_mass_split_of(v: Option<NameOrNumber>) -> Result<TrunkMassSplit, Refusa
 pub struct Choices {
     pub options: Options,
     /// How the load is held and what it must add (the posture checks).
-    #[allow(dead_code)]
     pub load_choices: LoadChoices,
 }
 

@@ -13,11 +13,13 @@ mod inputs;
 mod motion;
 mod probes;
 mod pyjson;
+mod static_case;
 
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use sagittal_model::niosh::Task;
+use sagittal_validation::cases::StaticCommand;
 
 use crate::errors::{guarded, Refusal};
 use crate::inputs::{Choices, NameOrNumber, PyBody};
@@ -28,7 +30,6 @@ pub(crate) struct Call {
     pub body: PyBody,
     pub choices: Choices,
     /// The NIOSH task (the case documents' `niosh` block).
-    #[allow(dead_code)]
     pub task: Task,
 }
 
@@ -149,6 +150,39 @@ impl Call {
             task,
         })
     }
+}
+
+/// Menu option 3: the stress on L5/S1 and every joint load in a static posture, as
+/// `sagittal static --json`'s document. Wrapped by `sagittal.static`.
+#[pyfunction]
+#[pyo3(name = "static", signature = (posture, load=0.0, body=None, **options))]
+fn static_<'py>(
+    py: Python<'py>,
+    posture: Vec<f64>,
+    load: f64,
+    body: Option<PyBody>,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    guarded(|| {
+        let call = Call::parse(py, body, options, &[])?;
+        static_case::run(py, &call, &posture, load, StaticCommand::Static)
+    })
+}
+
+/// Menu option 4: the largest safe load in a static posture and the joint loads with it in
+/// the hands, as `sagittal max-load --json`'s document. Wrapped by `sagittal.max_load`.
+#[pyfunction]
+#[pyo3(signature = (posture, body=None, **options))]
+fn max_load<'py>(
+    py: Python<'py>,
+    posture: Vec<f64>,
+    body: Option<PyBody>,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    guarded(|| {
+        let call = Call::parse(py, body, options, &[])?;
+        static_case::run(py, &call, &posture, 0.0, StaticCommand::MaxLoad)
+    })
 }
 
 /// The static model at every row of `postures` (N × 6 float64, degrees) with `loads` (N
@@ -410,6 +444,8 @@ fn _sagittal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBody>()?;
     m.add("InputError", m.py().get_type::<errors::InputError>())?;
     m.add("InternalError", m.py().get_type::<errors::InternalError>())?;
+    m.add_function(wrap_pyfunction!(static_, m)?)?;
+    m.add_function(wrap_pyfunction!(max_load, m)?)?;
     m.add_function(wrap_pyfunction!(static_many, m)?)?;
     m.add_function(wrap_pyfunction!(dynamic, m)?)?;
     m.add_function(wrap_pyfunction!(max_load_dynamic, m)?)?;

@@ -107,3 +107,27 @@ def test_no_panic_crosses_into_python():
     with pytest.raises(sagittal.InternalError, match="a bug in sagittal"):
         sagittal._sagittal._panic_for_test()
     assert issubclass(sagittal.InternalError, RuntimeError)
+
+
+STATIC_CASES = [
+    (["--posture", "80,145,55,-100,-60,60"], dict(posture=[80, 145, 55, -100, -60, 60])),
+    (["--posture", "80,145,55,-100,-60,800", "--allow-any-posture"],
+     dict(posture=[80, 145, 55, -100, -60, 800], allow_any_posture=True)),
+    (["--posture", "80,145,55,-100,-60,60", "--load", "-4"],
+     dict(posture=[80, 145, 55, -100, -60, 60], load=-4)),
+    (["--posture", "80,145,55,-100,-60,-60", "--trunk-split", "measured"],
+     dict(posture=[80, 145, 55, -100, -60, -60], trunk_split="measured")),
+    (["--posture", "80,145,55,-100,-60,-60", "--weight", "400", "--stature", "1.8"],
+     dict(posture=[80, 145, 55, -100, -60, -60], weight=400, stature=1.8)),
+]
+
+
+@pytest.mark.parametrize("cli, py", STATIC_CASES, ids=[" ".join(c) for c, _ in STATIC_CASES])
+def test_a_refused_posture_gives_the_clis_message(cli, py):
+    for command, call in (("static", sagittal.static), ("max-load", sagittal.max_load)):
+        if command == "max-load" and "load" in py:
+            continue
+        expected = cli_error(command, *cli)
+        with pytest.raises(sagittal.InputError) as e:
+            call(**py)
+        assert str(e.value) == expected, command
