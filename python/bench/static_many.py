@@ -44,13 +44,15 @@ def main():
     print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}, numpy {np.__version__}")
     print(load_average())
-    best = float("inf")
+    best, cpu = float("inf"), float("inf")
     for _ in range(ROUNDS):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         sagittal.static_many(postures, loads, allow_any_posture=True)
         best = min(best, time.perf_counter() - t)
+        cpu = min(cpu, time.process_time() - c)
     print(f"static_many, {N} random postures: {best * 1e3:.1f} ms, "
-          f"{N / best / 1e6:.1f} million postures/s (best of {ROUNDS}); {load_average()}")
+          f"{N / best / 1e6:.1f} million postures/s (best of {ROUNDS}); CPU time "
+          f"{cpu / N * 1e9:.0f} ns per posture, all threads; {load_average()}")
     one = postures[:1]
     calls = 10_000
     for name, call in [

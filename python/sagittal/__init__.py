@@ -356,17 +356,27 @@ def read_motion(path) -> tuple[np.ndarray, np.ndarray]:
 
     columns = ["t", "theta1", "theta2", "theta8", "theta5", "theta6", "theta7"]
     name = os.fspath(path)
-    with open(name, encoding="utf-8") as f:
+    # A leading byte-order mark is skipped, as the command line skips it.
+    with open(name, encoding="utf-8-sig") as f:
         if name.lower().endswith(".json"):
-            rows = [[float(r[c]) for c in columns] for r in json.load(f)]
+            records = json.load(f)
+            for i, r in enumerate(records, start=1):
+                extra = [k for k in r if k not in columns]
+                if extra or len(r) != 7:
+                    raise InputError(
+                        f"invalid motion {name} sample {i}: got keys {sorted(r)}, expected "
+                        "exactly t, theta1, theta2, theta8, theta5, theta6, theta7"
+                    )
+            rows = [[float(r[c]) for c in columns] for r in records]
         else:
             reader = csv.DictReader(f, skipinitialspace=True)
-            missing = [c for c in columns if c not in (reader.fieldnames or [])]
-            if missing:
+            header = [h.strip() for h in (reader.fieldnames or [])]
+            if sorted(header) != sorted(columns):
                 raise InputError(
-                    f"invalid motion {name} line 1: got header '{','.join(reader.fieldnames or [])}', "
-                    f"expected a column named {missing[0]} (header t,theta1,theta2,theta8,theta5,theta6,theta7)"
+                    f"invalid motion {name} line 1: got header '{','.join(header)}', expected "
+                    "the columns t,theta1,theta2,theta8,theta5,theta6,theta7, each once"
                 )
+            reader.fieldnames = header
             rows = [[float(r[c]) for c in columns] for r in reader]
     a = np.array(rows, dtype=np.float64).reshape(-1, 7)
     return a[:, 0].copy(), a[:, 1:].copy()

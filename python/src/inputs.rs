@@ -368,7 +368,7 @@ pub fn choices(
     shear_limit: NameOrNumber,
     safe_load_by: &str,
     hold: &str,
-    load_rule: &str,
+    load_rule: Option<&str>,
     allow_any_posture: bool,
 ) -> Result<Choices, Refusal> {
     let limit = match &limit {
@@ -438,17 +438,22 @@ pub fn choices(
         allow_any_posture,
         ..Options::default()
     };
+    let hold = choose(
+        "hold",
+        hold,
+        &[("front", Hold::Front), ("sides", Hold::Sides)],
+    )?;
     let load_choices = LoadChoices {
-        hold: choose(
-            "hold",
-            hold,
-            &[("front", Hold::Front), ("sides", Hold::Sides)],
-        )?,
-        load_rule: choose(
-            "load_rule",
-            load_rule,
-            &[("adds", LoadRule::Adds), ("carries", LoadRule::Carries)],
-        )?,
+        hold,
+        // The CLI's default: `adds` held in front, `carries` beside the legs.
+        load_rule: match load_rule {
+            None => LoadRule::default_for(hold),
+            Some(rule) => choose(
+                "load_rule",
+                rule,
+                &[("adds", LoadRule::Adds), ("carries", LoadRule::Carries)],
+            )?,
+        },
     };
     Ok(Choices {
         options,

@@ -136,7 +136,7 @@ impl Call {
             take(&kw, "shear_limit", NameOrNumber::Name("occasional".into()))?,
             &take::<String>(&kw, "safe_load_by", "compression".into())?,
             &take::<String>(&kw, "hold", "front".into())?,
-            &take::<String>(&kw, "load_rule", "adds".into())?,
+            take::<Option<String>>(&kw, "load_rule", None)?.as_deref(),
             take(&kw, "allow_any_posture", false)?,
         )?;
         let task = inputs::niosh_task(

@@ -97,3 +97,20 @@ def test_refused_sampled_postures():
         sagittal.dynamic(t=a[:, 0], postures=a[:4, 1:])
     with pytest.raises(sagittal.InputError, match="no smoothing without motion_fit spline"):
         sagittal.dynamic(t=a[:, 0], postures=a[:, 1:], smoothing=0.5)
+
+
+def test_read_motion_skips_a_bom_and_refuses_extra_columns(tmp_path):
+    p = csv_file(tmp_path)
+    with_bom = tmp_path / "bom.csv"
+    with_bom.write_bytes(b"\xef\xbb\xbf" + p.read_bytes())
+    assert np.array_equal(sagittal.read_motion(with_bom)[1], sagittal.read_motion(p)[1])
+    extra = tmp_path / "extra.csv"
+    lines = p.read_text().splitlines()
+    extra.write_text("\n".join([lines[0] + ",note"] + [l + ",x" for l in lines[1:]]) + "\n")
+    with pytest.raises(sagittal.InputError, match="each once"):
+        sagittal.read_motion(extra)
+    j = tmp_path / "lift.json"
+    keys = ["t", "theta1", "theta2", "theta8", "theta5", "theta6", "theta7"]
+    j.write_text(__import__("json").dumps([dict(zip(keys, r)) for r in ROWS]))
+    t, postures = sagittal.read_motion(j)
+    assert list(t) == [r[0] for r in ROWS]

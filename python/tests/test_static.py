@@ -27,6 +27,7 @@ CHOICES = [
       "--safe-load-by", "compression-and-shear"],
      dict(trunk_split="pelvic-rhythm", limit="niosh-maximum", shear_limit="frequent",
           safe_load_by="compression-and-shear")),
+    (["--hold", "sides"], dict(hold="sides")),
     (["--limit", "4000", "--shear-limit", "none", "--hold", "sides", "--load-rule", "carries",
       "--frequency", "4", "--work-duration", "long", "--coupling", "poor"],
      dict(limit=4000.0, shear_limit="none", hold="sides", load_rule="carries", frequency=4,
