@@ -5,10 +5,12 @@ a one-posture call from Python (static, and static_many with one row), best of 7
 as good as the machine was idle.
 
     python python/bench/static_many.py            # after pip install ./python
+    RAYON_NUM_THREADS=1 perf record python python/bench/static_many.py --many-only
 """
 
 import os
 import platform
+import sys
 import time
 
 import numpy as np
@@ -53,6 +55,8 @@ def main():
     print(f"static_many, {N} random postures: {best * 1e3:.1f} ms, "
           f"{N / best / 1e6:.1f} million postures/s (best of {ROUNDS}); CPU time "
           f"{cpu / N * 1e9:.0f} ns per posture, all threads; {load_average()}")
+    if "--many-only" in sys.argv:
+        return
     one = postures[:1]
     calls = 10_000
     for name, call in [
