@@ -289,12 +289,17 @@ def simulate(
     dt: float | None = None,
     iterations: int | None = None,
     tolerance: float | None = None,
+    feed_forward: str | None = None,
+    natural_frequency: float | None = None,
+    damping_ratio: float | None = None,
     body: Body | None = None,
     **options,
 ) -> Result:
     """``sagittal simulate``: one of the rapier2d probes (``inverse``, ``replay``,
     ``constraint``) on a ``posture`` or along a motion (given as for :func:`dynamic`), with
-    its settings ``dt``, ``iterations`` and ``tolerance``. Returns a :class:`Result` with
+    its settings ``dt``, ``iterations`` and ``tolerance``; ``probe="replay",
+    feed_forward="model"`` is the stabilised replay (``natural_frequency``, ``damping_ratio``
+    its feedback). Returns a :class:`Result` with
     ``probe`` (its metadata and health, as ``simulate --json``'s ``probe``), ``ok``, and where
     the probe produced loads, the engine's own figures over the instants: ``t``,
     ``joint_loads`` (M, 7, 3), ``compression``, ``shear`` (the probe's L5/S1 load resolved
@@ -305,8 +310,9 @@ def simulate(
             probe=probe, posture=_angles(posture), from_=_angles(from_), to=_angles(to),
             duration=duration, mean_velocity=mean_velocity, t=t, postures=postures,
             motion_fit=motion_fit, smoothing=smoothing, samples=samples, step=step,
-            load=load, dt=dt, iterations=iterations, tolerance=tolerance, body=body,
-            **options,
+            load=load, dt=dt, iterations=iterations, tolerance=tolerance,
+            feed_forward=feed_forward, natural_frequency=natural_frequency,
+            damping_ratio=damping_ratio, body=body, **options,
         )
     )
 

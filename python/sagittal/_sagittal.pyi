@@ -124,6 +124,9 @@ def simulate(
     dt: Optional[float] = None,
     iterations: Optional[int] = None,
     tolerance: Optional[float] = None,
+    feed_forward: Optional[str] = None,
+    natural_frequency: Optional[float] = None,
+    damping_ratio: Optional[float] = None,
     body: Optional[Body] = None,
     **options: Any,
 ) -> dict[str, Any]: ...

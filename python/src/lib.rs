@@ -362,7 +362,8 @@ fn critical<'py>(
 #[pyo3(signature = (*, probe="inverse".to_string(), posture=None, from_=None, to=None,
     duration=None, mean_velocity=None, t=None, postures=None,
     motion_fit="slote-stone".to_string(), smoothing=None, samples=None, step=None, load=0.0,
-    dt=None, iterations=None, tolerance=None, body=None, **options))]
+    dt=None, iterations=None, tolerance=None, feed_forward=None, natural_frequency=None,
+    damping_ratio=None, body=None, **options))]
 #[allow(clippy::too_many_arguments)]
 fn simulate<'py>(
     py: Python<'py>,
@@ -382,6 +383,9 @@ fn simulate<'py>(
     dt: Option<f64>,
     iterations: Option<usize>,
     tolerance: Option<f64>,
+    feed_forward: Option<String>,
+    natural_frequency: Option<f64>,
+    damping_ratio: Option<f64>,
     body: Option<PyBody>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -405,6 +409,9 @@ fn simulate<'py>(
             dt,
             iterations,
             tolerance,
+            feed_forward,
+            natural_frequency,
+            damping_ratio,
         };
         probes::simulate(py, &call, &args, &motion, load)
     })

@@ -11,8 +11,8 @@ use pyo3::types::PyDict;
 use sagittal_model::evaluation::resolve_posture;
 use sagittal_model::motion_analysis::link_motions;
 use sagittal_model::{LinkMotion, Options};
-use sagittal_sim::{ProbeKind, ProbeSettings, SimError, MAX_ITERATIONS};
-use sagittal_validation::crosscheck::probe::{run_probe, ProbeJson};
+use sagittal_sim::{Feedback, ProbeKind, ProbeSettings, SimError, MAX_ITERATIONS};
+use sagittal_validation::crosscheck::probe::{run_probe, run_tracking_probe, ProbeJson};
 use sagittal_validation::crosscheck::suite::{
     assemble, fault_variants, run_cases, SuiteConfig, DEFAULT_CASES, DEFAULT_SEED,
 };
@@ -98,6 +98,63 @@ pub struct ProbeArgs {
     pub dt: Option<f64>,
     pub iterations: Option<usize>,
     pub tolerance: Option<f64>,
+    pub feed_forward: Option<String>,
+    pub natural_frequency: Option<f64>,
+    pub damping_ratio: Option<f64>,
+}
+
+/// The stabilised replay's feedback, checked as `sagittal simulate` checks it: `None` for any
+/// other run; feedback options without `feed_forward="model"` are refused, not ignored.
+fn feedback(kind: ProbeKind, args: &ProbeArgs) -> Result<Option<Feedback>, Refusal> {
+    let tracking = match args.feed_forward.as_deref().map(str::trim) {
+        None | Some("inverse") => false,
+        Some("model") => true,
+        Some(other) => {
+            return Err(Refusal::new(
+                "feed_forward",
+                format!("'{other}'"),
+                "inverse or model",
+            ))
+        }
+    };
+    if tracking && kind != ProbeKind::Replay {
+        return Err(Refusal::new(
+            "feed_forward",
+            "model",
+            "no value: only the replay probe takes torques",
+        ));
+    }
+    if !tracking {
+        for (argument, value) in [
+            ("natural_frequency", args.natural_frequency),
+            ("damping_ratio", args.damping_ratio),
+        ] {
+            if let Some(v) = value {
+                return Err(Refusal::new(
+                    argument,
+                    v,
+                    "no value without probe replay feed_forward model (the stabilised replay)",
+                ));
+            }
+        }
+        return Ok(None);
+    }
+    let mut f = Feedback::DEFAULT;
+    if let Some(v) = args.natural_frequency {
+        f.natural_frequency = finite("natural_frequency", v)?;
+    }
+    if let Some(v) = args.damping_ratio {
+        f.damping_ratio = finite("damping_ratio", v)?;
+    }
+    let f = f.validate().map_err(|e| match e {
+        SimError::Invalid {
+            field,
+            value,
+            expected,
+        } => Refusal::new(field.replace(' ', "_"), value, expected),
+        SimError::Model(e) => with_posture_hint(e),
+    })?;
+    Ok(Some(f))
 }
 
 /// One probe run on a posture or along a motion, its loads as arrays over the instants and
@@ -112,12 +169,21 @@ pub fn simulate<'py>(
     let body = &call.body.body;
     let options: Options = call.choices.options;
     let (kind, settings) = settings(&args.probe, args.dt, args.iterations, args.tolerance)?;
+    let feedback = feedback(kind, args)?;
     let load = crate::inputs::load(load)?;
     let given_motion = motion.from.is_some()
         || motion.to.is_some()
         || motion.t.is_some()
         || motion.postures.is_some();
     let run = match (&args.posture, given_motion) {
+        (Some(_), false) if feedback.is_some() => {
+            return Err(Refusal::new(
+                "feed_forward",
+                "model",
+                "a motion (from/to or t and postures): the stabilised replay follows one",
+            )
+            .into())
+        }
         (Some(p), false) => {
             let posture = posture_of("posture", p)?;
             let angles = resolve_posture(body, &posture, &options).map_err(with_posture_hint)?;
@@ -147,8 +213,13 @@ pub fn simulate<'py>(
             let m = &built.motion;
             let trajectory =
                 |t| m.link_motion(t, options.trunk_split, lengths.pelvis, lengths.torso);
-            py.detach(|| run_probe(kind, body, load, &states, Some(&trajectory), &settings))
-                .map_err(from_sim)?
+            py.detach(|| match feedback {
+                Some(f) => {
+                    run_tracking_probe(body, load, &states, &trajectory, &options, f, &settings)
+                }
+                None => run_probe(kind, body, load, &states, Some(&trajectory), &settings),
+            })
+            .map_err(from_sim)?
         }
         (Some(_), true) => {
             return Err(Refusal::new(

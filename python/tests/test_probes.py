@@ -57,3 +57,37 @@ def test_validate_equals_the_cli(tmp_path):
     assert json.loads((out / "report.json").read_text()) == theirs
     assert (out / "report.md").read_text() == (cli_out / "report.md").read_text()
     assert report["pass"] == (run.returncode == 0)
+
+
+def test_the_stabilised_replay_equals_the_cli():
+    motion = dict(from_=[90, 90, 0, -90, -90, -90], to=[90, 90, 80, -90, -90, -90], duration=2, samples=5)
+    r = sagittal.simulate(probe="replay", feed_forward="model", load=100, **motion)
+    doc = cli_json(
+        "simulate", "--probe", "replay", "--feed-forward", "model", "--from", "90,90,0,-90,-90,-90",
+        "--to", "90,90,80,-90,-90,-90", "--duration", "2", "--samples", "5", "--load", "100",
+    )
+    assert r.ok
+    assert [list(x) for x in r.compression.reshape(-1, 1)] == [[s["l5s1"]["compression"]] for s in doc["samples"]]
+    assert r.probe["sources"] == doc["probe"]["sources"]
+
+
+@pytest.mark.parametrize(
+    "cli, py",
+    [
+        (["--probe", "inverse", "--feed-forward", "model"], dict(probe="inverse", feed_forward="model")),
+        (["--probe", "replay", "--natural-frequency", "50"], dict(probe="replay", natural_frequency=50)),
+        (["--probe", "replay", "--feed-forward", "model", "--damping-ratio", "-1"],
+         dict(probe="replay", feed_forward="model", damping_ratio=-1)),
+        (["--probe", "inverse", "--iterations", "5"], dict(probe="inverse", iterations=5)),
+        (["--probe", "constraint", "--dt", "0"], dict(probe="constraint", dt=0)),
+        (["--probe", "wobbly"], dict(probe="wobbly")),
+    ],
+)
+def test_refused_probe_settings_give_the_clis_message(cli, py):
+    from conftest import cli_error
+
+    motion = ["--from", "90,90,0,-90,-90,-90", "--to", "90,90,80,-90,-90,-90", "--duration", "2"]
+    expected = cli_error("simulate", *cli, *motion)
+    with pytest.raises(sagittal.InputError) as e:
+        sagittal.simulate(from_=[90, 90, 0, -90, -90, -90], to=[90, 90, 80, -90, -90, -90], duration=2, **py)
+    assert str(e.value) == expected
