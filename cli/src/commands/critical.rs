@@ -11,7 +11,7 @@ use anyhow::Result;
 use sagittal_model::critical::grid::{posture_of, BOUNDING_JOINT};
 use sagittal_model::critical::{
     merge_pruned, merge_sweeps, pruned_search_shard, sweep_shard, Band, BandExtremes, BandResult,
-    CriticalPosture, Extreme, Increments, LiftRange, PrunedResult, ReferenceHeights, Shard,
+    CriticalPosture, Extreme, Hold, Increments, LiftRange, PrunedResult, ReferenceHeights, Shard,
     SweepResult, SweepSpec,
 };
 use sagittal_model::posture::RANGES_OF_MOTION;
@@ -128,7 +128,7 @@ pub fn run(args: &CriticalArgs, out: &mut dyn Write) -> Result<()> {
     let (work, seconds) = expected_work(
         inp.postures / count as f64,
         args.exhaustive,
-        args.case.load.is_some(),
+        inp.choices.load_choices.hold,
     );
     announce("critical", &work, seconds);
     let bar = progress_bar(0);
@@ -341,16 +341,21 @@ pub fn merge(
 /// The exhaustive sweep considers about 10^8 postures a second on two cores (1.9 × 10^8
 /// unloaded, 3 × 10^7 loaded by other sessions, BENCHMARKS.md). The pruned search's time grows
 /// as about the 0.63rd power of the grid (2° to 1° of floor–reach: a grid 61 times larger took
-/// 12.6 to 14.5 times as long), from 21 s without a load and 38 s with one at the 1° grid of
-/// 4.66 × 10^12 postures, measured on the shared two-core machine (BENCHMARKS.md).
-fn expected_work(postures: f64, exhaustive: bool, loaded: bool) -> (String, f64) {
+/// 12.6 to 14.5 times as long), from 41 s at the 1° grid of 4.66 × 10^12 postures under the
+/// load rules (floor–reach at 1°, 5.74 × 10^12 postures, took 48.5 s without a load and 46.4 s
+/// with 200 N on the idle machine, 2026-12-22). Held beside the legs no 25 cm rule prunes:
+/// floor–reach at 2° with 200 N took 11.8 s against 2.56 s held in front, 4.6 times.
+fn expected_work(postures: f64, exhaustive: bool, hold: Hold) -> (String, f64) {
     if exhaustive {
         let work = format!("{postures:.2e} grid postures (the exhaustive sweep)");
         (work, postures / 1e8)
     } else {
-        let at_one_degree = if loaded { 38.0 } else { 21.0 };
+        let held = match hold {
+            Hold::Front => 1.0,
+            Hold::Sides => 4.6,
+        };
         let work = format!("{postures:.2e} grid postures (the bound-pruned search)");
-        (work, at_one_degree * (postures / 4.66e12).powf(0.63))
+        (work, held * 41.0 * (postures / 4.66e12).powf(0.63))
     }
 }
 
