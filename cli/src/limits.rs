@@ -108,23 +108,10 @@ pub fn check(
     if estimate <= limit {
         return Ok(());
     }
-    // A count just over a limit is shown whole (100001, not 1.00e5, which reads as the limit);
-    // so is a limit that is no power of ten (64000, not 6e4).
-    let whole = |x: f64| x.fract() == 0.0 && x < 1e7;
-    let estimate = if whole(estimate) {
-        format!("{estimate}")
-    } else {
-        format!("{estimate:.2e}")
-    };
-    let limit = if whole(limit) && limit != 10f64.powf(limit.log10().round()) {
-        format!("{limit}")
-    } else {
-        format!("{limit:.0e}")
-    };
     Err(InputError::new(
         option,
         value,
-        format!("at most {limit} {what} (this would be {estimate})"),
+        sagittal_validation::number::at_most(what, estimate, limit),
     ))
 }
 

@@ -499,20 +499,9 @@ pub fn check_limit(
     if estimate <= limit {
         return Ok(());
     }
-    let whole = |x: f64| x.fract() == 0.0 && x < 1e7;
-    let estimate = if whole(estimate) {
-        format!("{estimate}")
-    } else {
-        format!("{estimate:.2e}")
-    };
-    let limit = if whole(limit) && limit != 10f64.powf(limit.log10().round()) {
-        format!("{limit}")
-    } else {
-        format!("{limit:.0e}")
-    };
     Err(Refusal::new(
         argument,
         value,
-        format!("at most {limit} {what} (this would be {estimate})"),
+        sagittal_validation::number::at_most(what, estimate, limit),
     ))
 }

@@ -208,6 +208,25 @@ pub mod extended {
     }
 }
 
+/// What a limit check expects of a value whose `estimate` units of `what` are above `limit`:
+/// "at most 1e5 instants (this would be 100001)" — the one wording of the application's and
+/// the Python package's limits. A count just over a limit is shown whole (100001, not
+/// 1.00e5, which reads as the limit); so is a limit that is no power of ten (64000, not 6e4).
+pub fn at_most(what: &str, estimate: f64, limit: f64) -> String {
+    let whole = |x: f64| x.fract() == 0.0 && x < 1e7;
+    let estimate = if whole(estimate) {
+        format!("{estimate}")
+    } else {
+        format!("{estimate:.2e}")
+    };
+    let limit = if whole(limit) && limit != 10f64.powf(limit.log10().round()) {
+        format!("{limit}")
+    } else {
+        format!("{limit:.0e}")
+    };
+    format!("at most {limit} {what} (this would be {estimate})")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
